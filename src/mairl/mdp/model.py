@@ -11,14 +11,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Union
+from typing import TypeAlias
 
 import numpy as np
 import scipy.sparse as sp
 
 from mairl.errors import ValidationError
 
-Transitions = Union[np.ndarray, Sequence[sp.csr_matrix]]
+Transitions: TypeAlias = np.ndarray | Sequence[sp.csr_matrix]
 
 ROW_SUM_ATOL = 1e-8
 
