@@ -1,0 +1,34 @@
+"""Demonstration data (schema, validation, Parquet / CSV files) and atomic file output.
+
+See :mod:`mairl.data.demonstrations` for the table schema.
+"""
+
+from mairl.data.atomic import atomic_path, write_bytes, write_json, write_npz, write_text
+from mairl.data.demonstrations import (
+    REQUIRED_COLUMNS,
+    SOURCES,
+    Demonstrations,
+    concat,
+    from_columns,
+    read_csv,
+    read_demonstrations,
+    validate_table,
+    write_demonstrations,
+)
+
+__all__ = [
+    "REQUIRED_COLUMNS",
+    "SOURCES",
+    "Demonstrations",
+    "atomic_path",
+    "concat",
+    "from_columns",
+    "read_csv",
+    "read_demonstrations",
+    "validate_table",
+    "write_bytes",
+    "write_demonstrations",
+    "write_json",
+    "write_npz",
+    "write_text",
+]
