@@ -43,9 +43,12 @@ def validate_transitions(P: object, *, name: str = "P") -> Transitions:
     bad shape, entry or row (NaN, negative, rows not summing to one).
     """
     if isinstance(P, np.ndarray) or (
-        isinstance(P, Sequence) and len(P) > 0 and not sp.issparse(P[0])
+        isinstance(P, Sequence) and not isinstance(P, str) and len(P) > 0 and not sp.issparse(P[0])
     ):
-        arr = np.asarray(P, dtype=np.float64)
+        try:
+            arr = np.asarray(P, dtype=np.float64)
+        except (TypeError, ValueError) as exc:
+            raise ValidationError(f"{name} must be numeric; could not convert it: {exc}") from exc
         if arr.ndim != 3 or arr.shape[1] != arr.shape[2] or arr.shape[0] == 0 or arr.shape[1] == 0:
             raise ValidationError(
                 f"{name} must have shape (A, N, N) with A, N >= 1; got shape {arr.shape}"
