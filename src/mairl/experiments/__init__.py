@@ -1,0 +1,1 @@
+"""Experiments: pure ``run(config) -> results`` functions, then plotting and reports."""
