@@ -1,0 +1,24 @@
+"""Inverse average-reward RL (DESIGN.md section 3): eq. 18 per agent, eq. 17 jointly.
+
+``solve`` builds the sparse value-variable program and solves it with HiGHS;
+``solve_joint`` handles M reward components with fixed weights; ``solve_per_agent``
+solves the agent-wise decomposition serially or in a process pool.
+"""
+
+from mairl.irl.evaluate import constraint_values, objective_value
+from mairl.irl.per_agent import PerAgentSolveError, solve_per_agent
+from mairl.irl.problem import REGULARIZERS
+from mairl.irl.solve import SOLVERS, IRLResult, JointIRLResult, solve, solve_joint
+
+__all__ = [
+    "REGULARIZERS",
+    "SOLVERS",
+    "IRLResult",
+    "JointIRLResult",
+    "PerAgentSolveError",
+    "constraint_values",
+    "objective_value",
+    "solve",
+    "solve_joint",
+    "solve_per_agent",
+]

@@ -1,0 +1,301 @@
+"""Sparse LP/QP of eq. 17/18 with value variables, solved by HiGHS (``highspy``).
+
+Columns (in this order):
+
+* the reward: ``theta`` in ``[-theta_max, theta_max]`` for L2, otherwise split as
+  ``theta = p - q`` with ``p, q`` in ``[0, theta_max]`` so that ``|theta_j| = p_j + q_j``
+  at an optimum without extra rows (for ``lam > 0``; with ``lam = 0`` only ``theta``
+  matters);
+* (joint form only) the components ``theta_i``, ``M * N`` columns in ``[-theta_max, theta_max]``;
+* the values ``v`` (free), ``N`` columns;
+* the margins ``t >= 0``, one per constrained state;
+* (Linf) one bound ``z >= 0`` on ``max_j |theta_j|``.
+
+Rows: ``G v - theta = 0``; (joint) ``theta - sum_i w_i theta_i = 0``;
+``t_s - (P_pi(s) - P_a(s)) v <= 0`` for every constrained ``s`` and ``a != pi(s)``;
+(Linf) ``p_j + q_j - z <= 0``. Since ``t_s >= 0`` the margin rows also enforce
+``(P_pi(s) - P_a(s)) v >= 0``; no duplicate rows are needed.
+HiGHS minimises ``lam * R(theta) - sum_s t_s``, the negation of eq. 18.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import threading
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from mairl.errors import SolverError, ValidationError
+from mairl.irl.problem import IRLProblem
+
+
+@dataclass(frozen=True)
+class ColumnLayout:
+    """Where each block of variables sits in the column vector."""
+
+    n_states: int
+    split: bool
+    n_components: int
+    n_margins: int
+    has_z: bool
+
+    @property
+    def n_theta_cols(self) -> int:
+        return 2 * self.n_states if self.split else self.n_states
+
+    @property
+    def components_start(self) -> int:
+        return self.n_theta_cols
+
+    @property
+    def v_start(self) -> int:
+        return self.components_start + self.n_components * self.n_states
+
+    @property
+    def t_start(self) -> int:
+        return self.v_start + self.n_states
+
+    @property
+    def n_cols(self) -> int:
+        return self.t_start + self.n_margins + int(self.has_z)
+
+    def theta(self, x: np.ndarray) -> np.ndarray:
+        n = self.n_states
+        return x[:n] - x[n : 2 * n] if self.split else x[:n].copy()
+
+    def components(self, x: np.ndarray) -> np.ndarray:
+        block = x[self.components_start : self.v_start]
+        return block.reshape(self.n_components, self.n_states).copy()
+
+    def values(self, x: np.ndarray) -> np.ndarray:
+        return x[self.v_start : self.t_start].copy()
+
+
+@dataclass(frozen=True)
+class SparseProgram:
+    """``min c.x + 0.5 x.Hx`` s.t. ``row_lower <= A x <= row_upper``, ``lower <= x <= upper``."""
+
+    layout: ColumnLayout
+    cost: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    matrix: sp.csc_matrix
+    row_lower: np.ndarray
+    row_upper: np.ndarray
+    hessian: sp.csc_matrix | None
+
+
+def build_program(
+    problem: IRLProblem,
+    *,
+    regularizer: str,
+    lam: float,
+    eps: float,
+    theta_max: float,
+    weights: np.ndarray | None = None,
+) -> SparseProgram:
+    """Assemble the sparse program (see the module docstring) without Python loops over states."""
+    n = problem.n_states
+    n_d = problem.constrained.size
+    n_alt = problem.n_actions - 1
+    split = regularizer != "l2"
+    has_z = regularizer in ("linf", "l1+linf")
+    n_comp = 0 if weights is None else weights.size
+    lay = ColumnLayout(n, split, n_comp, n_d, has_z)
+    inf = np.inf
+
+    eye = sp.identity(n, format="csr", dtype=np.float64)
+    # The reward block, as it appears in the first rows (coefficient of theta).
+    theta_block = sp.hstack([eye, -eye]) if split else eye
+    g = problem.conditioning_matrix(eps)
+    n_k = n_d * n_alt
+    # Margin row k belongs to constrained state k // (A - 1): t selector.
+    t_select = sp.csr_matrix(
+        (np.ones(n_k), (np.arange(n_k), np.repeat(np.arange(n_d), n_alt))), shape=(n_k, n_d)
+    )
+
+    def zeros(r: int, c: int) -> sp.csr_matrix:
+        return sp.csr_matrix((r, c))
+
+    n_theta = lay.n_theta_cols
+    n_cmp_cols = n_comp * n
+    z_cols = int(has_z)
+    blocks = [[-theta_block, zeros(n, n_cmp_cols), g, zeros(n, n_d), zeros(n, z_cols)]]
+    row_lo = [np.zeros(n)]
+    row_hi = [np.zeros(n)]
+    if n_comp:
+        mix = sp.hstack([w * eye for w in weights])
+        blocks.append([theta_block, -mix, zeros(n, n), zeros(n, n_d), zeros(n, z_cols)])
+        row_lo.append(np.zeros(n))
+        row_hi.append(np.zeros(n))
+    blocks.append(
+        [zeros(n_k, n_theta), zeros(n_k, n_cmp_cols), -problem.diff, t_select, zeros(n_k, z_cols)]
+    )
+    row_lo.append(np.full(n_k, -inf))
+    row_hi.append(np.zeros(n_k))
+    if has_z:
+        blocks.append(
+            [
+                sp.hstack([eye, eye]),
+                zeros(n, n_cmp_cols),
+                zeros(n, n),
+                zeros(n, n_d),
+                sp.csr_matrix(-np.ones((n, 1))),
+            ]
+        )
+        row_lo.append(np.full(n, -inf))
+        row_hi.append(np.zeros(n))
+    matrix = sp.csc_matrix(sp.bmat(blocks, format="csr"))
+    matrix.eliminate_zeros()
+
+    cost = np.zeros(lay.n_cols)
+    lower = np.full(lay.n_cols, -inf)
+    upper = np.full(lay.n_cols, inf)
+    if split:
+        lower[:n_theta] = 0.0
+        upper[:n_theta] = theta_max
+        if regularizer in ("l1", "l1+linf"):
+            cost[:n_theta] = lam
+    else:
+        lower[:n] = -theta_max
+        upper[:n] = theta_max
+    lower[lay.components_start : lay.v_start] = -theta_max
+    upper[lay.components_start : lay.v_start] = theta_max
+    cost[lay.t_start : lay.t_start + n_d] = -1.0
+    lower[lay.t_start : lay.t_start + n_d] = 0.0
+    if has_z:
+        cost[-1] = lam
+        lower[-1] = 0.0
+    hessian = None
+    if regularizer == "l2" and lam > 0:
+        # HiGHS minimises 0.5 x.Hx, so H = 2 lam on the theta diagonal gives lam * ||theta||^2.
+        diag = np.zeros(lay.n_cols)
+        diag[:n] = 2.0 * lam
+        hessian = sp.csc_matrix(sp.diags(diag))
+        hessian.eliminate_zeros()
+    return SparseProgram(
+        lay, cost, lower, upper, matrix, np.concatenate(row_lo), np.concatenate(row_hi), hessian
+    )
+
+
+_banner_lock = threading.Lock()
+_banner_shown = False
+
+
+def _new_highs():  # type: ignore[no-untyped-def]
+    """A silent ``highspy.Highs``.
+
+    HiGHS prints a copyright banner to the C stdout on the first construction in a
+    process, before any option can be set; that one construction runs with file
+    descriptor 1 pointed at ``/dev/null``.
+    """
+    global _banner_shown
+    import highspy
+
+    with _banner_lock:
+        if not _banner_shown:
+            _banner_shown = True
+            try:
+                sys.stdout.flush()
+                saved = os.dup(1)
+            except (OSError, ValueError):
+                saved = None
+            if saved is not None:
+                devnull = os.open(os.devnull, os.O_WRONLY)
+                try:
+                    os.dup2(devnull, 1)
+                    h = highspy.Highs()
+                finally:
+                    os.dup2(saved, 1)
+                    os.close(saved)
+                    os.close(devnull)
+            else:
+                h = highspy.Highs()
+        else:
+            h = highspy.Highs()
+    h.setOptionValue("output_flag", False)
+    return h
+
+
+@dataclass(frozen=True)
+class HighsSolution:
+    x: np.ndarray
+    objective: float
+    status: str
+    iterations: int
+    solver_time: float
+
+
+def solve_program(
+    program: SparseProgram, options: Mapping[str, object] | None = None
+) -> HighsSolution:
+    """Pass the program to HiGHS once and solve it; raise ``SolverError`` unless optimal.
+
+    ``options`` are HiGHS option names and values, e.g. ``{"solver": "ipm"}`` or
+    ``{"solver": "pdlp", "time_limit": 60.0}``.
+    """
+    import highspy
+
+    h = _new_highs()
+    for key, value in (options or {}).items():
+        if h.setOptionValue(str(key), value) != highspy.HighsStatus.kOk:
+            raise ValidationError(f"HiGHS rejected option {key!r} = {value!r}")
+    m = program.matrix
+    lay = program.layout
+    common = (
+        program.cost,
+        program.lower,
+        program.upper,
+        program.row_lower,
+        program.row_upper,
+        m.indptr.astype(np.int32),
+        m.indices.astype(np.int32),
+        m.data,
+    )
+    colwise = int(highspy.MatrixFormat.kColwise)
+    minimize = int(highspy.ObjSense.kMinimize)
+    no_integrality = np.zeros(lay.n_cols, dtype=np.int32)  # all continuous
+    n_rows = m.shape[0]
+    if program.hessian is None:
+        status = h.passModel(
+            lay.n_cols, n_rows, m.nnz, colwise, minimize, 0.0, *common, no_integrality
+        )
+    else:
+        q = program.hessian
+        status = h.passModel(
+            lay.n_cols,
+            n_rows,
+            m.nnz,
+            q.nnz,
+            colwise,
+            int(highspy.HessianFormat.kTriangular),
+            minimize,
+            0.0,
+            *common,
+            q.indptr.astype(np.int32),
+            q.indices.astype(np.int32),
+            q.data,
+            no_integrality,
+        )
+    if status == highspy.HighsStatus.kError:
+        raise SolverError("HiGHS rejected the model (passModel error)", status="load error")
+    start = time.perf_counter()
+    h.run()
+    elapsed = time.perf_counter() - start
+    model_status = h.getModelStatus()
+    name = h.modelStatusToString(model_status)
+    if model_status != highspy.HighsModelStatus.kOptimal:
+        raise SolverError(f"HiGHS did not reach an optimal solution: status {name!r}", status=name)
+    info = h.getInfo()
+    x = np.asarray(h.getSolution().col_value, dtype=np.float64)
+    iterations = (
+        int(info.simplex_iteration_count)
+        + int(info.ipm_iteration_count)
+        + int(info.qp_iteration_count)
+    )
+    return HighsSolution(x, float(info.objective_function_value), name.lower(), iterations, elapsed)

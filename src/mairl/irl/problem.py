@@ -1,0 +1,172 @@
+"""Validated inputs and the sparse pieces of the inverse average-reward program.
+
+Notation (DESIGN.md section 3): ``pi(s)`` is the expert's action, ``P_pi`` takes row
+``s`` from ``P[pi(s)]``, ``G = I - (1 - eps) P_pi`` and ``v = G^{-1} theta`` is the value
+vector. For every constrained state ``s`` (``pi(s) != -1``) and every other action
+``a`` there is one *difference row* ``P_pi(s) - P_a(s)``; the program constrains and
+maximises ``(P_pi(s) - P_a(s)) v``.
+
+States with ``pi(s) == -1`` add no constraint and no objective term. ``G`` still needs
+a row for them: it is the uniform mixture of the actions' rows, i.e. the value vector
+assumes an unknown action is chosen uniformly at random there.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from mairl.errors import ValidationError
+from mairl.mdp.model import Transitions, shape_of, validate_policy, validate_transitions
+
+REGULARIZERS = ("l1", "l2", "linf", "l1+linf")
+
+
+def _check_real(name: str, value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a real number; got {type(value).__name__} {value!r}")
+    out = float(value)
+    if not math.isfinite(out):
+        raise ValidationError(f"{name} must be finite; got {out}")
+    return out
+
+
+def validate_options(
+    *, regularizer: object, lam: object, eps: object, theta_max: object
+) -> tuple[str, float, float, float]:
+    """Check the scalar options of :func:`mairl.irl.solve`; return them normalised."""
+    if not isinstance(regularizer, str) or regularizer.lower() not in REGULARIZERS:
+        raise ValidationError(
+            f"regularizer must be one of {', '.join(REGULARIZERS)}; got {regularizer!r}"
+        )
+    lam_f = _check_real("lam", lam)
+    eps_f = _check_real("eps", eps)
+    theta_max_f = _check_real("theta_max", theta_max)
+    if lam_f < 0:
+        raise ValidationError(f"lam must be >= 0; got {lam_f}")
+    if not 0.0 < eps_f < 1.0:
+        raise ValidationError(f"eps must lie in the open interval (0, 1); got {eps_f}")
+    if theta_max_f < 0:
+        raise ValidationError(f"theta_max must be >= 0; got {theta_max_f}")
+    return regularizer.lower(), lam_f, eps_f, theta_max_f
+
+
+def stacked_rows(P: Transitions) -> sp.csr_matrix:
+    """All action matrices stacked: row ``a * N + s`` of the result is ``P[a][s]``.
+
+    Shape ``(A * N, N)``, CSR, float64. Dense input is converted once, so every later
+    step is sparse row slicing.
+    """
+    n_actions, n = shape_of(P)
+    if isinstance(P, np.ndarray):
+        return sp.csr_matrix(P.reshape(n_actions * n, n))
+    return sp.csr_matrix(sp.vstack(P, format="csr"))
+
+
+@dataclass(frozen=True)
+class IRLProblem:
+    """The sparse data of eq. 18 for one MDP and one (possibly partial) expert policy.
+
+    Attributes:
+        n_states, n_actions: ``N`` and ``A``.
+        policy: ``(N,)`` int64, ``-1`` for a state without a known expert action.
+        constrained: ``(D,)`` indices of the states with a known action, increasing.
+        p_pi: ``(N, N)`` CSR, the expert's transition matrix (mixture rows where unknown).
+        diff: ``(D * (A - 1), N)`` CSR; rows ``k * (A-1) .. (k+1) * (A-1) - 1`` are
+            ``P_pi(s) - P_a(s)`` for ``s = constrained[k]`` and the ``A - 1`` other actions
+            ``a = (pi(s) + j) mod A``, ``j = 1..A-1``.
+    """
+
+    n_states: int
+    n_actions: int
+    policy: np.ndarray
+    constrained: np.ndarray
+    p_pi: sp.csr_matrix
+    diff: sp.csr_matrix
+
+    def conditioning_matrix(self, eps: float) -> sp.csr_matrix:
+        """``G = I - (1 - eps) P_pi``, ``(N, N)`` CSR."""
+        eye = sp.identity(self.n_states, format="csr", dtype=np.float64)
+        return sp.csr_matrix(eye - (1.0 - eps) * self.p_pi)
+
+    def margins_from_values(self, v: np.ndarray) -> np.ndarray:
+        """``(N,)`` array of ``min_{a != pi(s)} (P_pi(s) - P_a(s)) v``; NaN where unconstrained."""
+        out = np.full(self.n_states, np.nan)
+        if self.constrained.size:
+            per_row = self.diff @ v
+            out[self.constrained] = per_row.reshape(self.constrained.size, -1).min(axis=1)
+        return out
+
+
+def build_problem(P: object, policy: object) -> IRLProblem:
+    """Validate ``P`` and ``policy`` and build the sparse pieces of eq. 18.
+
+    Args:
+        P: transitions, dense ``(A, N, N)`` or a sequence of ``A`` sparse ``(N, N)``.
+        policy: ``(N,)`` expert actions, ``-1`` where unknown.
+    """
+    canon = validate_transitions(P)
+    n_actions, n = shape_of(canon)
+    if n_actions < 2:
+        raise ValidationError(
+            f"inverse RL needs at least 2 actions to compare; P has shape ({n_actions}, {n}, {n})"
+        )
+    pol = validate_policy(policy, n, n_actions, allow_missing=True)
+    stack = stacked_rows(canon)
+    known = pol >= 0
+    constrained = np.flatnonzero(known)
+    states = np.arange(n)
+
+    # P_pi: expert rows where known; the mean of all actions' rows elsewhere.
+    row_index = np.where(known, pol, 0) * n + states
+    p_pi = stack[row_index]
+    unknown = np.flatnonzero(~known)
+    if unknown.size:
+        mix = sp.csr_matrix(
+            (
+                np.full(unknown.size * n_actions, 1.0 / n_actions),
+                (
+                    np.repeat(np.arange(unknown.size), n_actions),
+                    (np.arange(n_actions)[None, :] * n + unknown[:, None]).ravel(),
+                ),
+            ),
+            shape=(unknown.size, n_actions * n),
+        )
+        select_known = sp.diags(known.astype(np.float64))
+        place_unknown = sp.csr_matrix(
+            (np.ones(unknown.size), (unknown, np.arange(unknown.size))), shape=(n, unknown.size)
+        )
+        p_pi = select_known @ p_pi + place_unknown @ (mix @ stack)
+    p_pi = sp.csr_matrix(p_pi)
+    p_pi.eliminate_zeros()
+
+    # Difference rows, state-major: for each constrained s, the A-1 other actions.
+    rep_states = np.repeat(constrained, n_actions - 1)
+    offsets = np.tile(np.arange(1, n_actions), constrained.size)
+    alt = (pol[rep_states] + offsets) % n_actions
+    diff = sp.csr_matrix(stack[pol[rep_states] * n + rep_states] - stack[alt * n + rep_states])
+    diff.eliminate_zeros()
+    return IRLProblem(
+        n_states=n, n_actions=n_actions, policy=pol, constrained=constrained, p_pi=p_pi, diff=diff
+    )
+
+
+def regularizer_value(regularizer: str, theta: np.ndarray) -> float:
+    """``R(theta)``: L1 ``sum|theta|``, L2 ``sum theta^2``, Linf ``max|theta|``, L1 + Linf."""
+    if theta.size == 0:
+        return 0.0
+    abs_theta = np.abs(theta)
+    if regularizer == "l1":
+        return float(abs_theta.sum())
+    if regularizer == "l2":
+        return float(theta @ theta)
+    if regularizer == "linf":
+        return float(abs_theta.max())
+    if regularizer == "l1+linf":
+        return float(abs_theta.sum() + abs_theta.max())
+    raise ValidationError(
+        f"regularizer must be one of {', '.join(REGULARIZERS)}; got {regularizer!r}"
+    )
