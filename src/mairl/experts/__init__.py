@@ -1,0 +1,60 @@
+"""Experts and baselines for the traffic grid.
+
+* Decision lists written as text (:func:`parse_decision_list`) and evaluated as an 81-entry
+  policy table (:meth:`DecisionList.policy_table`).
+* The paper's expert set (:func:`paper_experts`, :data:`HIGHWAY_EXPERT`, :data:`SURFACE_EXPERT`).
+* Controllers implementing :class:`Controller`: :class:`DecisionListController`,
+  :class:`EpsilonNoisy`, :class:`RandomController`, :class:`FixedTimeController`,
+  :class:`MaxPressureController`.
+"""
+
+from mairl.experts.base import Controller
+from mairl.experts.baselines import FixedTimeController, MaxPressureController
+from mairl.experts.controllers import (
+    DecisionListController,
+    EpsilonNoisy,
+    RandomController,
+    state_index,
+)
+from mairl.experts.decision_list import And, Branch, Compare, Condition, DecisionList, Not, Or
+from mairl.experts.paper import (
+    HIGHWAY_EXPERT,
+    SURFACE_EXPERT,
+    agent_names,
+    expert_texts,
+    highway_agents,
+    paper_experts,
+)
+from mairl.experts.parser import (
+    DecisionListSyntaxError,
+    parse_condition,
+    parse_decision_list,
+    tokenize,
+)
+
+__all__ = [
+    "HIGHWAY_EXPERT",
+    "SURFACE_EXPERT",
+    "And",
+    "Branch",
+    "Compare",
+    "Condition",
+    "Controller",
+    "DecisionList",
+    "DecisionListController",
+    "DecisionListSyntaxError",
+    "EpsilonNoisy",
+    "FixedTimeController",
+    "MaxPressureController",
+    "Not",
+    "Or",
+    "RandomController",
+    "agent_names",
+    "expert_texts",
+    "highway_agents",
+    "paper_experts",
+    "parse_condition",
+    "parse_decision_list",
+    "state_index",
+    "tokenize",
+]

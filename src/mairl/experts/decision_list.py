@@ -1,0 +1,225 @@
+"""Immutable decision lists over an intersection's local state.
+
+A decision list is an ordered sequence of ``(condition, phase)`` branches and a
+default phase: the first branch whose condition holds decides the phase. A
+condition combines comparisons of a phase's density level (``c1 >= M``) with
+``and``, ``or`` and ``not``. Phases are 0-based inside the structure (action
+``k`` makes phase ``k + 1`` green) and 1-based in the text that ``str`` prints,
+which :func:`mairl.experts.parse_decision_list` reads back to an equal value.
+
+Every node evaluates a whole batch of states at once: ``holds(levels)`` takes
+levels of shape ``(..., 4)`` and returns a boolean array of shape ``(...)``, so
+the 81-entry policy table is a handful of vectorised comparisons.
+"""
+
+from __future__ import annotations
+
+import operator
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Union
+
+import numpy as np
+
+from mairl.envs.traffic.state_codec import LEVEL_NAMES, N_LEVELS, N_PHASES, N_STATES, decode_state
+from mairl.errors import ValidationError
+
+# Comparison operators as written in the text, with their NumPy meaning.
+OPERATORS: dict[str, Callable[[np.ndarray, int], np.ndarray]] = {
+    "=": operator.eq,
+    "!=": operator.ne,
+    ">=": operator.ge,
+    "<=": operator.le,
+    ">": operator.gt,
+    "<": operator.lt,
+}
+
+# Every local state's levels, shape (81, 4); computed once, read-only.
+_ALL_LEVELS = decode_state(np.arange(N_STATES))
+_ALL_LEVELS.setflags(write=False)
+
+
+@dataclass(frozen=True)
+class Compare:
+    """``c{phase + 1} OP level``: ``phase`` in 0..3, ``level`` in 0..2 (L, M, H)."""
+
+    phase: int
+    op: str
+    level: int
+
+    def __post_init__(self) -> None:
+        if self.op not in OPERATORS:
+            raise ValidationError(
+                f"unknown comparison operator {self.op!r}; use one of {list(OPERATORS)}"
+            )
+        if not 0 <= self.phase < N_PHASES:
+            raise ValidationError(
+                f"comparison phase must be in 0..{N_PHASES - 1}; got {self.phase}"
+            )
+        if not 0 <= self.level < N_LEVELS:
+            raise ValidationError(
+                f"comparison level must be in 0..{N_LEVELS - 1}; got {self.level}"
+            )
+
+    def holds(self, levels: np.ndarray) -> np.ndarray:
+        return OPERATORS[self.op](levels[..., self.phase], self.level)
+
+    def __str__(self) -> str:
+        return f"c{self.phase + 1}{self.op}{LEVEL_NAMES[self.level]}"
+
+
+@dataclass(frozen=True)
+class Not:
+    operand: Condition
+
+    def holds(self, levels: np.ndarray) -> np.ndarray:
+        return ~self.operand.holds(levels)
+
+    def __str__(self) -> str:
+        inner = str(self.operand)
+        return f"not {inner}" if isinstance(self.operand, (Compare, Not)) else f"not ({inner})"
+
+
+@dataclass(frozen=True)
+class And:
+    """Conjunction of two or more operands, none of them itself an ``And``."""
+
+    operands: tuple[Condition, ...]
+
+    def __post_init__(self) -> None:
+        _check_operands(self, And)
+
+    def holds(self, levels: np.ndarray) -> np.ndarray:
+        out = self.operands[0].holds(levels)
+        for term in self.operands[1:]:
+            out = out & term.holds(levels)
+        return out
+
+    def __str__(self) -> str:
+        # Only a disjunction binds more loosely than ``and`` and needs brackets.
+        return " and ".join(f"({t})" if isinstance(t, Or) else str(t) for t in self.operands)
+
+
+@dataclass(frozen=True)
+class Or:
+    """Disjunction of two or more operands, none of them itself an ``Or``."""
+
+    operands: tuple[Condition, ...]
+
+    def __post_init__(self) -> None:
+        _check_operands(self, Or)
+
+    def holds(self, levels: np.ndarray) -> np.ndarray:
+        out = self.operands[0].holds(levels)
+        for term in self.operands[1:]:
+            out = out | term.holds(levels)
+        return out
+
+    def __str__(self) -> str:
+        return " or ".join(str(t) for t in self.operands)
+
+
+Condition = Union[Compare, Not, And, Or]  # noqa: UP007 (runtime alias, py3.10)
+
+
+def _check_operands(node: And | Or, kind: type) -> None:
+    # Flat operand tuples keep one canonical structure per expression, so that
+    # printing and parsing again gives an equal value.
+    if not isinstance(node.operands, tuple) or len(node.operands) < 2:
+        raise ValidationError(
+            f"{kind.__name__} needs a tuple of at least 2 operands; got {node.operands!r}"
+        )
+    for term in node.operands:
+        if not isinstance(term, (Compare, Not, And, Or)):
+            raise TypeError(f"{kind.__name__} operand must be a condition; got {term!r}")
+        if isinstance(term, kind):
+            raise ValidationError(f"{kind.__name__} operands must be flat; got nested {term}")
+
+
+@dataclass(frozen=True)
+class Branch:
+    """``if condition then phase``; ``phase`` is 0-based."""
+
+    condition: Condition
+    phase: int
+
+    def __post_init__(self) -> None:
+        _check_phase(self.phase)
+
+
+@dataclass(frozen=True)
+class DecisionList:
+    """Ordered branches plus the ``else`` phase (0-based); see the module docstring."""
+
+    branches: tuple[Branch, ...]
+    default: int
+    _table: np.ndarray = field(init=False, repr=False, compare=False, hash=False)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.branches, tuple) or not self.branches:
+            raise ValidationError(
+                f"a decision list needs a non-empty tuple of branches; got {self.branches!r}"
+            )
+        for branch in self.branches:
+            if not isinstance(branch, Branch):
+                raise TypeError(f"decision-list branch must be a Branch; got {branch!r}")
+        _check_phase(self.default)
+        table = np.full(N_STATES, self.default, dtype=np.int64)
+        decided = np.zeros(N_STATES, dtype=bool)
+        for branch in self.branches:
+            fires = branch.condition.holds(_ALL_LEVELS) & ~decided
+            table[fires] = branch.phase
+            decided |= fires
+        table.setflags(write=False)
+        object.__setattr__(self, "_table", table)
+
+    def policy_table(self) -> np.ndarray:
+        """The 0-based phase chosen in each of the 81 states, shape ``(81,)``, int64 (a copy)."""
+        return self._table.copy()
+
+    def action(self, state: int) -> int:
+        """0-based phase for one state index in 0..80."""
+        if isinstance(state, (bool, np.bool_)) or not isinstance(state, (int, np.integer)):
+            raise TypeError(f"state must be an integer index; got {state!r}")
+        if not 0 <= state < N_STATES:
+            raise ValidationError(f"state index must be in 0..{N_STATES - 1}; got {state}")
+        return int(self._table[state])
+
+    def actions(self, states: np.ndarray) -> np.ndarray:
+        """0-based phases for an integer array of state indices, same shape."""
+        idx = np.asarray(states)
+        if not np.issubdtype(idx.dtype, np.integer):
+            raise TypeError(f"states must be integers; got dtype {idx.dtype}, shape {idx.shape}")
+        if idx.size and (idx.min() < 0 or idx.max() >= N_STATES):
+            raise ValidationError(
+                f"state indices must be in 0..{N_STATES - 1}; got values in "
+                f"{idx.min()}..{idx.max()}, shape {idx.shape}"
+            )
+        return self._table[idx]
+
+    def evaluate(self, levels: object) -> int:
+        """Walk the branches for one state given as levels ``(4,)``; independent of the table."""
+        arr = np.asarray(levels)
+        if arr.shape != (N_PHASES,) or not np.issubdtype(arr.dtype, np.integer):
+            raise ValidationError(
+                f"levels must be {N_PHASES} integers; got {arr!r}, shape {arr.shape}"
+            )
+        if arr.min() < 0 or arr.max() >= N_LEVELS:
+            raise ValidationError(f"levels must be in 0..{N_LEVELS - 1}; got {arr.tolist()}")
+        for branch in self.branches:
+            if bool(branch.condition.holds(arr)):
+                return branch.phase
+        return self.default
+
+    def __str__(self) -> str:
+        parts = [f"if {self.branches[0].condition} then {self.branches[0].phase + 1}"]
+        parts += [f"elif {b.condition} then {b.phase + 1}" for b in self.branches[1:]]
+        parts.append(f"else {self.default + 1}")
+        return "; ".join(parts)
+
+
+def _check_phase(phase: object) -> None:
+    if isinstance(phase, (bool, np.bool_)) or not isinstance(phase, (int, np.integer)):
+        raise TypeError(f"phase must be an integer; got {phase!r}")
+    if not 0 <= phase < N_PHASES:
+        raise ValidationError(f"phase must be 0-based in 0..{N_PHASES - 1}; got {phase}")

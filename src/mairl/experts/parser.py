@@ -1,0 +1,247 @@
+"""Read decision lists from text, without ``eval``: a tokenizer and a recursive-descent parser.
+
+Grammar (case-insensitive; spaces and newlines are free; ``;`` between branches
+may be left out; ``else if`` is the same as ``elif``)::
+
+    list       := "if" cond THEN phase ( ";"? ELIF cond THEN phase )*
+                  ";"? "else" ","? ACTION? phase ";"? END
+    THEN       := "then" ACTION? | "," ACTION  -- ACTION := "action" "=", as the paper writes it
+    ELIF       := "elif" | "else" "if"
+    cond       := conj ( "or" conj )*
+    conj       := neg ( "and" neg )*
+    neg        := "not" neg | "(" cond ")" | compare
+    compare    := VAR OP LEVEL                 -- VAR: c1..c4 or config1..config4
+    OP         := "=" | "==" | "!=" | ">=" | "<=" | ">" | "<"
+    LEVEL      := "L" | "M" | "H" | "low" | "medium" | "high"     (ordered L < M < H)
+    phase      := 1 | 2 | 3 | 4
+
+So ``if c1=H then 1; elif c4=H then 4; else 2`` and the paper's
+``If Config1 = H, action = 1 else if Config4 = H, action = 4 else action = 2``
+mean the same list. Errors raise :class:`DecisionListSyntaxError`, whose message
+names the offending token and its line and column and shows the line with a caret.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from mairl.envs.traffic.state_codec import N_PHASES
+from mairl.errors import ValidationError
+from mairl.experts.decision_list import And, Branch, Compare, Condition, DecisionList, Not, Or
+
+_TOKEN = re.compile(
+    r"(?P<space>\s+)|(?P<word>[A-Za-z_][A-Za-z_0-9]*)|(?P<number>[0-9]+)"
+    r"|(?P<op>==|!=|>=|<=|=|>|<)|(?P<punct>[();,])"
+)
+_VARIABLE = re.compile(r"(?:c|config)([0-9]+)")
+_LEVELS = {"l": 0, "low": 0, "m": 1, "medium": 1, "h": 2, "high": 2}
+_KEYWORDS = {"if", "then", "elif", "else", "and", "or", "not", "action"}
+
+
+class DecisionListSyntaxError(ValidationError):
+    """Malformed decision-list text; ``token``, ``line`` and ``column`` (1-based) locate it."""
+
+    def __init__(self, message: str, *, text: str, token: str, line: int, column: int) -> None:
+        source_line = text.split("\n")[line - 1]
+        shown = "end of text" if token == "" else repr(token)
+        super().__init__(
+            f"{message} at {shown}, line {line}, column {column}:\n"
+            f"    {source_line}\n    {' ' * (column - 1)}^"
+        )
+        self.token = token
+        self.line = line
+        self.column = column
+
+
+@dataclass(frozen=True)
+class Token:
+    kind: str  # "word", "number", "op", "punct" or "end"
+    text: str  # as written (case kept, for messages)
+    offset: int  # character offset into the whole text
+
+    @property
+    def value(self) -> str:
+        return self.text.lower()
+
+
+def tokenize(text: str) -> list[Token]:
+    """Split ``text`` into tokens; the last one has kind ``"end"``."""
+    tokens: list[Token] = []
+    pos = 0
+    while pos < len(text):
+        match = _TOKEN.match(text, pos)
+        if match is None:
+            _fail(text, Token("char", text[pos], pos), "unexpected character")
+        kind = match.lastgroup
+        if kind != "space":
+            tokens.append(Token(str(kind), match.group(), pos))
+        pos = match.end()
+    tokens.append(Token("end", "", len(text)))
+    return tokens
+
+
+def _fail(text: str, token: Token, message: str) -> None:
+    line = text.count("\n", 0, token.offset) + 1
+    line_start = text.rfind("\n", 0, token.offset) + 1
+    raise DecisionListSyntaxError(
+        message, text=text, token=token.text, line=line, column=token.offset - line_start + 1
+    )
+
+
+class _Parser:
+    def __init__(self, text: str) -> None:
+        self.text = text
+        self.tokens = tokenize(text)
+        self.pos = 0
+
+    @property
+    def peek(self) -> Token:
+        return self.tokens[self.pos]
+
+    def next(self) -> Token:
+        token = self.tokens[self.pos]
+        if token.kind != "end":
+            self.pos += 1
+        return token
+
+    def error(self, message: str, token: Token | None = None) -> None:
+        _fail(self.text, self.peek if token is None else token, message)
+
+    def accept(self, value: str) -> bool:
+        if self.peek.kind != "end" and self.peek.value == value:
+            self.pos += 1
+            return True
+        return False
+
+    def expect(self, value: str, what: str | None = None) -> None:
+        if not self.accept(value):
+            self.error(f"expected {what or repr(value)}")
+
+    # list := "if" cond THEN phase (ELIF cond THEN phase)* "else" phase END
+    def decision_list(self) -> DecisionList:
+        self.expect("if", "'if' at the start of the list")
+        branches = [self.branch()]
+        while True:
+            self.accept(";")
+            if self.accept("elif"):
+                branches.append(self.branch())
+            elif self.accept("else"):
+                if self.accept("if"):
+                    branches.append(self.branch())
+                    continue
+                self.accept(",")
+                self.action_marker()
+                default = self.phase()
+                break
+            else:
+                self.error("expected 'elif' or 'else' (every list needs a final 'else PHASE')")
+        self.accept(";")
+        if self.peek.kind != "end":
+            self.error("unexpected text after the final 'else' branch")
+        return DecisionList(tuple(branches), default)
+
+    def branch(self) -> Branch:
+        condition = self.condition()
+        if self.accept(","):
+            if not self.action_marker():
+                self.error("expected 'action =' after ','")
+        else:
+            self.expect("then", "'then' after the condition")
+            self.action_marker()
+        return Branch(condition, self.phase())
+
+    def action_marker(self) -> bool:
+        """Optional ``action =`` before a phase (the paper's wording)."""
+        if not self.accept("action"):
+            return False
+        if self.peek.kind == "op" and self.peek.value in ("=", "=="):
+            self.next()
+            return True
+        self.error("expected '=' after 'action'")
+        return False  # unreachable; keeps type checkers content
+
+    def phase(self) -> int:
+        token = self.peek
+        if token.kind != "number":
+            self.error(f"expected a phase number 1..{N_PHASES}")
+        value = int(token.text)
+        if not 1 <= value <= N_PHASES:
+            self.error(f"phase {value} is out of range 1..{N_PHASES}")
+        self.next()
+        return value - 1
+
+    # cond := conj ("or" conj)*
+    def condition(self) -> Condition:
+        terms = [self.conjunction()]
+        while self.accept("or"):
+            terms.append(self.conjunction())
+        return _flatten(Or, terms)
+
+    def conjunction(self) -> Condition:
+        terms = [self.negation()]
+        while self.accept("and"):
+            terms.append(self.negation())
+        return _flatten(And, terms)
+
+    def negation(self) -> Condition:
+        if self.accept("not"):
+            return Not(self.negation())
+        if self.accept("("):
+            inner = self.condition()
+            self.expect(")", "')' to close the bracket")
+            return inner
+        return self.comparison()
+
+    def comparison(self) -> Compare:
+        var = self.peek
+        match = _VARIABLE.fullmatch(var.value) if var.kind == "word" else None
+        if match is None:
+            what = "a keyword" if var.value in _KEYWORDS else "a token"
+            self.error(
+                f"expected a comparison such as 'c1=H' (variables c1..c{N_PHASES} or "
+                f"config1..config{N_PHASES}), found {what}"
+            )
+        phase = int(match.group(1))  # type: ignore[union-attr]
+        if not 1 <= phase <= N_PHASES:
+            self.error(f"unknown variable: phases are numbered 1..{N_PHASES}")
+        self.next()
+        op = self.peek
+        if op.kind != "op":
+            self.error("expected a comparison operator (=, !=, >=, <=, >, <)")
+        self.next()
+        level = self.peek
+        if level.kind != "word" or level.value not in _LEVELS:
+            self.error("expected a density level L, M or H")
+        self.next()
+        return Compare(phase - 1, "=" if op.value == "==" else op.value, _LEVELS[level.value])
+
+
+def _flatten(kind: type[And] | type[Or], terms: list[Condition]) -> Condition:
+    if len(terms) == 1:
+        return terms[0]
+    flat: list[Condition] = []
+    for term in terms:
+        flat.extend(term.operands if isinstance(term, kind) else (term,))
+    return kind(tuple(flat))
+
+
+def parse_decision_list(text: str) -> DecisionList:
+    """Parse decision-list ``text`` (grammar in the module docstring) into a :class:`DecisionList`.
+
+    Raises :class:`DecisionListSyntaxError` (a ``ValidationError``) that points at the bad token.
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"decision-list text must be a str; got {type(text).__name__}")
+    return _Parser(text).decision_list()
+
+
+def parse_condition(text: str) -> Condition:
+    """Parse a bare condition such as ``c1>=M and not c2=H``."""
+    if not isinstance(text, str):
+        raise TypeError(f"condition text must be a str; got {type(text).__name__}")
+    parser = _Parser(text)
+    condition = parser.condition()
+    if parser.peek.kind != "end":
+        parser.error("unexpected text after the condition")
+    return condition
