@@ -46,6 +46,7 @@ def test_fixed_time_order_and_scalar_green() -> None:
         ({"green_times": (0, 0, 0, 0)}, "cycle is empty"),
         ({"green_times": (1, 2, 3)}, "4 integers"),
         ({"green_times": (1.5, 2, 2, 2)}, "4 integers"),
+        ({"green_times": 2.5}, "4 integers"),
         ({"order": (0, 0, 1)}, "distinct"),
         ({"order": (0, 4)}, "0..3"),
         ({"offsets": {"S1": 0.5}}, "offsets must be integers"),

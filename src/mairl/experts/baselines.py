@@ -35,7 +35,12 @@ class FixedTimeController:
         offsets: Mapping[str, int] | None = None,
         order: Sequence[int] | None = None,
     ) -> None:
-        times = [green_times] * N_PHASES if _is_int(green_times) else list(green_times)  # type: ignore[arg-type]
+        if _is_int(green_times):
+            times: list[Any] = [green_times] * N_PHASES
+        elif isinstance(green_times, (Sequence, np.ndarray)) and not isinstance(green_times, str):
+            times = list(green_times)
+        else:
+            times = []
         if len(times) != N_PHASES or not all(_is_int(t) for t in times):
             raise ValidationError(
                 f"green_times must be an integer or {N_PHASES} integers; got {green_times!r}"

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import NoReturn
 
 from mairl.envs.traffic.state_codec import N_PHASES
 from mairl.errors import ValidationError
@@ -81,7 +82,7 @@ def tokenize(text: str) -> list[Token]:
     return tokens
 
 
-def _fail(text: str, token: Token, message: str) -> None:
+def _fail(text: str, token: Token, message: str) -> NoReturn:
     line = text.count("\n", 0, token.offset) + 1
     line_start = text.rfind("\n", 0, token.offset) + 1
     raise DecisionListSyntaxError(
@@ -105,7 +106,7 @@ class _Parser:
             self.pos += 1
         return token
 
-    def error(self, message: str, token: Token | None = None) -> None:
+    def error(self, message: str, token: Token | None = None) -> NoReturn:
         _fail(self.text, self.peek if token is None else token, message)
 
     def accept(self, value: str) -> bool:
@@ -159,7 +160,6 @@ class _Parser:
             self.next()
             return True
         self.error("expected '=' after 'action'")
-        return False  # unreachable; keeps type checkers content
 
     def phase(self) -> int:
         token = self.peek
@@ -202,7 +202,7 @@ class _Parser:
                 f"expected a comparison such as 'c1=H' (variables c1..c{N_PHASES} or "
                 f"config1..config{N_PHASES}), found {what}"
             )
-        phase = int(match.group(1))  # type: ignore[union-attr]
+        phase = int(match.group(1))
         if not 1 <= phase <= N_PHASES:
             self.error(f"unknown variable: phases are numbered 1..{N_PHASES}")
         self.next()
