@@ -156,22 +156,29 @@ def _cmd_train(args: argparse.Namespace) -> int:
         raise ValidationError("give --rewards FILE (learned rewards) or --true-reward")
     if args.rewards is not None and args.true_reward:
         raise ValidationError("give either --rewards or --true-reward, not both")
+    demos = None
+    if args.demos:
+        from mairl.data import read_demonstrations
+
+        demos = read_demonstrations(args.demos)
     learner, summary = train_learner(
         rewards=args.rewards,
         grid=args.grid,
         steps=args.steps,
-        algorithm=args.algorithm,
         selection=args.selection,
         temperature=args.temperature,
         epsilon=args.epsilon,
+        reward_scale=args.reward_scale,
         seed=args.seed,
+        demos=demos,
         backend=args.backend,
         env_options=_env_options(args),
         progress=_progress(args),
     )
     paths = save_learner(args.out, learner, summary)
     print(
-        f"trained {summary['algorithm']} for {summary['steps']} steps: mean vehicles waiting "
+        f"trained {summary['algorithm']} ({summary['reward']} reward) for {summary['steps']} "
+        "steps: mean vehicles waiting "
         f"{summary['waiting_mean']:.2f} (last 20%: {summary['waiting_last']:.2f})"
     )
     print(f"learner written to {paths[0]} (metadata {paths[1]})")
@@ -435,11 +442,15 @@ def build_parser() -> argparse.ArgumentParser:
         "--steps", type=positive_int, default=20_000, help="training steps (default 20000)"
     )
     train.add_argument(
-        "--algorithm",
-        choices=["vector-h", "h"],
-        default="vector-h",
-        help="vector H-learning (per-agent rewards) or H-learning on their "
-        "weighted sum (default vector-h)",
+        "--demos",
+        metavar="FILE",
+        help="demonstrations to warm-start the learner's models from (with --rewards)",
+    )
+    train.add_argument(
+        "--reward-scale",
+        type=positive_float,
+        default=10.0,
+        help="with --true-reward: divide the env reward by this (default 10 vehicles)",
     )
     train.add_argument(
         "--selection",

@@ -68,3 +68,23 @@ def welch_difference(a: object, b: object, *, level: float = 0.95) -> dict[str, 
     half = float(stats.t.ppf(0.5 + level / 2, df) * se)
     p = float(2 * stats.t.sf(abs(diff) / se, df))
     return {"difference": diff, "low": diff - half, "high": diff + half, "p_value": p}
+
+
+def paired_difference(a: object, b: object, *, level: float = 0.95) -> dict[str, float]:
+    """Mean of ``a - b`` over paired seeds with a Student-t confidence interval.
+
+    ``a``, ``b``: per-seed values ``(S,)`` measured on the same seeds (same demand),
+    so the seed-to-seed variation cancels. Returns ``difference``, ``low``, ``high``
+    and ``n``; with one seed the interval collapses to the difference.
+    """
+    x = np.asarray(a, dtype=np.float64).ravel()
+    y = np.asarray(b, dtype=np.float64).ravel()
+    if x.shape != y.shape:
+        raise ValidationError(f"paired values need equal shapes; got {x.shape} and {y.shape}")
+    ci = mean_ci(x - y, level=level)
+    return {
+        "difference": float(ci["mean"]),
+        "low": float(ci["low"]),
+        "high": float(ci["high"]),
+        "n": int(ci["n"]),
+    }

@@ -1,0 +1,192 @@
+"""The numbers behind the paper's Figures 2-4, computed from demonstrations.
+
+Pure functions: demonstrations and options in, a JSON-ready section out (the
+``fig2`` / ``fig3`` / ``fig4`` entries of ``results.json``; schema in
+:mod:`mairl.experiments.reproduce`).
+
+*The learner's policy* in Figure 3 is the average-reward optimal policy of the
+learned reward under the estimated model (relative value iteration per agent),
+which is the policy H-learning converges to on that model. The expert's action
+is the decision list's own (exact, not estimated), and the states compared are
+those the expert visited in the seed's full demonstration run.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from mairl.data import Demonstrations
+from mairl.experiments.rewards import LearnedRewards, learn_rewards, reward_summary
+from mairl.experiments.stats import mean_ci, paired_difference
+
+
+def state_label(index: int) -> str:
+    """State index -> density letters of phases 1-4, e.g. ``"HLMM"``."""
+    from mairl.envs.traffic.state_codec import LEVEL_NAMES, decode_state
+
+    return "".join(LEVEL_NAMES[int(v)] for v in decode_state(int(index)))
+
+
+def learner_policies(rewards: LearnedRewards) -> np.ndarray:
+    """``(M, N)`` average-reward optimal policy of each agent's learned reward and model."""
+    from mairl.mdp import relative_value_iteration
+
+    return np.stack(
+        [
+            relative_value_iteration(rewards.transitions[k], rewards.theta[k], tol=1e-9,
+                                     max_iter=50_000).policy
+            for k in range(len(rewards.agents))
+        ]
+    )  # fmt: skip
+
+
+def match_fraction(
+    policies: np.ndarray, expert_tables: np.ndarray, visited: np.ndarray
+) -> tuple[float, list[float]]:
+    """Share of visited (agent, state) pairs where ``policies`` equals the expert's.
+
+    All arrays ``(M, N)``; ``visited`` bool. Returns the pooled fraction and one per agent.
+    """
+    agree = (policies == expert_tables) & visited
+    per_agent = [
+        float(agree[k].sum() / visited[k].sum()) if visited[k].any() else float("nan")
+        for k in range(policies.shape[0])
+    ]
+    return float(agree.sum() / max(1, visited.sum())), per_agent
+
+
+def _ci_pair(values: Sequence[float]) -> tuple[float, list[float]]:
+    ci = mean_ci(values)
+    return float(ci["mean"]), [float(ci["low"]), float(ci["high"])]
+
+
+def fig3_section(
+    demos_by_seed: Sequence[Demonstrations],
+    expert_tables: Mapping[str, np.ndarray],
+    *,
+    examples: Sequence[int],
+    irl_options: Mapping[str, Any],
+    tick: Callable[[], None] | None = None,
+    keep: int | None = None,
+) -> tuple[dict[str, Any], list[LearnedRewards]]:
+    """Policy match vs number of examples (L1 rewards) for every seed.
+
+    Returns the section and, per seed, the rewards learned from ``keep`` examples
+    (default the largest count), reused by Figures 2 and 4.
+    """
+    keep = max(examples) if keep is None else keep
+    per_seed, per_agent, kept, n_visited = [], [], [], []
+    for demos in demos_by_seed:
+        agents = demos.agents
+        tables = np.stack([np.asarray(expert_tables[a]) for a in agents])
+        full = demos.select(source="expert")
+        visited = np.zeros_like(tables, dtype=bool)
+        for k, a in enumerate(agents):
+            visited[k, np.unique(full.select(agent=a).state)] = True
+        n_visited.append(int(visited.sum()))
+        row, row_agents = [], []
+        for n in examples:
+            rewards = learn_rewards(demos, regularizer="l1", examples=n, **irl_options)
+            frac, by_agent = match_fraction(learner_policies(rewards), tables, visited)
+            row.append(frac)
+            row_agents.append(by_agent)
+            if n == keep:
+                kept.append(rewards)
+            if tick:
+                tick()
+        per_seed.append(row)
+        per_agent.append(row_agents)
+    arr = np.asarray(per_seed)
+    ci = mean_ci(arr)
+    section: dict[str, Any] = {
+        "examples": list(examples),
+        "regularizer": "l1",
+        "n_seeds": len(demos_by_seed),
+        "match_mean": ci["mean"].tolist(),
+        "match_low": ci["low"].tolist(),
+        "match_high": ci["high"].tolist(),
+        "match_per_seed": arr.tolist(),
+        "match_per_agent": per_agent,
+        "agents": list(demos_by_seed[0].agents),
+        "visited_states_per_seed": n_visited,
+    }
+    if len(examples) >= 2:
+        section["growth"] = paired_difference(arr[:, -1], arr[:, 0])
+        peak = int(np.argmax(ci["mean"]))
+        section["peak_examples"] = int(examples[peak])
+        section["after_peak"] = paired_difference(arr[:, -1], arr[:, peak])
+    return section, kept
+
+
+def fig2_section(
+    rewards_by_reg: Mapping[str, Sequence[LearnedRewards]],
+    demos_by_seed: Sequence[Demonstrations],
+    *,
+    agent: str = "S1",
+    n_states: int = 8,
+) -> dict[str, Any]:
+    """Rewards of the ``n_states`` states ``agent``'s expert visited most, per regulariser.
+
+    ``rewards_by_reg``: regulariser -> one :class:`LearnedRewards` per seed.
+    """
+    visits = np.zeros(demos_by_seed[0].n_states)
+    for demos in demos_by_seed:
+        s = demos.select(agent=agent, source="expert").state
+        visits += np.bincount(s, minlength=visits.size)
+    states = [int(s) for s in np.argsort(-visits, kind="stable")[:n_states] if visits[s] > 0]
+    section: dict[str, Any] = {
+        "agent": agent,
+        "states": states,
+        "state_labels": [f"{state_label(s)} (#{s})" for s in states],
+        "state_visits": [int(visits[s]) for s in states],
+        "regularizers": list(rewards_by_reg),
+        "n_seeds": len(demos_by_seed),
+        "reward_mean": {}, "reward_low": {}, "reward_high": {}, "reward_per_seed": {},
+        "summary": {},
+    }  # fmt: skip
+    for reg, runs in rewards_by_reg.items():
+        theta = np.stack([r.of(agent)[states] for r in runs])  # (S, K)
+        ci = mean_ci(theta)
+        section["reward_mean"][reg] = ci["mean"].tolist()
+        section["reward_low"][reg] = ci["low"].tolist()
+        section["reward_high"][reg] = ci["high"].tolist()
+        section["reward_per_seed"][reg] = theta.tolist()
+        # range and sparsity per seed: averaged over agents, then CI over seeds
+        ranges = [np.mean([reward_summary(t)["range"] for t in r.theta]) for r in runs]
+        sparsity = [np.mean([reward_summary(t)["sparsity"] for t in r.theta]) for r in runs]
+        r_mean, r_ci = _ci_pair(ranges)
+        s_mean, s_ci = _ci_pair(sparsity)
+        section["summary"][reg] = {
+            "range_mean": r_mean, "range_ci": r_ci, "sparsity_mean": s_mean,
+            "sparsity_ci": s_ci, "range_per_seed": [float(v) for v in ranges],
+            "sparsity_per_seed": [float(v) for v in sparsity],
+        }  # fmt: skip
+    return section
+
+
+def fig4_comparisons(fig4: Mapping[str, Any], *, fraction: float = 0.1) -> dict[str, Any]:
+    """Paired (same seeds) differences of mean vehicles waiting, learner minus others,
+    over the whole run and over its first / last ``fraction`` of windows."""
+    ctrl = fig4["controllers"]
+    out: dict[str, Any] = {}
+    if "learner" not in ctrl:
+        return out
+    learner = ctrl["learner"]["waiting_per_seed"]
+    pairs = {
+        "expert": "learner_vs_expert", "fixed-time": "learner_vs_fixed_time",
+        "max-pressure": "learner_vs_max_pressure", "true-reward": "learner_vs_true_reward",
+    }  # fmt: skip
+    for name, key in pairs.items():
+        if name in ctrl:
+            out[key] = paired_difference(learner, ctrl[name]["waiting_per_seed"])
+    if "expert" in ctrl and "series_per_seed" in ctrl["learner"]:
+        lrn = np.asarray(ctrl["learner"]["series_per_seed"])
+        exp = np.asarray(ctrl["expert"]["series_per_seed"])
+        k = max(1, round(fraction * lrn.shape[1]))
+        for label, sl in (("early", slice(0, k)), ("late", slice(-k, None))):
+            d = paired_difference(lrn[:, sl].mean(axis=1), exp[:, sl].mean(axis=1))
+            out[f"learner_vs_expert_{label}"] = {**d, "fraction": k / lrn.shape[1]}
+    return out

@@ -1,0 +1,253 @@
+"""The central controller: vector H-learning on learned or true rewards (``mairl train``).
+
+:class:`OnlineLearner` wraps :class:`mairl.rl.FactoredController` (one local model,
+bias and gain per signal; because state, action and reward factor per agent, the
+vector H-learner's weighted argmax splits into per-agent argmaxes). It has two
+reward modes:
+
+- ``learned``: agent ``i`` is rewarded ``theta_i(s_i)`` from IRL (the env's reward
+  is ignored);
+- ``true``: agent ``i`` is rewarded the env's reward (minus the vehicles queued at
+  its intersection) divided by ``reward_scale``, so that one Boltzmann temperature
+  means the same for both modes (IRL rewards lie in ``[-theta_max, theta_max]``).
+
+All weights are 1 (equal), so the temperature is each agent's own. A learner may
+be warm-started from demonstration tuples (model counts and bias updates by
+replay), which is how the IRL learner starts out close to the expert. The
+learner keeps learning while it acts. Files: ``learner.npz`` (arrays) and
+``learner.json`` (options and the rl state metadata), both written atomically.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mairl.data import Demonstrations, write_json, write_npz
+from mairl.errors import ValidationError
+
+SCHEMA = "mairl.learner/1"
+MODES = ("learned", "true")
+
+
+class OnlineLearner:
+    """A :class:`mairl.experts.base.Controller` that learns online (``observe``)."""
+
+    def __init__(
+        self,
+        agents: Sequence[str],
+        *,
+        theta: Mapping[str, np.ndarray] | None = None,
+        n_states: int = 81,
+        n_actions: int = 4,
+        selection: str = "boltzmann",
+        temperature: float = 0.05,
+        epsilon: float = 0.1,
+        reward_scale: float = 10.0,
+        seed: int | None = None,
+    ) -> None:
+        from mairl.rl import FactoredController
+
+        if not reward_scale > 0:
+            raise ValidationError(f"reward_scale must be > 0; got {reward_scale}")
+        self.agents = list(agents)
+        self.mode = "true" if theta is None else "learned"
+        self.options = {
+            "n_states": int(n_states), "n_actions": int(n_actions), "selection": selection,
+            "temperature": float(temperature), "epsilon": float(epsilon),
+            "reward_scale": float(reward_scale),
+        }  # fmt: skip
+        self.controller = FactoredController(
+            self.agents, n_states=n_states, n_actions=n_actions, theta=theta,
+            weights=np.ones(len(self.agents)), selection=selection, temperature=temperature,
+            epsilon=epsilon, seed=seed,
+        )  # fmt: skip
+        self.reward_scale = float(reward_scale)
+        self.theta = None if theta is None else {a: np.asarray(theta[a]) for a in self.agents}
+
+    # Controller protocol + online learning
+    def reset(self, *, seed: int | None = None) -> None:
+        self.controller.reset(seed=seed)
+
+    def act(self, observations: Mapping[str, Any], infos: Any = None) -> dict[str, int]:
+        return self.controller.act(observations, infos)
+
+    def observe(
+        self,
+        observations: Mapping[str, Any],
+        actions: Mapping[str, Any],
+        rewards: Mapping[str, float],
+        next_observations: Mapping[str, Any],
+        infos: Any = None,
+    ) -> None:
+        if not next_observations:
+            return
+        given = None
+        if self.mode == "true":
+            given = {a: float(rewards[a]) / self.reward_scale for a in self.agents}
+        self.controller.observe(observations, actions, given, next_observations, infos)
+
+    def warm_start(self, demos: Demonstrations) -> int:
+        """Replay demonstration tuples (learned mode only); returns the steps replayed.
+
+        Rows are aligned by (episode, step) across agents; steps some agent lacks
+        are skipped.
+        """
+        if self.mode != "learned":
+            raise ValidationError("warm_start needs learned rewards (the logs hold no env reward)")
+        cols = []
+        keys = None
+        for agent in self.agents:
+            part = demos.select(agent=agent)
+            if len(part) == 0:
+                raise ValidationError(f"no demonstrations of agent {agent!r} to warm-start from")
+            key = part.episode * (int(part.step.max()) + 1 + 10**9) + part.step
+            cols.append((key, part))
+            keys = set(key.tolist()) if keys is None else keys & set(key.tolist())
+        common = np.array(sorted(keys or ()), dtype=np.int64)
+        if common.size == 0:
+            return 0
+        s, a, s2 = [], [], []
+        for key, part in cols:
+            order = np.argsort(key)
+            idx = order[np.searchsorted(key[order], common)]
+            s.append(part.state[idx])
+            a.append(part.action[idx])
+            s2.append(part.next_state[idx])
+        self.controller.update_batch(
+            np.stack(s, axis=1), np.stack(a, axis=1), None, np.stack(s2, axis=1)
+        )
+        return int(common.size)
+
+    def greedy_policy(self) -> dict[str, np.ndarray]:
+        return self.controller.greedy_policy()
+
+    @property
+    def steps(self) -> int:
+        return int(self.controller.steps)
+
+
+def build_learner(
+    *,
+    agents: Sequence[str],
+    rewards: Any = None,
+    selection: str = "boltzmann",
+    temperature: float = 0.05,
+    epsilon: float = 0.1,
+    reward_scale: float = 10.0,
+    seed: int | None = None,
+    warm_start: Demonstrations | None = None,
+) -> OnlineLearner:
+    """A learner on ``rewards`` (a :class:`LearnedRewards`, a path to one, or ``None``
+    for the true reward), optionally warm-started from demonstrations."""
+    theta = None
+    if rewards is not None:
+        from mairl.experiments.rewards import LearnedRewards, load_rewards
+
+        loaded = rewards if isinstance(rewards, LearnedRewards) else load_rewards(rewards)
+        missing = sorted(set(agents) - set(loaded.agents))
+        if missing:
+            raise ValidationError(
+                f"rewards lack agents {missing}; they cover {list(loaded.agents)}"
+            )
+        theta = {a: loaded.of(a) for a in agents}
+    learner = OnlineLearner(
+        agents, theta=theta, selection=selection, temperature=temperature, epsilon=epsilon,
+        reward_scale=reward_scale, seed=seed,
+    )  # fmt: skip
+    if warm_start is not None:
+        learner.warm_start(warm_start)
+    return learner
+
+
+def train_learner(
+    *,
+    rewards: Any = None,
+    grid: tuple[int, int] = (2, 2),
+    steps: int = 20_000,
+    selection: str = "boltzmann",
+    temperature: float = 0.05,
+    epsilon: float = 0.1,
+    reward_scale: float = 10.0,
+    seed: int = 0,
+    demos: Demonstrations | None = None,
+    backend: str = "builtin",
+    env_options: Mapping[str, Any] | None = None,
+    progress: bool = False,
+) -> tuple[OnlineLearner, dict[str, Any]]:
+    """Train a learner online for ``steps`` steps on seed ``seed``; returns it and a summary."""
+    from mairl.experiments.rollout import make_env, progress_bar, run_controller
+
+    env = make_env(grid=grid, seed=seed, backend=backend, env_options=env_options, horizon=steps)
+    learner = build_learner(
+        agents=list(env.possible_agents), rewards=rewards, selection=selection,
+        temperature=temperature, epsilon=epsilon, reward_scale=reward_scale, seed=seed,
+        warm_start=demos,
+    )  # fmt: skip
+    with progress_bar(steps, desc="train", enabled=progress) as bar:
+        rec = run_controller(env, learner, steps=steps, seed=seed, bar=bar)
+    tail = rec.waiting[int(0.8 * steps) :]
+    summary = {
+        "algorithm": "vector H-learning (factored, one H-learner per signal)",
+        "reward": learner.mode,
+        "steps": steps,
+        "seed": seed,
+        "grid": list(grid),
+        "waiting_mean": float(rec.waiting.mean()),
+        "waiting_last": float(tail.mean()) if tail.size else float(rec.waiting.mean()),
+        "gain": learner.controller.gain.tolist(),
+    }
+    return learner, summary
+
+
+def _paths(path: str | os.PathLike[str]) -> tuple[Path, Path]:
+    npz = Path(path)
+    if npz.suffix != ".npz":
+        npz = npz.with_name(npz.name + ".npz")
+    return npz, npz.with_suffix(".json")
+
+
+def save_learner(
+    path: str | os.PathLike[str], learner: OnlineLearner, summary: Mapping[str, Any] | None = None
+) -> tuple[Path, Path]:
+    """Write the learner's arrays (``.npz``) and metadata (``.json``) atomically."""
+    npz, meta_path = _paths(path)
+    arrays, rl_meta = learner.controller.state_dict()
+    write_npz(npz, arrays)
+    meta = {
+        "schema": SCHEMA, "agents": learner.agents, "mode": learner.mode,
+        "options": learner.options, "rl": rl_meta, "summary": dict(summary or {}),
+        "arrays": npz.name,
+    }  # fmt: skip
+    write_json(meta_path, meta)
+    return npz, meta_path
+
+
+def load_learner(path: str | os.PathLike[str]) -> OnlineLearner:
+    """Rebuild a learner saved by :func:`save_learner` (it continues learning when run)."""
+    npz, meta_path = _paths(path)
+    if not npz.exists() or not meta_path.exists():
+        raise FileNotFoundError(f"learner files not found: {npz} and {meta_path}")
+    meta = json.loads(meta_path.read_text())
+    if meta.get("schema") != SCHEMA:
+        raise ValidationError(f"{meta_path} is not a mairl learner (schema {meta.get('schema')!r})")
+    with np.load(npz, allow_pickle=False) as data:
+        arrays = {k: data[k] for k in data.files}
+    opts = meta["options"]
+    agents = list(meta["agents"])
+    theta = None
+    if meta["mode"] == "learned":
+        rew = np.asarray(arrays["rew"])[..., 0]  # (G, N, A) state-action rewards
+        theta = {a: rew[i] for i, a in enumerate(agents)}
+    learner = OnlineLearner(
+        agents, theta=theta, n_states=opts["n_states"], n_actions=opts["n_actions"],
+        selection=opts["selection"], temperature=opts["temperature"], epsilon=opts["epsilon"],
+        reward_scale=opts["reward_scale"],
+    )  # fmt: skip
+    learner.controller.load_state_dict(arrays, meta["rl"])
+    return learner
