@@ -55,8 +55,8 @@ def _step_one(
     thresholds, clock, rng, phase, lost_left, time_in_phase, credit,
     tr_data, tr_head, tr_cnt, q_data, q_head, q_cnt, mov_cnt, occ, left,
     v_ready, v_gen, v_dest, v_orig, free_stack, free_top,
-    buf_gen, buf_dest, buf_head, buf_cnt, stats, agent_wait, phase_counts, phase_pressure,
-    levels, obs_index,
+    buf_gen, buf_dest, buf_head, buf_cnt, stats, agent_wait, phase_counts, phase_queue,
+    phase_pressure, levels, obs_index,
 ):  # fmt: skip
     n_nodes, n_bound, lost_steps, bernoulli, count_queue = (
         static_i[0], static_i[1], static_i[2], static_i[3], static_i[4]
@@ -197,7 +197,7 @@ def _step_one(
     _measure(
         b, n_nodes, n_bound, count_queue, link_cap, downstream, n_in, phase_sides, phase_moves,
         phase_n, thresholds, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats, agent_wait,
-        phase_counts, phase_pressure, levels, obs_index,
+        phase_counts, phase_queue, phase_pressure, levels, obs_index,
     )  # fmt: skip
     clock[b] = t + 1
 
@@ -206,7 +206,7 @@ def _step_one(
 def _measure(
     b, n_nodes, n_bound, count_queue, link_cap, downstream, n_in, phase_sides, phase_moves,
     phase_n, thresholds, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats, agent_wait,
-    phase_counts, phase_pressure, levels, obs_index,
+    phase_counts, phase_queue, phase_pressure, levels, obs_index,
 ):  # fmt: skip
     total_wait = 0
     in_network = 0
@@ -224,16 +224,21 @@ def _measure(
         index = 0
         for p in range(4):
             count = 0
+            queued = 0
             pressure = 0.0
             for j in range(phase_n[p]):
                 l = 4 * i + phase_sides[p, j]
                 m = phase_moves[p, j]
-                count += q_cnt[b, l, m] if count_queue else mov_cnt[b, l, m]
+                count += mov_cnt[b, l, m]
+                queued += q_cnt[b, l, m]
                 pressure += q_cnt[b, l, m] / link_cap[l]
                 dn = downstream[l, m]
                 if dn < n_in:
                     pressure -= occ[b, dn] / link_cap[dn]
+            if count_queue:
+                count = queued
             phase_counts[b, i, p] = count
+            phase_queue[b, i, p] = queued
             phase_pressure[b, i, p] = pressure
             level = 0
             if count >= thresholds[0]:
@@ -262,7 +267,7 @@ def step_parallel(actions, static, state, out):
 @nb.njit(cache=True)
 def measure_all(static_i, link_cap, downstream, exit_link, phase_sides, phase_moves, phase_n,
                 thresholds, occ, q_cnt, mov_cnt, buf_cnt, stats, agent_wait, phase_counts,
-                phase_pressure, levels, obs_index):  # fmt: skip
+                phase_queue, phase_pressure, levels, obs_index):  # fmt: skip
     """Recompute measures and observations without advancing time (after a reset)."""
     n_nodes, n_bound, count_queue = static_i[0], static_i[1], static_i[4]
     for b in range(occ.shape[0]):
@@ -270,5 +275,5 @@ def measure_all(static_i, link_cap, downstream, exit_link, phase_sides, phase_mo
         _measure(
             b, n_nodes, n_bound, count_queue, link_cap, downstream, 4 * n_nodes, phase_sides,
             phase_moves, phase_n, thresholds, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats,
-            agent_wait, phase_counts, phase_pressure, levels, obs_index,
+            agent_wait, phase_counts, phase_queue, phase_pressure, levels, obs_index,
         )  # fmt: skip

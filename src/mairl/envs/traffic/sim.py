@@ -68,10 +68,10 @@ class TrafficSim:
     ``step(actions)`` takes int actions of shape (B, n_agents) (or (n_agents,) when
     B = 1); action k makes phase k + 1 green. After ``reset`` and every step, the arrays
     ``phase``, ``time_in_phase``, ``lost_left``, ``agent_waiting`` (B, n),
-    ``phase_counts`` (B, n, 4) int, ``phase_pressure`` (B, n, 4) float, ``levels``
-    (B, n, 4), ``obs_index`` (B, n) and ``stats`` (B, kernel.N_STATS) describe the state;
-    ``measures(b)`` turns them into a dict. ``parallel`` steps the batch on several
-    threads (default: when B > 1).
+    ``phase_counts`` / ``phase_queues`` (B, n, 4) int, ``phase_pressure`` (B, n, 4)
+    float, ``levels`` (B, n, 4), ``obs_index`` (B, n) and ``stats`` (B, kernel.N_STATS)
+    describe the state; ``measures(b)`` turns them into a dict. ``parallel`` steps the
+    batch on several threads (default: when B > 1).
     """
 
     def __init__(
@@ -146,12 +146,13 @@ class TrafficSim:
         self.stats = z((b, K.N_STATS), i64)
         self.agent_waiting = z((b, n), i64)
         self.phase_counts = z((b, n, 4), i64)
+        self.phase_queues = z((b, n, 4), i64)
         self.phase_pressure = z((b, n, 4))
         self.levels = z((b, n, 4), i64)
         self.obs_index = z((b, n), i64)
         self._out = (
-            self.stats, self.agent_waiting, self.phase_counts, self.phase_pressure, self.levels,
-            self.obs_index,
+            self.stats, self.agent_waiting, self.phase_counts, self.phase_queues,
+            self.phase_pressure, self.levels, self.obs_index,
         )  # fmt: skip
         self._actions = z((b, n), i64)
 
@@ -224,7 +225,8 @@ class TrafficSim:
 
         Cumulative since reset: ``arrivals`` (vehicles generated), ``entered``,
         ``exited``, ``dropped`` (lost to a full entry buffer), ``mean_travel_time`` and
-        ``mean_delay`` (seconds, finished trips; nan before the first). This step:
+        ``mean_delay`` (seconds, over finished trips; 0.0 before the first, so that infos compare
+        equal under seeding). This step:
         ``step_arrivals``, ``step_entered``, ``throughput`` (vehicles that left),
         ``step_travel_time`` / ``step_delay`` (seconds summed over the trips that ended).
         State: ``in_network`` (vehicles on links), ``waiting`` (queued at stop lines,
@@ -247,8 +249,8 @@ class TrafficSim:
             "throughput": int(s[K.STEP_EXITED]),
             "step_travel_time": float(s[K.STEP_TRAVEL]) * dt,
             "step_delay": float(s[K.STEP_DELAY]) * dt,
-            "mean_travel_time": float(s[K.TRAVEL_TOTAL]) * dt / done if done else math.nan,
-            "mean_delay": float(s[K.DELAY_TOTAL]) * dt / done if done else math.nan,
+            "mean_travel_time": float(s[K.TRAVEL_TOTAL]) * dt / done if done else 0.0,
+            "mean_delay": float(s[K.DELAY_TOTAL]) * dt / done if done else 0.0,
         }
 
     def free_flow_time(self, entry: int, exit_: int) -> float:
