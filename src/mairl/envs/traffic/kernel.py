@@ -5,7 +5,8 @@ vehicle ids sit in ring buffers (one travel section per link, one queue per link
 movement). One step at time ``t`` runs, for every simulation:
 
 1. signals: an agent choosing a new phase switches to it; ``lost_steps`` steps then
-   serve nobody and discharge credit is cleared;
+   serve nobody; the discharge credit restarts so that the first vehicle of a green
+   leaves on its first served step and the next ones at the saturation headway;
 2. exits: vehicles at the end of an exit link leave, recording travel time and delay;
 3. arrivals at the stop line: vehicles whose free-flow time on a link is over join
    the queue of their next movement;
@@ -76,9 +77,11 @@ def _step_one(
             phase[b, i] = a
             lost_left[b, i] = lost_steps
             time_in_phase[b, i] = 1
+            # The first vehicle leaves on the first served step, the next ones at the
+            # saturation headway.
             for l in range(4 * i, 4 * i + 4):
                 for m in range(3):
-                    credit[b, l, m] = 0.0
+                    credit[b, l, m] = max(0.0, 1.0 - sat)
         else:
             time_in_phase[b, i] += 1
 

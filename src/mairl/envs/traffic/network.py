@@ -32,6 +32,7 @@ import numpy as np
 from mairl.envs.traffic.config import GridConfig
 
 N, E, S, W = 0, 1, 2, 3
+NORTH, EAST, SOUTH, WEST = N, E, S, W
 SIDE_NAMES = ("north", "east", "south", "west")
 LEFT, THROUGH, RIGHT = 0, 1, 2
 _STEP = {N: (-1, 0), E: (0, 1), S: (1, 0), W: (0, -1)}

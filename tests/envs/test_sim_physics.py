@@ -1,0 +1,158 @@
+"""Physics of the grid: free flow, red lights, spillback, lost time, saturation, conservation."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from mairl.envs.traffic import GridConfig, TrafficSim
+from mairl.envs.traffic.network import EAST, NORTH, SOUTH, WEST
+
+from .helpers import check_invariants, quiet_sim, route_phases
+
+
+def _point(sim: TrafficSim, node: int, side: int) -> int:
+    return sim.net.boundary.index((node, side))
+
+
+def _run_until_exit(sim: TrafficSim, actions: np.ndarray, limit: int = 500) -> int:
+    for _ in range(limit):
+        sim.step(actions)
+        check_invariants(sim)
+        if sim.measures()["exited"]:
+            return sim.measures()["time"]
+    raise AssertionError("vehicle never left")
+
+
+def test_lone_vehicle_takes_free_flow_time_by_hand() -> None:
+    # S1 north -> S4 south on a 2 x 2 grid: S1 through, S3 left (towards S4), S4 right.
+    sim = quiet_sim(link_length=50.0, boundary_length=80.0, speed=10.0, lost_time=0.0)
+    entry, exit_ = _point(sim, 0, NORTH), _point(sim, 3, SOUTH)
+    expected_steps = 8 + 5 + 5 + 8  # entry link, S1->S3, S3->S4, exit link
+    assert sim.free_flow_time(entry, exit_) == expected_steps
+    sim.add_vehicle(entry, exit_)
+    actions = np.array([0, 0, 2, 1])
+    _run_until_exit(sim, actions)
+    m = sim.measures()
+    assert m["exited"] == 1
+    assert m["mean_travel_time"] == expected_steps
+    assert m["mean_delay"] == 0.0
+    assert m["in_network"] == 0
+
+
+@pytest.mark.parametrize("step_seconds", [1.0, 2.0])
+def test_every_route_takes_its_free_flow_time_when_green(step_seconds: float) -> None:
+    sim = quiet_sim(rows=3, cols=2, lost_time=0.0, step_seconds=step_seconds, link_length=70.0)
+    k = sim.net.n_boundary
+    for entry, exit_ in itertools.product(range(k), range(k)):
+        if entry == exit_:
+            continue
+        sim.reset(seed=0)
+        sim.add_vehicle(entry, exit_)
+        _run_until_exit(sim, route_phases(sim, entry, exit_))
+        m = sim.measures()
+        # The trip left at the end of step ``time - 1``, ``time - 1`` steps after departure.
+        assert m["mean_travel_time"] == sim.free_flow_time(entry, exit_)
+        assert m["mean_delay"] == 0.0
+        assert (m["time"] - 1) * step_seconds == m["mean_travel_time"]
+        manhattan = len(sim.net.route(entry, exit_)) - 2
+        r0, c0 = divmod(sim.net.boundary[entry][0], 2)
+        r1, c1 = divmod(sim.net.boundary[exit_][0], 2)
+        assert manhattan == abs(r1 - r0) + abs(c1 - c0)
+
+
+def test_red_light_holds_and_lost_time_serves_nobody() -> None:
+    for lost in (0, 3):
+        sim = quiet_sim(rows=1, cols=1, lost_time=float(lost))
+        ff_entry, ff_exit = 10, 10
+        sim.add_vehicle(_point(sim, 0, NORTH), _point(sim, 0, SOUTH))
+        red = np.array([1])  # east-west through: the north approach is red
+        switch_at = 40
+        for t in range(switch_at):
+            sim.step(red)
+            check_invariants(sim)
+            assert sim.measures()["exited"] == 0
+            assert sim.agent_waiting[0, 0] == (1 if t >= ff_entry else 0)
+        green = np.array([0])
+        for _ in range(lost):  # lost time: queued, green chosen, nobody served
+            sim.step(green)
+            assert sim.agent_waiting[0, 0] == 1
+            assert sim.lost_left[0, 0] >= 0
+        sim.step(green)  # served now
+        assert sim.agent_waiting[0, 0] == 0
+        exit_step = _run_until_exit(sim, green) - 1
+        assert exit_step == switch_at + lost + ff_exit
+        m = sim.measures()
+        assert m["mean_travel_time"] == switch_at + lost + ff_exit
+        assert m["mean_delay"] == m["mean_travel_time"] - (ff_entry + ff_exit)
+
+
+def test_full_link_blocks_upstream() -> None:
+    # 1 x 2 grid: vehicles S1 west -> S2 east; S2 stays north-south so S1->S2 fills up.
+    sim = quiet_sim(rows=1, cols=2, lost_time=0.0, entry_buffer=200)
+    entry, exit_ = _point(sim, 0, WEST), _point(sim, 1, EAST)
+    middle = 4 * 1 + WEST  # the link into S2 from its west side
+    entry_link = int(sim.net.entry_link[entry])
+    cap = int(sim.net.link_cap[middle])
+    for _ in range(cap + 30):
+        sim.add_vehicle(entry, exit_)
+    hold = np.array([1, 0])  # S1 green east-west, S2 green north-south
+    for _ in range(300):
+        sim.step(hold)
+        check_invariants(sim)
+        assert sim.occ[0, middle] <= cap
+    assert sim.occ[0, middle] == cap
+    assert sim.q_cnt[0, entry_link].sum() > 0  # queued at a green light: blocked
+    assert sim.measures()["exited"] == 0
+    before = sim.measures()["waiting"]
+    for _ in range(5):  # still blocked while S2 is red
+        sim.step(hold)
+    assert sim.measures()["waiting"] == before
+    release = np.array([1, 1])
+    for _ in range(600):
+        sim.step(release)
+        check_invariants(sim)
+    m = sim.measures()
+    assert m["exited"] == cap + 30 and m["in_network"] == 0 and m["buffered"] == 0
+
+
+def test_saturation_flow_spaces_departures() -> None:
+    sim = quiet_sim(rows=1, cols=1, lost_time=0.0, saturation_flow=0.5)
+    for _ in range(8):
+        sim.add_vehicle(_point(sim, 0, SOUTH), _point(sim, 0, NORTH))
+    for _ in range(30):
+        sim.step(np.array([1]))
+    exits = []
+    for _ in range(60):
+        sim.step(np.array([0]))
+        exits.append(sim.measures()["throughput"])
+    times = np.flatnonzero(exits)
+    assert len(times) == 8 and np.all(np.diff(times) == 2)
+
+
+def test_conservation_under_heavy_random_control() -> None:
+    cfg = GridConfig(rows=3, cols=3, arrival_rate=0.3, ramp_rate=0.9, entry_buffer=50)
+    sim = TrafficSim(cfg, seed=3)
+    rng = np.random.default_rng(0)
+    for _ in range(600):
+        sim.step(rng.integers(0, 4, size=9))
+        check_invariants(sim)
+    m = sim.measures()
+    assert m["dropped"] > 0 and m["exited"] > 0  # the heavy case really is congested
+
+
+@pytest.mark.parametrize(("process", "var_ratio"), [("poisson", 1.0), ("bernoulli", 0.7)])
+def test_arrival_processes_have_their_rates(process: str, var_ratio: float) -> None:
+    rate, steps = 0.3, 20000
+    cfg = GridConfig(rows=1, cols=1, arrival_rate=rate, ramp_rate=rate, arrival_process=process)
+    sim = TrafficSim(cfg, seed=11)
+    counts = np.empty(steps)
+    for t in range(steps):
+        sim.step(np.array([(t // 10) % 4]))
+        counts[t] = sim.measures()["step_arrivals"]
+    mean = rate * 4
+    assert abs(counts.mean() - mean) < 5 * np.sqrt(mean / steps)
+    expected_var = mean * var_ratio  # Bernoulli: 4 p (1 - p) = 0.7 * mean at p = 0.3
+    assert abs(counts.var() / expected_var - 1) < 0.06
