@@ -1,0 +1,69 @@
+"""Action-selection settings shared by every online learner."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from mairl.errors import ValidationError
+from mairl.rl import kernels
+from mairl.rl.schedules import Schedule, as_schedule
+
+SELECTIONS = {"greedy": kernels.GREEDY, "epsilon": kernels.EPSILON, "boltzmann": kernels.BOLTZMANN}
+
+
+@dataclass(frozen=True)
+class Selection:
+    """How a learner turns action values into an action.
+
+    ``mode`` is ``"greedy"``, ``"epsilon"`` (epsilon-greedy) or ``"boltzmann"``.
+    ``schedule`` gives epsilon (in [0, 1]) or the temperature (>= 0) at each step.
+    """
+
+    mode: str
+    code: int
+    schedule: Schedule
+
+    def param(self, step: int) -> float:
+        return self.schedule.at(step) if self.code != kernels.GREEDY else 0.0
+
+    def params(self, start: int, count: int) -> np.ndarray:
+        """Schedule values for steps ``start .. start + count - 1``."""
+        if self.code == kernels.GREEDY:
+            return np.zeros(count)
+        return self.schedule.values(np.arange(start, start + count))
+
+    def to_json(self) -> dict[str, object]:
+        out: dict[str, object] = {"mode": self.mode}
+        if self.schedule.kind != "callable":
+            out["schedule"] = self.schedule.to_json()
+        return out
+
+
+def make_selection(selection: str, *, temperature: object, epsilon: object) -> Selection:
+    """Validate the selection name and its schedule (temperature or epsilon)."""
+    if selection not in SELECTIONS:
+        raise ValidationError(
+            f"selection must be one of {sorted(SELECTIONS)}; got {selection!r}"
+        )
+    if selection == "epsilon":
+        sched = as_schedule(epsilon, name="epsilon", upper=1.0)
+    elif selection == "boltzmann":
+        sched = as_schedule(temperature, name="temperature")
+    else:
+        sched = Schedule.constant(0.0, name="unused")
+    return Selection(selection, SELECTIONS[selection], sched)
+
+
+def boltzmann_probabilities(values: np.ndarray, temperature: float) -> np.ndarray:
+    """Softmax of ``values / temperature`` (greedy one-hot at temperature 0)."""
+    v = np.asarray(values, dtype=np.float64)
+    if temperature < 0 or not np.isfinite(temperature):
+        raise ValidationError(f"temperature must be finite and >= 0; got {temperature}")
+    if temperature == 0:
+        out = np.zeros_like(v)
+        out[int(np.argmax(v))] = 1.0
+        return out
+    z = np.exp((v - v.max()) / temperature)
+    return z / z.sum()

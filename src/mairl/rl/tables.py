@@ -1,0 +1,117 @@
+"""Successor-list tables: the array form of a learned or given transition model.
+
+See :mod:`mairl.rl.kernels` for the meaning of ``succ``, ``cnt``, ``nsucc`` and
+``total``. A given model (``P[a]`` matrices, dense or CSR) is stored with its
+probabilities in ``cnt`` and ``total = 1``; a learned model starts empty.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from mairl.errors import ValidationError
+from mairl.mdp.model import shape_of, validate_transitions
+
+TABLE_KEYS = ("succ", "cnt", "nsucc", "total")
+
+
+def empty_tables(n_states: int, n_actions: int, capacity: int) -> dict[str, np.ndarray]:
+    """Empty successor lists with ``capacity`` slots per (s, a)."""
+    return {
+        "succ": np.zeros((n_states, n_actions, capacity), dtype=np.int32),
+        "cnt": np.zeros((n_states, n_actions, capacity)),
+        "nsucc": np.zeros((n_states, n_actions), dtype=np.int32),
+        "total": np.zeros((n_states, n_actions)),
+    }
+
+
+def tables_from_transitions(
+    P: object, *, n_states: int, n_actions: int
+) -> dict[str, np.ndarray]:
+    """Successor lists holding the probabilities of a given model ``P``."""
+    canon = validate_transitions(P)
+    if shape_of(canon) != (n_actions, n_states):
+        raise ValidationError(
+            f"transitions must have {n_actions} actions over {n_states} states; "
+            f"got shape (A, N) = {shape_of(canon)}"
+        )
+    rows: list[list[tuple[np.ndarray, np.ndarray]]] = []
+    width = 1
+    for a in range(n_actions):
+        mat = canon[a]
+        per_state = []
+        for s in range(n_states):
+            if isinstance(mat, np.ndarray):
+                idx = np.flatnonzero(mat[s] > 0)
+                val = mat[s, idx]
+            else:
+                row = mat.getrow(s)
+                keep = row.data > 0
+                idx, val = row.indices[keep], row.data[keep]
+            per_state.append((idx, val))
+            width = max(width, idx.size)
+        rows.append(per_state)
+    out = empty_tables(n_states, n_actions, width)
+    for a, per_state in enumerate(rows):
+        for s, (idx, val) in enumerate(per_state):
+            out["succ"][s, a, : idx.size] = idx
+            out["cnt"][s, a, : idx.size] = val / val.sum()
+            out["nsucc"][s, a] = idx.size
+    out["total"][:] = 1.0
+    return out
+
+
+def grow(tables: dict[str, np.ndarray], capacity: int) -> dict[str, np.ndarray]:
+    """A copy of ``tables`` with ``capacity`` successor slots per (s, a)."""
+    n, a, old = tables["succ"].shape
+    out = empty_tables(n, a, capacity)
+    out["succ"][:, :, :old] = tables["succ"]
+    out["cnt"][:, :, :old] = tables["cnt"]
+    out["nsucc"][:] = tables["nsucc"]
+    out["total"][:] = tables["total"]
+    return out
+
+
+def tables_to_dense(tables: dict[str, np.ndarray]) -> np.ndarray:
+    """The ``(A, N, N)`` matrices the tables describe (untried pairs as self-loops)."""
+    n, n_actions, _ = tables["succ"].shape
+    P = np.zeros((n_actions, n, n))
+    for s in range(n):
+        for a in range(n_actions):
+            k = int(tables["nsucc"][s, a])
+            tot = float(tables["total"][s, a])
+            if tot <= 0:
+                P[a, s, s] = 1.0
+                continue
+            np.add.at(P[a, s], tables["succ"][s, a, :k], tables["cnt"][s, a, :k] / tot)
+    return P
+
+
+def validate_rewards(
+    reward: object, n_states: int, n_actions: int, n_rewards: int
+) -> np.ndarray:
+    """Rewards for M components -> ``(N, A, M)``.
+
+    Accepts, for M = 1, one ``(N,)`` or ``(N, A)`` array; for any M, a sequence
+    of M such arrays (component first), or an ``(M, N)`` / ``(M, N, A)`` array.
+    """
+    from mairl.mdp.model import validate_reward
+
+    if n_rewards == 1 and not isinstance(reward, Sequence | np.ndarray):
+        raise TypeError(f"reward must be an array; got {type(reward).__name__}")
+    arr = reward if isinstance(reward, np.ndarray) else None
+    if n_rewards == 1 and (arr is None or arr.ndim in (1, 2)) and not _is_list_of_arrays(reward):
+        return validate_reward(reward, n_states, n_actions)[:, :, None]
+    parts = list(reward) if arr is None else [arr[m] for m in range(arr.shape[0])]  # type: ignore[call-overload]
+    if len(parts) != n_rewards:
+        raise ValidationError(
+            f"reward must hold {n_rewards} component(s) of shape ({n_states},) or "
+            f"({n_states}, {n_actions}); got {len(parts)} component(s)"
+        )
+    return np.stack([validate_reward(p, n_states, n_actions) for p in parts], axis=2)
+
+
+def _is_list_of_arrays(obj: object) -> bool:
+    return isinstance(obj, Sequence) and len(obj) > 0 and np.ndim(obj[0]) >= 1
