@@ -92,7 +92,8 @@ class VectorHLearner:
             )
         if not np.isfinite(initial_reward):
             raise ValidationError(f"initial_reward must be finite; got {initial_reward}")
-        self.n_states, self.n_actions, self.n_rewards = int(n_states), int(n_actions), int(n_rewards)
+        self.n_states, self.n_actions = int(n_states), int(n_actions)
+        self.n_rewards = int(n_rewards)
         self.selection = make_selection(selection, temperature=temperature, epsilon=epsilon)
         self.rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
         n, a, m = self.n_states, self.n_actions, self.n_rewards
@@ -122,8 +123,9 @@ class VectorHLearner:
         s = check_index(state, self.n_states, "state")
         q = np.empty(self.n_actions)
         t = self._t
-        kernels.q_values(s, t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew, self._h,
-                         self._w, self._ev, q)
+        kernels.q_values(
+            s, t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew, self._h, self._w, self._ev, q
+        )
         return q
 
     def act(self, state: int) -> int:
@@ -131,9 +133,23 @@ class VectorHLearner:
         s = check_index(state, self.n_states, "state")
         param = self.selection.param(self.steps)
         t = self._t
-        return int(kernels.h_act(s, self.selection.code, param, self.rng.random(), t["succ"],
-                                 t["cnt"], t["nsucc"], t["total"], self._rew, self._h, self._w,
-                                 self._ev, self._q))
+        return int(
+            kernels.h_act(
+                s,
+                self.selection.code,
+                param,
+                self.rng.random(),
+                t["succ"],
+                t["cnt"],
+                t["nsucc"],
+                t["total"],
+                self._rew,
+                self._h,
+                self._w,
+                self._ev,
+                self._q,
+            )
+        )
 
     def update(self, state: int, action: int, reward: object, next_state: int) -> None:
         """Learn from one transition; ``reward`` (M,) may be None when rewards are given."""
@@ -143,17 +159,34 @@ class VectorHLearner:
         r = self._reward_vector(reward)
         while True:
             t = self._t
-            status = kernels.h_update(s, a, r, s2, reward is not None, t["succ"], t["cnt"],
-                                      t["nsucc"], t["total"], self._rew, self._visits, self._h,
-                                      self._rho, self._w, self._scal, self._flags, self._ev,
-                                      self._q)
+            status = kernels.h_update(
+                s,
+                a,
+                r,
+                s2,
+                reward is not None,
+                t["succ"],
+                t["cnt"],
+                t["nsucc"],
+                t["total"],
+                self._rew,
+                self._visits,
+                self._h,
+                self._rho,
+                self._w,
+                self._scal,
+                self._flags,
+                self._ev,
+                self._q,
+            )
             if status == kernels.OK:
                 break
             self._grow()
         self.steps += 1
 
-    def update_batch(self, states: object, actions: object, rewards: object,
-                     next_states: object) -> None:
+    def update_batch(
+        self, states: object, actions: object, rewards: object, next_states: object
+    ) -> None:
         """Apply ``update`` to arrays of T transitions in one compiled call.
 
         ``rewards`` is ``(T,)`` / ``(T, M)`` or None (given rewards).
@@ -176,9 +209,23 @@ class VectorHLearner:
         while done < s.shape[0]:
             t = self._t
             done += kernels.h_update_batch(
-                s[done:], a[done:], r[done:], s2[done:], rewards is not None, t["succ"], t["cnt"],
-                t["nsucc"], t["total"], self._rew, self._visits, self._h, self._rho, self._w,
-                self._scal, self._flags)
+                s[done:],
+                a[done:],
+                r[done:],
+                s2[done:],
+                rewards is not None,
+                t["succ"],
+                t["cnt"],
+                t["nsucc"],
+                t["total"],
+                self._rew,
+                self._visits,
+                self._h,
+                self._rho,
+                self._w,
+                self._scal,
+                self._flags,
+            )
             if done < s.shape[0]:
                 self._grow()
         self.steps += s.shape[0]
@@ -222,9 +269,15 @@ class VectorHLearner:
     def state_dict(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         """``(arrays, metadata)``: everything needed to resume, JSON-safe metadata."""
         arrays = {k: v.copy() for k, v in self._t.items()}
-        arrays.update(rew=self._rew.copy(), visits=self._visits.copy(), h=self._h.copy(),
-                      rho=self._rho.copy(), w=self._w.copy(), scal=self._scal.copy(),
-                      flags=self._flags.copy())
+        arrays.update(
+            rew=self._rew.copy(),
+            visits=self._visits.copy(),
+            h=self._h.copy(),
+            rho=self._rho.copy(),
+            w=self._w.copy(),
+            scal=self._scal.copy(),
+            flags=self._flags.copy(),
+        )
         meta = {
             "class": type(self).__name__,
             "shape": [self.n_states, self.n_actions, self.n_rewards],
@@ -255,10 +308,10 @@ class VectorHLearner:
 
     # ---- helpers ----------------------------------------------------------------
     def _reward_vector(self, reward: object) -> np.ndarray:
+        if self.fixed_reward:
+            return self._ev  # the given reward is used; the kernel ignores this
         if reward is None:
-            if not self.fixed_reward:
-                raise ValidationError("reward=None needs a learner built with a given reward")
-            return self._ev  # ignored by the kernel
+            raise ValidationError("reward=None needs a learner built with a given reward")
         r = np.asarray(reward, dtype=np.float64).reshape(-1)
         if r.shape != (self.n_rewards,) or not np.all(np.isfinite(r)):
             raise ValidationError(
@@ -267,15 +320,17 @@ class VectorHLearner:
             )
         return r
 
-    def _index_array(self, values: object, size: int, name: str, length: int | None = None
-                     ) -> np.ndarray:
+    def _index_array(
+        self, values: object, size: int, name: str, length: int | None = None
+    ) -> np.ndarray:
         arr = np.asarray(values)
         if arr.ndim != 1 or (length is not None and arr.shape[0] != length):
             want = f"({length},)" if length is not None else "(T,)"
             raise ValidationError(f"{name} must have shape {want}; got shape {arr.shape}")
         if arr.size and (arr.min() < 0 or arr.max() >= size):
-            raise ValidationError(f"{name} must be in 0..{size - 1}; got range "
-                                  f"{arr.min()}..{arr.max()}")
+            raise ValidationError(
+                f"{name} must be in 0..{size - 1}; got range {arr.min()}..{arr.max()}"
+            )
         return arr.astype(np.int64)
 
     def _grow(self) -> None:
@@ -290,8 +345,9 @@ class HLearner(VectorHLearner):
     ``gain`` is a float and ``bias`` an ``(N,)`` array.
     """
 
-    def __init__(self, n_states: int, n_actions: int, *, reward: object | None = None,
-                 **kwargs: Any) -> None:
+    def __init__(
+        self, n_states: int, n_actions: int, *, reward: object | None = None, **kwargs: Any
+    ) -> None:
         if "weights" in kwargs or "n_rewards" in kwargs:
             raise TypeError("HLearner has a single reward; use VectorHLearner for weights")
         super().__init__(n_states, n_actions, 1, reward=reward, weights=[1.0], **kwargs)

@@ -98,8 +98,27 @@ def select_action(q, mode, param, u):
 
 
 @njit(cache=True)
-def h_update(s, a, r, s2, has_reward, succ, cnt, nsucc, total, rew, visits, h, rho, w, scal,
-             flags, ev, q, have_q=False):
+def h_update(
+    s,
+    a,
+    r,
+    s2,
+    has_reward,
+    succ,
+    cnt,
+    nsucc,
+    total,
+    rew,
+    visits,
+    h,
+    rho,
+    w,
+    scal,
+    flags,
+    ev,
+    q,
+    have_q=False,
+):
     """One vector H-learning step (eqs. 2-6) for the transition (s, a, r, s2).
 
     Order (Tadepalli & Ok): decide whether ``a`` was greedy under the current
@@ -157,14 +176,48 @@ def h_update(s, a, r, s2, has_reward, succ, cnt, nsucc, total, rew, visits, h, r
 
 
 @njit(cache=True)
-def h_update_batch(states, actions, rewards, next_states, has_reward, succ, cnt, nsucc, total,
-                   rew, visits, h, rho, w, scal, flags):
+def h_update_batch(
+    states,
+    actions,
+    rewards,
+    next_states,
+    has_reward,
+    succ,
+    cnt,
+    nsucc,
+    total,
+    rew,
+    visits,
+    h,
+    rho,
+    w,
+    scal,
+    flags,
+):
     """Apply ``h_update`` to a batch; returns how many transitions were applied."""
     ev = np.empty(h.shape[1])
     q = np.empty(rew.shape[1])
     for t in range(states.shape[0]):
-        status = h_update(states[t], actions[t], rewards[t], next_states[t], has_reward, succ,
-                          cnt, nsucc, total, rew, visits, h, rho, w, scal, flags, ev, q)
+        status = h_update(
+            states[t],
+            actions[t],
+            rewards[t],
+            next_states[t],
+            has_reward,
+            succ,
+            cnt,
+            nsucc,
+            total,
+            rew,
+            visits,
+            h,
+            rho,
+            w,
+            scal,
+            flags,
+            ev,
+            q,
+        )
         if status != OK:
             return t
     return states.shape[0]
@@ -177,9 +230,31 @@ def h_act(s, mode, param, u, succ, cnt, nsucc, total, rew, h, w, ev, q):
 
 
 @njit(cache=True)
-def h_run_tabular(s, u_act, u_env, mode, params, env_succ, env_cum, env_nsucc, env_rew,
-                  succ, cnt, nsucc, total, rew, visits, h, rho, w, scal, flags,
-                  out_s, out_a, out_r):
+def h_run_tabular(
+    s,
+    u_act,
+    u_env,
+    mode,
+    params,
+    env_succ,
+    env_cum,
+    env_nsucc,
+    env_rew,
+    succ,
+    cnt,
+    nsucc,
+    total,
+    rew,
+    visits,
+    h,
+    rho,
+    w,
+    scal,
+    flags,
+    out_s,
+    out_a,
+    out_r,
+):
     """Act, simulate a tabular MDP and learn, for ``len(u_act)`` steps.
 
     The environment's rows are successor lists with cumulative probabilities
@@ -197,8 +272,27 @@ def h_run_tabular(s, u_act, u_env, mode, params, env_succ, env_cum, env_nsucc, e
         while k < last and u_env[t] >= env_cum[s, a, k]:
             k += 1
         s2 = env_succ[s, a, k]
-        status = h_update(s, a, env_rew[s, a], s2, True, succ, cnt, nsucc, total, rew, visits,
-                          h, rho, w, scal, flags, ev, q, True)
+        status = h_update(
+            s,
+            a,
+            env_rew[s, a],
+            s2,
+            True,
+            succ,
+            cnt,
+            nsucc,
+            total,
+            rew,
+            visits,
+            h,
+            rho,
+            w,
+            scal,
+            flags,
+            ev,
+            q,
+            True,
+        )
         if status != OK:
             return t, s
         out_s[t] = s
@@ -212,14 +306,50 @@ def h_run_tabular(s, u_act, u_env, mode, params, env_succ, env_cum, env_nsucc, e
 
 
 @njit(cache=True)
-def factored_observe(obs, actions, rewards, next_obs, has_reward, succ, cnt, nsucc, total, rew,
-                     visits, h, rho, scal, flags, ones, ev, q):
+def factored_observe(
+    obs,
+    actions,
+    rewards,
+    next_obs,
+    has_reward,
+    succ,
+    cnt,
+    nsucc,
+    total,
+    rew,
+    visits,
+    h,
+    rho,
+    scal,
+    flags,
+    ones,
+    ev,
+    q,
+):
     """Per-agent H-learning updates for one joint transition (agent axis first)."""
     r = np.empty(1)
     for g in range(obs.shape[0]):
         r[0] = rewards[g]
-        h_update(obs[g], actions[g], r, next_obs[g], has_reward, succ[g], cnt[g], nsucc[g],
-                 total[g], rew[g], visits[g], h[g], rho[g:g + 1], ones, scal[g], flags, ev, q)
+        h_update(
+            obs[g],
+            actions[g],
+            r,
+            next_obs[g],
+            has_reward,
+            succ[g],
+            cnt[g],
+            nsucc[g],
+            total[g],
+            rew[g],
+            visits[g],
+            h[g],
+            rho[g : g + 1],
+            ones,
+            scal[g],
+            flags,
+            ev,
+            q,
+        )
 
 
 @njit(cache=True)
@@ -233,20 +363,95 @@ def factored_act(obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, ones, 
 
 
 @njit(cache=True)
-def factored_step(obs, actions, rewards, next_obs, has_reward, u, mode, param, w, succ, cnt,
-                  nsucc, total, rew, visits, h, rho, scal, flags, ones, ev, q, out):
+def factored_step(
+    obs,
+    actions,
+    rewards,
+    next_obs,
+    has_reward,
+    u,
+    mode,
+    param,
+    w,
+    succ,
+    cnt,
+    nsucc,
+    total,
+    rew,
+    visits,
+    h,
+    rho,
+    scal,
+    flags,
+    ones,
+    ev,
+    q,
+    out,
+):
     """``factored_observe`` then ``factored_act`` on ``next_obs`` in one call."""
-    factored_observe(obs, actions, rewards, next_obs, has_reward, succ, cnt, nsucc, total, rew,
-                     visits, h, rho, scal, flags, ones, ev, q)
+    factored_observe(
+        obs,
+        actions,
+        rewards,
+        next_obs,
+        has_reward,
+        succ,
+        cnt,
+        nsucc,
+        total,
+        rew,
+        visits,
+        h,
+        rho,
+        scal,
+        flags,
+        ones,
+        ev,
+        q,
+    )
     factored_act(next_obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, ones, ev, q, out)
 
 
 @njit(cache=True)
-def factored_observe_batch(obs, actions, rewards, next_obs, has_reward, succ, cnt, nsucc, total,
-                           rew, visits, h, rho, scal, flags, ones):
+def factored_observe_batch(
+    obs,
+    actions,
+    rewards,
+    next_obs,
+    has_reward,
+    succ,
+    cnt,
+    nsucc,
+    total,
+    rew,
+    visits,
+    h,
+    rho,
+    scal,
+    flags,
+    ones,
+):
     """``factored_observe`` over ``T`` joint transitions, arrays ``(T, G)``."""
     ev = np.empty(1)
     q = np.empty(rew.shape[2])
     for t in range(obs.shape[0]):
-        factored_observe(obs[t], actions[t], rewards[t], next_obs[t], has_reward, succ, cnt,
-                         nsucc, total, rew, visits, h, rho, scal, flags, ones, ev, q)
+        factored_observe(
+            obs[t],
+            actions[t],
+            rewards[t],
+            next_obs[t],
+            has_reward,
+            succ,
+            cnt,
+            nsucc,
+            total,
+            rew,
+            visits,
+            h,
+            rho,
+            scal,
+            flags,
+            ones,
+            ev,
+            q,
+        )

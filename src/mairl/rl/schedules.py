@@ -49,9 +49,7 @@ class Schedule:
         return cls._checked("exponential", start, end, decay, None, name)
 
     @classmethod
-    def linear(
-        cls, start: float, end: float, *, steps: int, name: str = "schedule"
-    ) -> Schedule:
+    def linear(cls, start: float, end: float, *, steps: int, name: str = "schedule") -> Schedule:
         if steps < 1:
             raise ValidationError(f"{name}: steps must be >= 1; got {steps}")
         return cls._checked("linear", start, end, float(steps), None, name)
@@ -140,8 +138,13 @@ class Schedule:
         if kind not in _KINDS[:-1]:
             raise ValidationError(f"{name}: unknown schedule kind {kind!r}")
         return cls(
-            kind, float(data["start"]), float(data["end"]), float(data["rate"]),  # type: ignore[arg-type]
-            None, name, upper,
+            kind,
+            float(data["start"]),
+            float(data["end"]),
+            float(data["rate"]),  # type: ignore[arg-type]
+            None,
+            name,
+            upper,
         )
 
 

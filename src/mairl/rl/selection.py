@@ -44,9 +44,7 @@ class Selection:
 def make_selection(selection: str, *, temperature: object, epsilon: object) -> Selection:
     """Validate the selection name and its schedule (temperature or epsilon)."""
     if selection not in SELECTIONS:
-        raise ValidationError(
-            f"selection must be one of {sorted(SELECTIONS)}; got {selection!r}"
-        )
+        raise ValidationError(f"selection must be one of {sorted(SELECTIONS)}; got {selection!r}")
     if selection == "epsilon":
         sched = as_schedule(epsilon, name="epsilon", upper=1.0)
     elif selection == "boltzmann":

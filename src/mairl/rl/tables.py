@@ -27,9 +27,7 @@ def empty_tables(n_states: int, n_actions: int, capacity: int) -> dict[str, np.n
     }
 
 
-def tables_from_transitions(
-    P: object, *, n_states: int, n_actions: int
-) -> dict[str, np.ndarray]:
+def tables_from_transitions(P: object, *, n_states: int, n_actions: int) -> dict[str, np.ndarray]:
     """Successor lists holding the probabilities of a given model ``P``."""
     canon = validate_transitions(P)
     if shape_of(canon) != (n_actions, n_states):
@@ -89,9 +87,7 @@ def tables_to_dense(tables: dict[str, np.ndarray]) -> np.ndarray:
     return P
 
 
-def validate_rewards(
-    reward: object, n_states: int, n_actions: int, n_rewards: int
-) -> np.ndarray:
+def validate_rewards(reward: object, n_states: int, n_actions: int, n_rewards: int) -> np.ndarray:
     """Rewards for M components -> ``(N, A, M)``.
 
     Accepts, for M = 1, one ``(N,)`` or ``(N, A)`` array; for any M, a sequence

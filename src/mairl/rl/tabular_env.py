@@ -27,9 +27,16 @@ class TabularEnv:
     scalar unless ``n_rewards > 1``, then ``step`` returns an ``(M,)`` array.
     """
 
-    def __init__(self, P: object, reward: object, *, n_rewards: int = 1,
-                 start: int | object | None = None, max_steps: int | None = None,
-                 seed: int | None = None) -> None:
+    def __init__(
+        self,
+        P: object,
+        reward: object,
+        *,
+        n_rewards: int = 1,
+        start: int | object | None = None,
+        max_steps: int | None = None,
+        seed: int | None = None,
+    ) -> None:
         import gymnasium as gym
 
         self.P = validate_transitions(P)
@@ -57,8 +64,9 @@ class TabularEnv:
         self.state = 0
         self.elapsed = 0
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None
-              ) -> tuple[int, dict[str, Any]]:
+    def reset(
+        self, *, seed: int | None = None, options: dict | None = None
+    ) -> tuple[int, dict[str, Any]]:
         if seed is not None:
             self.rng = np.random.default_rng(seed)
         self.state = int(np.searchsorted(np.cumsum(self._start), self.rng.random(), side="right"))
@@ -71,8 +79,9 @@ class TabularEnv:
         if not 0 <= a < self.n_actions:
             raise ValidationError(f"action must be in 0..{self.n_actions - 1}; got {action!r}")
         s = self.state
-        k = int(np.searchsorted(self._cum[s, a, : self._nsucc[s, a]], self.rng.random(),
-                                side="right"))
+        k = int(
+            np.searchsorted(self._cum[s, a, : self._nsucc[s, a]], self.rng.random(), side="right")
+        )
         nxt = int(self._succ[s, a, min(k, self._nsucc[s, a] - 1)])
         r = self.reward[s, a]
         self.state = nxt
@@ -105,10 +114,16 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
         raise ValidationError(
             f"env has {env.n_rewards} reward component(s); learner needs {learner.n_rewards}"
         )
-    env_rew = env.reward if env.n_rewards == learner.n_rewards else np.zeros(
-        (env.n_states, env.n_actions, learner.n_rewards))
-    out = {"states": np.empty(steps, np.int64), "actions": np.empty(steps, np.int64),
-           "rewards": np.empty(steps)}
+    env_rew = (
+        env.reward
+        if env.n_rewards == learner.n_rewards
+        else np.zeros((env.n_states, env.n_actions, learner.n_rewards))
+    )
+    out = {
+        "states": np.empty(steps, np.int64),
+        "actions": np.empty(steps, np.int64),
+        "rewards": np.empty(steps),
+    }
     done = 0
     while done < steps:
         count = steps - done
@@ -118,10 +133,30 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
         u_env = _peek(env.rng, count)
         t = learner._t
         ran, state = kernels.h_run_tabular(
-            env.state, u_act, u_env, learner.selection.code, params, env._succ, env._cum,
-            env._nsucc, env_rew, t["succ"], t["cnt"], t["nsucc"], t["total"], learner._rew,
-            learner._visits, learner._h, learner._rho, learner._w, learner._scal,
-            learner._flags, out["states"][done:], out["actions"][done:], out["rewards"][done:])
+            env.state,
+            u_act,
+            u_env,
+            learner.selection.code,
+            params,
+            env._succ,
+            env._cum,
+            env._nsucc,
+            env_rew,
+            t["succ"],
+            t["cnt"],
+            t["nsucc"],
+            t["total"],
+            learner._rew,
+            learner._visits,
+            learner._h,
+            learner._rho,
+            learner._w,
+            learner._scal,
+            learner._flags,
+            out["states"][done:],
+            out["actions"][done:],
+            out["rewards"][done:],
+        )
         learner.rng.random(ran)
         env.rng.random(ran)
         learner.steps += ran
