@@ -27,7 +27,7 @@ from mairl.errors import ValidationError
 from mairl.mdp.model import validate_reward
 from mairl.rl import kernels
 from mairl.rl.hlearning import check_weights
-from mairl.rl.selection import make_selection
+from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import TABLE_KEYS, empty_tables, tables_from_transitions
 
 ARRAY_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
@@ -73,7 +73,7 @@ class FactoredController:
         g, n, na = len(names), int(n_states), int(n_actions)
         self.n_states, self.n_actions = n, na
         self.selection = make_selection(selection, temperature=temperature, epsilon=epsilon)
-        self.rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+        self.rng = learner_rng(seed)
         if transitions is None:
             base = empty_tables(n, na, n)
             self._t = {k: np.repeat(v[None], g, axis=0) for k, v in base.items()}
@@ -106,7 +106,7 @@ class FactoredController:
     def reset(self, *, seed: int | None = None) -> None:
         """Forget the pending (observation, action); reseed if ``seed`` is given."""
         if seed is not None:
-            self.rng = np.random.default_rng(seed)
+            self.rng = learner_rng(seed)
         self._last = None
 
     def act(

@@ -22,7 +22,7 @@ import numpy as np
 
 from mairl.errors import ValidationError
 from mairl.rl import kernels
-from mairl.rl.selection import make_selection
+from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import (
     TABLE_KEYS,
     empty_tables,
@@ -95,7 +95,7 @@ class VectorHLearner:
         self.n_states, self.n_actions = int(n_states), int(n_actions)
         self.n_rewards = int(n_rewards)
         self.selection = make_selection(selection, temperature=temperature, epsilon=epsilon)
-        self.rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+        self.rng = learner_rng(seed)
         n, a, m = self.n_states, self.n_actions, self.n_rewards
         if transitions is None:
             cap = capacity if capacity is not None else min(n, 32)

@@ -20,7 +20,7 @@ from mairl.errors import ValidationError
 from mairl.mdp.model import validate_reward
 from mairl.rl import kernels
 from mairl.rl.hlearning import check_index
-from mairl.rl.selection import make_selection
+from mairl.rl.selection import learner_rng, make_selection
 
 
 class _TabularQ:
@@ -48,7 +48,7 @@ class _TabularQ:
             )
         self.n_states, self.n_actions = int(n_states), int(n_actions)
         self.selection = make_selection(selection, temperature=temperature, epsilon=epsilon)
-        self.rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+        self.rng = learner_rng(seed)
         self.fixed_reward = reward is not None
         self._reward = None if reward is None else validate_reward(reward, n_states, n_actions)
         self._q = np.zeros((self.n_states, self.n_actions))

@@ -65,3 +65,17 @@ def boltzmann_probabilities(values: np.ndarray, temperature: float) -> np.ndarra
         return out
     z = np.exp((v - v.max()) / temperature)
     return z / z.sum()
+
+
+def learner_rng(seed: int | np.random.Generator | None) -> np.random.Generator:
+    """The generator of a learner.
+
+    An integer seed goes through a ``SeedSequence`` with a learner-specific
+    spawn key, so a learner and a simulator given the same integer do not draw
+    identical uniforms (which would correlate actions with transitions).
+    """
+    if isinstance(seed, np.random.Generator):
+        return seed
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int | np.integer)):
+        raise TypeError(f"seed must be an int, a Generator or None; got {seed!r}")
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(0x4C52,)))

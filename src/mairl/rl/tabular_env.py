@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 
 from mairl.errors import ValidationError
@@ -19,7 +20,7 @@ from mairl.rl.hlearning import VectorHLearner
 from mairl.rl.tables import tables_from_transitions, validate_rewards
 
 
-class TabularEnv:
+class TabularEnv(gym.Env):
     """Simulator of a tabular MDP with the Gymnasium ``reset`` / ``step`` API.
 
     ``start`` is the initial state (an int) or a distribution ``(N,)``; default
@@ -37,8 +38,7 @@ class TabularEnv:
         max_steps: int | None = None,
         seed: int | None = None,
     ) -> None:
-        import gymnasium as gym
-
+        super().__init__()
         self.P = validate_transitions(P)
         self.n_actions, self.n_states = shape_of(self.P)
         self.n_rewards = int(n_rewards)
@@ -67,6 +67,7 @@ class TabularEnv:
     def reset(
         self, *, seed: int | None = None, options: dict | None = None
     ) -> tuple[int, dict[str, Any]]:
+        super().reset(seed=seed)
         if seed is not None:
             self.rng = np.random.default_rng(seed)
         self.state = int(np.searchsorted(np.cumsum(self._start), self.rng.random(), side="right"))
