@@ -527,7 +527,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="exploration probability while demonstrating (default 0.2)",
     )
     rep.add_argument(
-        "--lam", type=_nonnegative_float, default=None, help="IRL regularisation weight (default 1)"
+        "--lam",
+        type=_nonnegative_float,
+        default=None,
+        help="IRL regularisation weight (default 0.1)",
     )
     rep.add_argument(
         "--temperature",

@@ -287,7 +287,7 @@ def render_markdown(results: Mapping[str, Any], figures: Sequence[str]) -> str:
                     "vehicles waiting (mean)",
                     "95% CI",
                     "vehicles exited / step",
-                    "mean travel time (steps)",
+                    "mean travel time (s)",
                 ],
                 rows,
             ),

@@ -5,8 +5,9 @@ Pure functions: demonstrations and options in, a JSON-ready section out (the
 :mod:`mairl.experiments.reproduce`).
 
 *The learner's policy* in Figure 3 is the average-reward optimal policy of the
-learned reward under the estimated model (relative value iteration per agent),
-which is the policy H-learning converges to on that model. The expert's action
+learned reward under the estimated model (relative value iteration per agent, on
+the states seen in the data; see :func:`plan_on_visited`), which is the policy
+H-learning converges to on that model. The expert's action
 is the decision list's own (exact, not estimated), and the states compared are
 those the expert visited in the seed's full demonstration run.
 """
@@ -30,17 +31,40 @@ def state_label(index: int) -> str:
     return "".join(LEVEL_NAMES[int(v)] for v in decode_state(int(index)))
 
 
-def learner_policies(rewards: LearnedRewards) -> np.ndarray:
-    """``(M, N)`` average-reward optimal policy of each agent's learned reward and model."""
+def plan_on_visited(
+    P: np.ndarray, theta: np.ndarray, visits: np.ndarray, *, max_iter: int = 5000
+) -> tuple[np.ndarray, bool]:
+    """Average-reward optimal policy of reward ``theta`` on the states seen in the data.
+
+    ``P`` ``(A, N, N)``, ``theta`` ``(N,)``, ``visits`` ``(N, A)``. States never seen
+    are self-loops of the estimate; each would be its own recurrent class with its
+    own gain, so relative value iteration runs on the seen states only (rows
+    renormalised over them). Returns ``(policy (N,), converged)``; unseen states get
+    ``-1``. The policy of the last iterate is used when ``max_iter`` is reached.
+    """
     from mairl.mdp import relative_value_iteration
 
-    return np.stack(
-        [
-            relative_value_iteration(rewards.transitions[k], rewards.theta[k], tol=1e-9,
-                                     max_iter=50_000).policy
-            for k in range(len(rewards.agents))
-        ]
-    )  # fmt: skip
+    idx = np.flatnonzero(np.asarray(visits).sum(axis=1) > 0)
+    policy = np.full(P.shape[1], -1, dtype=np.int64)
+    if idx.size == 0:
+        return policy, True
+    sub = P[:, idx][:, :, idx]
+    mass = sub.sum(axis=2, keepdims=True)
+    # a row whose mass left the seen set (only the last tuple's successor) stays put
+    eye = np.broadcast_to(np.eye(idx.size), sub.shape)
+    sub = np.where(mass > 0, sub / np.where(mass > 0, mass, 1.0), eye)
+    sol = relative_value_iteration(sub, np.asarray(theta)[idx], tol=1e-8, max_iter=max_iter)
+    policy[idx] = sol.policy
+    return policy, bool(sol.converged)
+
+
+def learner_policies(rewards: LearnedRewards) -> tuple[np.ndarray, float]:
+    """``(M, N)`` planned policies of every agent and the share of converged plans."""
+    plans = [
+        plan_on_visited(rewards.transitions[k], rewards.theta[k], rewards.visits[k])
+        for k in range(len(rewards.agents))
+    ]
+    return np.stack([p for p, _ in plans]), float(np.mean([c for _, c in plans]))
 
 
 def match_fraction(
@@ -78,7 +102,7 @@ def fig3_section(
     (default the largest count), reused by Figures 2 and 4.
     """
     keep = max(examples) if keep is None else keep
-    per_seed, per_agent, kept, n_visited = [], [], [], []
+    per_seed, per_agent, kept, n_visited, converged = [], [], [], [], []
     for demos in demos_by_seed:
         agents = demos.agents
         tables = np.stack([np.asarray(expert_tables[a]) for a in agents])
@@ -90,7 +114,9 @@ def fig3_section(
         row, row_agents = [], []
         for n in examples:
             rewards = learn_rewards(demos, regularizer="l1", examples=n, **irl_options)
-            frac, by_agent = match_fraction(learner_policies(rewards), tables, visited)
+            policies, conv = learner_policies(rewards)
+            converged.append(conv)
+            frac, by_agent = match_fraction(policies, tables, visited)
             row.append(frac)
             row_agents.append(by_agent)
             if n == keep:
@@ -112,6 +138,7 @@ def fig3_section(
         "match_per_agent": per_agent,
         "agents": list(demos_by_seed[0].agents),
         "visited_states_per_seed": n_visited,
+        "planner_converged_share": float(np.mean(converged)),
     }
     if len(examples) >= 2:
         section["growth"] = paired_difference(arr[:, -1], arr[:, 0])

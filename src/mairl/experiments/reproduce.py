@@ -1,0 +1,331 @@
+"""``mairl reproduce``: the paper's whole experiment, figures and report.
+
+Pipeline for each of ``seeds`` seeds ``k`` (demonstration seed ``seed + k``,
+evaluation seed ``seed + 1000 + k``, pre-training seed ``seed + 2000 + k``):
+
+1. record ``max(examples)`` steps of the decision-list experts with
+   ``epsilon``-random exploration (:mod:`mairl.experiments.demonstrate`);
+2. Figure 3: for each example count ``n``, learn L1 rewards from the first ``n``
+   tuples per agent and compare the learner's policy with the expert's
+   (:func:`mairl.experiments.paper.fig3_section`);
+3. Figure 2: rewards from all tuples under L1, L2 and L-infinity;
+4. Figure 4: run on the evaluation seed, ``eval_steps`` steps each: the expert, the
+   learner (L1 rewards from ``max(examples)`` tuples, vector H-learning with
+   Boltzmann selection, warm-started from the same demonstrations and learning
+   online), fixed-time, max-pressure, and H-learning on the true reward
+   (pre-trained online for ``pretrain_steps`` steps, the same amount of experience
+   as the learner's demonstrations by default).
+
+``results.json`` schema (``mairl.reproduce/1``)::
+
+    schema, config (every option), seeds {demonstration, evaluation, pretraining},
+    versions {package: version}, timing {total_seconds, stages {name: seconds}},
+    fig2 {agent, states, state_labels, state_visits, regularizers, n_seeds,
+          reward_mean|reward_low|reward_high|reward_per_seed {reg: [...]},
+          summary {reg: {range_mean, range_ci, sparsity_mean, sparsity_ci, ...}}},
+    fig3 {examples, regularizer, n_seeds, match_mean, match_low, match_high,
+          match_per_seed [S][E], match_per_agent [S][E][M], agents,
+          visited_states_per_seed, growth, peak_examples, after_peak},
+    fig4 {grid, steps, window, seeds, n_seeds, time, controllers {name: {label,
+          waiting_mean, waiting_ci [low, high], waiting_per_seed, in_network_*,
+          throughput_*, travel_time_*, delay_*, series_mean|series_low|series_high,
+          series_per_seed}}},
+    comparisons {learner_vs_expert, learner_vs_expert_early, learner_vs_expert_late,
+                 learner_vs_fixed_time, learner_vs_max_pressure, learner_vs_true_reward:
+                 {difference, low, high, n[, fraction]}},
+    findings [str]
+
+Every interval is a 95% Student-t interval over seeds; differences are paired by seed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import platform
+import time
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from mairl.errors import ValidationError
+
+SCHEMA = "mairl.reproduce/1"
+FIG4_ORDER = ("expert", "learner", "fixed-time", "max-pressure", "true-reward")
+
+
+@dataclass(frozen=True)
+class ReproduceConfig:
+    """Every option of the reproduction (the defaults are the paper's settings)."""
+
+    quick: bool = False
+    grid: tuple[int, int] = (2, 2)
+    backend: str = "builtin"
+    env_options: dict[str, Any] = field(default_factory=dict)
+    seed: int = 0
+    seeds: int = 5
+    examples: tuple[int, ...] = (1000, 2000, 4000, 8000, 16000)
+    epsilon: float = 0.2
+    regularizers: tuple[str, ...] = ("l1", "l2", "linf")
+    lam: float = 0.1
+    eps: float = 0.01
+    theta_max: float = 1.0
+    fig2_agent: str = "S1"
+    fig2_states: int = 8
+    eval_steps: int = 2000
+    window: int = 20
+    temperature: float = 0.05
+    reward_scale: float = 10.0
+    pretrain_steps: int | None = None
+    green_time: int = 10
+    min_green: int = 5
+    executor: str = "serial"
+
+    @staticmethod
+    def option_names() -> tuple[str, ...]:
+        """Options the command line may override."""
+        return ("seeds", "examples", "eval_steps", "epsilon", "lam", "temperature", "executor")
+
+    @classmethod
+    def preset(cls, *, quick: bool = False, **overrides: Any) -> ReproduceConfig:
+        """Paper settings, or small budgets with ``quick``; then ``overrides``."""
+        base: dict[str, Any] = {"quick": quick}
+        if quick:
+            base.update(seeds=3, examples=(500, 1000, 2000), eval_steps=400)
+        base.update({k: v for k, v in overrides.items() if v is not None})
+        if "examples" in base:
+            base["examples"] = tuple(sorted(int(v) for v in base["examples"]))
+        return cls(**base).validated()
+
+    def replace(self, **changes: Any) -> ReproduceConfig:
+        return dataclasses.replace(self, **changes).validated()
+
+    def validated(self) -> ReproduceConfig:
+        if self.seeds < 1:
+            raise ValidationError(f"seeds must be >= 1; got {self.seeds}")
+        if not self.examples or min(self.examples) < 1:
+            raise ValidationError(f"examples must be positive counts; got {self.examples}")
+        if self.window > self.eval_steps:
+            raise ValidationError(
+                f"window ({self.window}) must not exceed eval_steps ({self.eval_steps})"
+            )
+        rows, cols = self.grid
+        if self.fig2_agent not in {f"S{i + 1}" for i in range(rows * cols)}:
+            raise ValidationError(f"fig2_agent {self.fig2_agent!r} is not an agent of the grid")
+        return self
+
+    @property
+    def pretraining(self) -> int:
+        return max(self.examples) if self.pretrain_steps is None else self.pretrain_steps
+
+    def to_json(self) -> dict[str, Any]:
+        out = dataclasses.asdict(self)
+        out["grid"] = f"{self.grid[0]}x{self.grid[1]}"
+        out["pretrain_steps"] = self.pretraining
+        return out
+
+
+def versions() -> dict[str, str]:
+    """Versions of Python and the packages the results depend on."""
+    from importlib import metadata
+
+    from mairl import __version__
+
+    out = {"mairl": __version__, "python": platform.python_version()}
+    for pkg in ("numpy", "scipy", "highspy", "numba", "pyarrow", "pettingzoo", "gymnasium",
+                "matplotlib"):  # fmt: skip
+        try:
+            out[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            out[pkg] = "not installed"
+    return out
+
+
+class _Timer:
+    def __init__(self) -> None:
+        self.stages: dict[str, float] = {}
+        self.start = time.perf_counter()
+
+    @contextmanager
+    def stage(self, name: str) -> Iterator[None]:
+        t0 = time.perf_counter()
+        yield
+        self.stages[name] = round(time.perf_counter() - t0, 3)
+
+    def total(self) -> float:
+        return round(time.perf_counter() - self.start, 3)
+
+
+def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
+    """Run the experiment and return the results mapping (schema in the module docstring)."""
+    from mairl import experts
+    from mairl.experiments.demonstrate import record_demonstrations
+    from mairl.experiments.evaluation import evaluate_factories
+    from mairl.experiments.paper import fig2_section, fig3_section, fig4_comparisons
+    from mairl.experiments.rewards import learn_rewards
+    from mairl.experiments.rollout import LABELS, make_controller, make_env, progress_bar
+    from mairl.experiments.rollout import run_controller as run_one
+    from mairl.experiments.training import build_learner
+    from mairl.report import findings
+
+    cfg = config
+    timer = _Timer()
+    k_seeds = range(cfg.seeds)
+    demo_seeds = [cfg.seed + k for k in k_seeds]
+    eval_seeds = [cfg.seed + 1000 + k for k in k_seeds]
+    pre_seeds = [cfg.seed + 2000 + k for k in k_seeds]
+    env_kw = {"grid": cfg.grid, "backend": cfg.backend, "env_options": cfg.env_options}
+    irl_kw = {"lam": cfg.lam, "eps": cfg.eps, "theta_max": cfg.theta_max,
+              "executor": cfg.executor}  # fmt: skip
+    n_max = max(cfg.examples)
+
+    with timer.stage("demonstrations"):
+        demos = [
+            record_demonstrations(
+                steps=n_max, epsilon=cfg.epsilon, seed=s, progress=progress, **env_kw
+            )
+            for s in demo_seeds
+        ]
+    tables = experts.DecisionListController(experts.paper_experts(*cfg.grid)).policy_tables()
+
+    with timer.stage("fig3_irl_and_match"):
+        total = cfg.seeds * len(cfg.examples)
+        with progress_bar(total, desc="irl (fig 3)", enabled=progress) as bar:
+            fig3, l1_full = fig3_section(
+                demos, tables, examples=cfg.examples, irl_options=irl_kw,
+                tick=lambda: bar.update(1), keep=n_max,
+            )  # fmt: skip
+
+    with timer.stage("fig2_regularizers"):
+        by_reg: dict[str, list[Any]] = {}
+        for reg in cfg.regularizers:
+            if reg == "l1":
+                by_reg[reg] = l1_full
+            else:
+                by_reg[reg] = [learn_rewards(d, regularizer=reg, **irl_kw) for d in demos]
+        fig2 = fig2_section(by_reg, demos, agent=cfg.fig2_agent, n_states=cfg.fig2_states)
+
+    agents = list(demos[0].agents)
+    with timer.stage("pretrain_true_reward"):
+        true_learners = []
+        with progress_bar(cfg.pretraining * cfg.seeds, desc="pretrain", enabled=progress) as bar:
+            for s in pre_seeds:
+                learner = build_learner(agents=agents, rewards=None,
+                                        temperature=cfg.temperature,
+                                        reward_scale=cfg.reward_scale, seed=s)  # fmt: skip
+                if cfg.pretraining:
+                    env = make_env(seed=s, horizon=cfg.pretraining, **env_kw)
+                    run_one(env, learner, steps=cfg.pretraining, seed=s, bar=bar)
+                true_learners.append(learner)
+    states = [learner.controller.state_dict() for learner in true_learners]
+
+    def learner_factory(seed: int) -> Any:
+        k = eval_seeds.index(seed)
+        return build_learner(agents=agents, rewards=l1_full[k], temperature=cfg.temperature,
+                             seed=seed, warm_start=demos[k])  # fmt: skip
+
+    def true_factory(seed: int) -> Any:
+        # a fresh copy of the pre-trained learner, so each seed starts from the same state
+        k = eval_seeds.index(seed)
+        learner = build_learner(agents=agents, rewards=None, temperature=cfg.temperature,
+                                reward_scale=cfg.reward_scale, seed=seed)  # fmt: skip
+        learner.controller.load_state_dict(*states[k])
+        return learner
+
+    factories = {
+        "expert": (LABELS["expert"], lambda s: make_controller("expert", grid=cfg.grid)),
+        "learner": (LABELS["learner"], learner_factory),
+        "fixed-time": (
+            f"fixed-time ({cfg.green_time}-step greens)",
+            lambda s: make_controller("fixed-time", green_time=cfg.green_time),
+        ),
+        "max-pressure": (
+            f"max-pressure (min green {cfg.min_green})",
+            lambda s: experts.MaxPressureController(min_green=cfg.min_green),
+        ),
+        "true-reward": (LABELS["true-reward"], true_factory),
+    }
+    with timer.stage("fig4_evaluation"):
+        fig4 = evaluate_factories(
+            factories, steps=cfg.eval_steps, seeds=eval_seeds, window=cfg.window,
+            progress=progress, **env_kw,
+        )  # fmt: skip
+
+    results: dict[str, Any] = {
+        "schema": SCHEMA,
+        "config": cfg.to_json(),
+        "seeds": {
+            "demonstration": demo_seeds,
+            "evaluation": eval_seeds,
+            "pretraining": pre_seeds,
+        },
+        "versions": versions(),
+        "fig2": fig2,
+        "fig3": fig3,
+        "fig4": fig4,
+    }
+    results["comparisons"] = fig4_comparisons(fig4)
+    results["findings"] = findings(results)
+    results["timing"] = {"total_seconds": timer.total(), "stages": timer.stages}
+    results["_rewards_seed0"] = l1_full[0]
+    results["_demos_seed0"] = demos[0]
+    return results
+
+
+REQUIRED_KEYS = {
+    "fig3": ("examples", "match_mean", "match_low", "match_high", "n_seeds"),
+    "fig4": ("controllers", "time", "window", "n_seeds"),
+    "fig2": ("regularizers", "summary", "states", "reward_mean"),
+}
+
+
+def check_results(results: Mapping[str, Any]) -> None:
+    """Raise ``ValidationError`` if ``results`` lacks a documented key."""
+    for key in ("schema", "config", "seeds", "versions", "timing", "comparisons", "findings"):
+        if key not in results:
+            raise ValidationError(f"results lack {key!r}")
+    for section, keys in REQUIRED_KEYS.items():
+        for key in keys:
+            if key not in results.get(section, {}):
+                raise ValidationError(f"results lack {section}.{key}")
+    for name, c in results["fig4"]["controllers"].items():
+        for key in ("waiting_mean", "waiting_ci", "label", "series_mean"):
+            if key not in c:
+                raise ValidationError(f"results lack fig4.controllers.{name}.{key}")
+
+
+def write_outputs(results: dict[str, Any], out: str | os.PathLike[str]) -> dict[str, Path]:
+    """Write results.json, the figures, report.md / report.html and the seed-0 data."""
+    from mairl.data import write_demonstrations, write_json
+    from mairl.experiments.rewards import save_rewards
+    from mairl.plotting import write_figures
+    from mairl.report import write_report
+
+    folder = Path(out)
+    folder.mkdir(parents=True, exist_ok=True)
+    rewards = results.pop("_rewards_seed0", None)
+    demos = results.pop("_demos_seed0", None)
+    check_results(results)
+    written: dict[str, Path] = {}
+    written["results.json"] = write_json(folder / "results.json", results)
+    figures = write_figures(results, folder)
+    written.update(figures)
+    written.update(write_report(results, folder, figures=figures))
+    if demos is not None:
+        written["demonstrations.parquet"] = write_demonstrations(
+            folder / "demonstrations_seed0.parquet", demos
+        )
+    if rewards is not None:
+        npz, meta = save_rewards(folder / "rewards_l1_seed0.npz", rewards)
+        written["rewards.npz"], written["rewards.json"] = npz, meta
+    return written
+
+
+def reproduce(
+    config: ReproduceConfig, *, out: str | os.PathLike[str] = "mairl-out", progress: bool = False
+) -> dict[str, Path]:
+    """Run and write everything into ``out``; returns name -> path."""
+    results = run(config, progress=progress)
+    return write_outputs(results, out)
