@@ -49,8 +49,8 @@ def plot_rewards(fig2: Mapping[str, Any]) -> bytes:
     """
     regs = list(fig2["regularizers"])
     labels = list(fig2["state_labels"])
-    fig = _figure(8.0, 5.6)
-    grid = fig.add_gridspec(2, 1, height_ratios=[3.2, 1.0], hspace=0.35)
+    fig = _figure(8.0, 6.6)
+    grid = fig.add_gridspec(2, 1, height_ratios=[3.2, 1.0], hspace=0.5, bottom=0.04, top=0.93)
     ax = fig.add_subplot(grid[0])
     x = np.arange(len(labels))
     width = 0.8 / max(1, len(regs))
@@ -118,8 +118,9 @@ def plot_vehicles(fig4: Mapping[str, Any]) -> bytes:
     controllers = fig4["controllers"]
     names = list(controllers)
     time = np.asarray(fig4["time"], dtype=float)
-    fig = _figure(10.5, 4.6)
-    grid = fig.add_gridspec(1, 2, width_ratios=[2.6, 1.0], wspace=0.3)
+    fig = _figure(12.0, 4.8)
+    grid = fig.add_gridspec(1, 2, width_ratios=[2.4, 1.0], wspace=0.75, left=0.07, right=0.98,
+                            bottom=0.13)  # fmt: skip
     ax = fig.add_subplot(grid[0])
     colors = {}
     for name in names:

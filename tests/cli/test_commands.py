@@ -1,0 +1,173 @@
+"""Every command through ``main(argv)`` in-process, with tiny budgets."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from mairl.cli import main
+from mairl.data import read_demonstrations
+from mairl.experiments.rewards import load_rewards
+from mairl.experiments.training import load_learner
+
+COMMANDS = ["example", "simulate", "demonstrate", "irl", "train", "evaluate", "reproduce"]
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    """A demonstration file, rewards learned from it and a trained learner."""
+    root = tmp_path_factory.mktemp("cli")
+    demos = root / "demos.parquet"
+    assert main(["demonstrate", "--steps", "300", "--epsilon", "0.3", "--seed", "3",
+                 "--out", str(demos)]) == 0  # fmt: skip
+    rewards = root / "rewards.npz"
+    assert main(["irl", "--demos", str(demos), "--out", str(rewards)]) == 0
+    learner = root / "learner.npz"
+    assert main(["train", "--rewards", str(rewards), "--demos", str(demos), "--steps", "60",
+                 "--out", str(learner)]) == 0  # fmt: skip
+    return root
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_help(command, capsys):
+    assert main([command, "--help"]) == 0
+    assert f"usage: mairl {command}" in capsys.readouterr().out
+
+
+def test_no_command_prints_help(capsys):
+    assert main([]) == 0
+    assert "COMMAND" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["simulate", "--grid", "2y2"], "grid must look like ROWSxCOLS"),
+        (["simulate", "--controller", "psychic"], "invalid choice: 'psychic'"),
+        (["simulate", "--steps", "0"], "expected an integer >= 1; got 0"),
+        (["demonstrate", "--epsilon", "1.5"], "expected a number in [0, 1]"),
+        (["irl"], "the following arguments are required: --demos"),
+        (["irl", "--demos", "/nonexistent/d.parquet"], "demonstration file not found"),
+        (["reproduce", "--examples", "10,x"], "comma-separated integers"),
+        (["evaluate", "--controllers", "expert,oracle", "--steps", "5"], "unknown controller"),
+        (["simulate", "--controller", "learner", "--steps", "5"], "needs a saved learner"),
+        (["train", "--steps", "5"], "give --rewards FILE"),
+        (["simulate", "--env", "no_such_option=1", "--steps", "5"], "no_such_option"),
+        (["simulate", "--config", "/nonexistent.toml"], "config file not found"),
+    ],
+)
+def test_bad_arguments_exit_2(argv, message, capsys):
+    assert main(argv) == 2
+    assert message in capsys.readouterr().err
+
+
+def test_config_file_sets_options_and_env(tmp_path, capsys):
+    cfg = tmp_path / "run.toml"
+    cfg.write_text(
+        'seed = 4\n[simulate]\ncontroller = "fixed-time"\nsteps = 40\nwindow = 10\n'
+        "[env]\nhorizon = 1000\narrival_rate = 0.02\n"
+    )
+    out = tmp_path / "m.json"
+    assert main(["simulate", "--config", str(cfg), "--out", str(out)]) == 0
+    result = json.loads(out.read_text())
+    assert result["seeds"] == [4]
+    assert list(result["controllers"]) == ["fixed-time"]
+    assert result["steps"] == 40
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[simulate]\nstepz = 3\n")
+    assert main(["simulate", "--config", str(bad)]) == 2
+    assert "unknown option 'stepz'" in capsys.readouterr().err
+
+
+def test_example(capsys):
+    assert main(["example", "--seed", "1"]) == 0
+    assert capsys.readouterr().out.strip()
+
+
+def test_demonstrate_output(workdir):
+    demos = read_demonstrations(workdir / "demos.parquet")
+    assert demos.agents == ("S1", "S2", "S3", "S4")
+    assert len(demos) == 4 * 300
+    share = float(np.mean(demos.source == "exploration"))
+    assert 0.15 < share < 0.45  # epsilon 0.3
+    assert demos.counts.shape == (1200, 4)
+
+
+def test_demonstrate_csv(tmp_path, capsys):
+    out = tmp_path / "d.csv"
+    assert main(["demonstrate", "--steps", "20", "--exploration-steps", "10",
+                 "--out", str(out)]) == 0  # fmt: skip
+    demos = read_demonstrations(out)
+    assert len(demos) == 4 * 30
+    assert set(demos.select(source="expert").episode.tolist()) == {0}
+    assert "120 tuples" in capsys.readouterr().out
+
+
+def test_irl_output(workdir):
+    rewards = load_rewards(workdir / "rewards.npz")
+    meta = json.loads((workdir / "rewards.json").read_text())
+    assert rewards.theta.shape == (4, 81)
+    assert np.all(np.abs(rewards.theta) <= 1.0 + 1e-9)
+    assert set(meta["status"].values()) == {"optimal"}
+    assert meta["regularizer"] == "l1"
+
+
+def test_irl_examples_and_regularizer(workdir, tmp_path):
+    out = tmp_path / "r2.npz"
+    assert main(["irl", "--demos", str(workdir / "demos.parquet"), "--regularizer", "l2",
+                 "--examples", "100", "--out", str(out)]) == 0  # fmt: skip
+    meta = json.loads(out.with_suffix(".json").read_text())
+    assert meta["regularizer"] == "l2"
+    assert set(meta["tuples_per_agent"].values()) == {100}
+
+
+def test_train_and_reload(workdir):
+    learner = load_learner(workdir / "learner.npz")
+    meta = json.loads((workdir / "learner.json").read_text())
+    assert learner.mode == "learned"
+    assert meta["summary"]["steps"] == 60
+    # warm start (300 replayed steps) + 60 online steps
+    assert learner.steps == 300 + 60
+
+
+def test_train_true_reward(tmp_path):
+    out = tmp_path / "t.npz"
+    assert main(["train", "--true-reward", "--steps", "50", "--out", str(out)]) == 0
+    assert load_learner(out).mode == "true"
+
+
+def test_simulate_with_learner_and_gif(workdir, tmp_path, capsys):
+    gif = tmp_path / "run.gif"
+    out = tmp_path / "m.json"
+    assert main(["simulate", "--controller", "learner", "--learner",
+                 str(workdir / "learner.npz"), "--steps", "30", "--window", "10",
+                 "--gif", str(gif), "--gif-steps", "5", "--out", str(out)]) == 0  # fmt: skip
+    with Image.open(gif) as img:
+        assert img.n_frames == 5
+    result = json.loads(out.read_text())
+    assert "vehicles waiting" in capsys.readouterr().out
+    assert len(result["controllers"]["learner"]["series_mean"]) == 3
+
+
+@pytest.mark.parametrize("controller", ["expert", "fixed-time", "max-pressure", "random"])
+def test_simulate_controllers(controller, capsys):
+    assert main(["simulate", "--controller", controller, "--steps", "25", "--window", "5",
+                 "--seeds", "2"]) == 0  # fmt: skip
+    assert "[" in capsys.readouterr().out
+
+
+def test_evaluate(workdir, tmp_path, capsys):
+    out = tmp_path / "cmp.json"
+    spec = f"expert,random,mine:learner={workdir / 'learner.npz'}"
+    assert main(["evaluate", "--controllers", spec, "--steps", "30", "--window", "10",
+                 "--seeds", "2", "--out", str(out)]) == 0  # fmt: skip
+    result = json.loads(out.read_text())
+    assert list(result["controllers"]) == ["expert", "random", "mine"]
+    for c in result["controllers"].values():
+        lo, hi = c["waiting_ci"]
+        assert lo <= c["waiting_mean"] <= hi
+        assert len(c["waiting_per_seed"]) == 2
+    assert "mine" in capsys.readouterr().out
