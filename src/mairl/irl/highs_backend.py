@@ -183,6 +183,8 @@ def build_program(
     )
 
 
+QP_REGULARIZATION = 1e-10
+
 _banner_lock = threading.Lock()
 _banner_shown = False
 
@@ -242,7 +244,13 @@ def solve_program(
     import highspy
 
     h = _new_highs()
-    for key, value in (options or {}).items():
+    chosen: dict[str, object] = {}
+    if program.hessian is not None:
+        # The QP solver's default regularisation (1e-7) shifts the optimum by ~1e-6
+        # relative; 1e-10 keeps it stable and accurate (checked against Clarabel).
+        chosen["qp_regularization_value"] = QP_REGULARIZATION
+    chosen.update(options or {})
+    for key, value in chosen.items():
         if h.setOptionValue(str(key), value) != highspy.HighsStatus.kOk:
             raise ValidationError(f"HiGHS rejected option {key!r} = {value!r}")
     m = program.matrix
