@@ -27,8 +27,9 @@ class GridWorld:
     Attributes:
         P: list of 4 CSR matrices ``(N, N)``, ``N = rows * cols``.
         reward: ``(N,)``, 1 at the goal cell and 0 elsewhere.
-        expert: ``(N,)`` a shortest-path policy to the goal (rows first, then columns); at the
-            goal it pushes into a wall when there is one, which keeps the agent there most.
+        expert: ``(N,)`` a shortest-path policy to the goal, along the longer axis first; at
+            the goal it pushes into a wall when there is one. Near-optimal for ``reward``, not
+            exactly optimal (the optimum also uses walls as shelter from the wind).
         rows, cols, wind, goal: the parameters.
     """
 
@@ -77,8 +78,13 @@ def windy_gridworld(
 
     n = rows * cols
     r, c = np.divmod(np.arange(n), cols)
+    # Move along the axis with the larger remaining distance: staying off the walls
+    # lets the wind push towards the goal as often as away from it.
+    vertical = np.abs(gr - r) >= np.abs(gc - c)
     expert = np.select(
-        [r < gr, r > gr, c < gc, c > gc], [DOWN, UP, RIGHT, LEFT], default=-1
+        [vertical & (r < gr), vertical & (r > gr), c < gc, c > gc],
+        [DOWN, UP, RIGHT, LEFT],
+        default=-1,
     ).astype(np.int64)
     at_goal = gr * cols + gc
     wall = [
