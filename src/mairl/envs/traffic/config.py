@@ -22,8 +22,8 @@ ARRIVAL_PROCESSES = ("poisson", "bernoulli")
 BUILTIN_REWARDS = ("queue", "pressure", "delay")
 
 # Default demand per boundary entry and on the two highway ramps (S1 north, last signal south).
-DEFAULT_ARRIVAL_RATE = 0.06
-DEFAULT_RAMP_RATE = 0.2
+DEFAULT_ARRIVAL_RATE = 0.05
+DEFAULT_RAMP_RATE = 0.15
 
 
 def _positive(name: str, value: object) -> float:
@@ -65,7 +65,7 @@ class GridConfig:
     Demand: ``arrival_rate`` vehicles/s per boundary entry (a number, or one per entry
     in the order of ``TrafficNetwork.entry_names``); ``ramp_rate`` replaces it at the
     highway ramps (north entry of S1, south entry of the last signal) and defaults to
-    0.2 veh/s when ``arrival_rate`` is a number (no ramps when it is a sequence, unless
+    0.15 veh/s when ``arrival_rate`` is a number (no ramps when it is a sequence, unless
     given). ``arrival_process`` is ``"poisson"`` or ``"bernoulli"``. Destinations are
     drawn among the exits by ``destination_weights`` (None: uniform over every exit
     except the one at the entry's own boundary point; or shape (n_exits,), or
@@ -96,7 +96,7 @@ class GridConfig:
     arrival_process: str = "poisson"
     destination_weights: Any = None
     entry_buffer: int = 1000
-    thresholds: tuple[float, float] = (4.0, 10.0)
+    thresholds: tuple[float, float] = (2.0, 5.0)
     count_mode: str = "link"
     observation: str = "index"
     reward: str | Callable[..., Any] = "queue"
