@@ -37,9 +37,9 @@ def pressure_reward(sim: TrafficSim) -> np.ndarray:
 
 def delay_reward(sim: TrafficSim) -> np.ndarray:
     net = sim.net
-    buffered = np.zeros_like(sim.agent_waiting)
-    nodes = np.array([node for node, _side in net.boundary])
-    np.add.at(buffered, (slice(None), nodes), sim.buf_cnt)
+    at_node = np.zeros((net.n_boundary, net.n_nodes), np.int64)  # entry -> its intersection
+    at_node[np.arange(net.n_boundary), [node for node, _side in net.boundary]] = 1
+    buffered = sim.buf_cnt @ at_node
     return -(sim.agent_waiting + buffered).astype(np.float64) * sim.config.step_seconds
 
 
