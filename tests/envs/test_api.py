@@ -64,6 +64,17 @@ def test_registration_waits_for_the_traffic_package() -> None:
         env={"PYTHONPATH": str(src), "PATH": ""},
     )  # fmt: skip
     assert "MultiDiscrete([4 4 4 4])" in out.stdout
+    code = (
+        "import gymnasium, mairl.envs\n"
+        "assert 'mairl/Intersection-v0' not in gymnasium.registry\n"
+        "mairl.envs.register_envs()\n"
+        "print(gymnasium.make('mairl/Intersection-v0', rows=2, cols=2, agent='S4').spec.id)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True,
+        env={"PYTHONPATH": str(src), "PATH": ""},
+    )  # fmt: skip
+    assert "mairl/Intersection-v0" in out.stdout
 
 
 def test_parallel_env_infos_and_observations() -> None:
