@@ -188,7 +188,8 @@ def train(
         if meta.get("env") is not None:
             env.load_state_dict(meta["env"])
             obs, in_episode, ep_steps = int(meta["obs"]), True, int(meta["episode_steps"])
-    last_ckpt, last_eval = done_steps, done_steps
+    last_ckpt = done_steps
+    last_eval = int(evaluations[-1]["step"]) if evaluations else 0
     bar = _progress(progress, steps, done_steps)
     saved: Path | None = None
 
