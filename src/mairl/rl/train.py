@@ -7,8 +7,9 @@ Supported pairs:
   ``mairl/Intersection-v0``);
 - a :class:`~mairl.rl.factored.FactoredController` with a PettingZoo
   ``ParallelEnv`` (dict observations) or a Gymnasium env with ``MultiDiscrete``
-  observations and actions (``mairl/TrafficGrid-v0``; per-agent rewards are read
-  from ``info["agent_rewards"]`` unless the controller has its own theta).
+  observations and actions (``mairl/TrafficGrid-v0``; per-agent rewards come from
+  ``info["agent_rewards"]`` or the traffic env's own reward function, unless the
+  controller has its own theta).
 
 Training runs in episodes, each started with ``env.reset(seed=...)`` drawn from
 the loop's own generator (seeded by ``seed``). Checkpoints are written at
@@ -115,12 +116,22 @@ class _ArrayFactored:
         elif "agent_rewards" in info:
             per_agent = np.asarray(info["agent_rewards"], dtype=np.float64)
         else:
-            raise ValidationError(
-                "the env's info has no 'agent_rewards'; give the controller a theta or use "
-                "the PettingZoo env"
-            )
+            per_agent = self._traffic_rewards()
         self.learner.update_array(obs, a, per_agent, nxt)
         return nxt, float(r), bool(term or trunc)
+
+    def _traffic_rewards(self) -> np.ndarray:
+        # TrafficGrid-v0 returns the summed reward; recompute the per-agent terms
+        # with the env's own reward function from its public config and simulator.
+        base = getattr(self.env, "unwrapped", self.env)
+        if not (hasattr(base, "config") and hasattr(base, "sim")):
+            raise ValidationError(
+                "the env gives no per-agent rewards (info['agent_rewards']); give the "
+                "controller a theta or use the PettingZoo env"
+            )
+        from mairl.envs.traffic.rewards import resolve_reward
+
+        return np.asarray(resolve_reward(base.config.reward)(base.sim), dtype=np.float64)[0]
 
 
 def _adapter(env: Any, learner: Any) -> Any:
