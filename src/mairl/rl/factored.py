@@ -98,7 +98,7 @@ class FactoredController:
         )
         self._scal = np.tile([float(gain_step), float(min_gain_step)], (g, 1))
         self._flags = np.array([transitions is None, theta is None], dtype=np.bool_)
-        self._ones, self._ev, self._q = np.ones(1), np.empty(1), np.empty(na)
+        self._q = np.empty(na)
         self.steps = 0
         self._last: tuple[np.ndarray, np.ndarray] | None = None
 
@@ -139,21 +139,13 @@ class FactoredController:
         """``(G,)`` actions for local states ``obs`` (G,)."""
         o = self._check_states(obs, "obs")
         out = np.empty(len(self.agents), dtype=np.int64)
-        t = self._t
-        kernels.factored_act(
+        kernels.f_act(
             o,
             self.rng.random(len(self.agents)),
             self.selection.code,
             self.selection.param(self.steps),
             self._w,
-            t["succ"],
-            t["cnt"],
-            t["nsucc"],
-            t["total"],
-            self._rew,
-            self._h,
-            self._ones,
-            self._ev,
+            *self._model(),
             self._q,
             out,
         )
@@ -166,27 +158,7 @@ class FactoredController:
         o, nx = self._check_states(obs, "obs"), self._check_states(next_obs, "next_obs")
         a = self._check_actions(actions)
         r = self._check_rewards(rewards)
-        t = self._t
-        kernels.factored_observe(
-            o,
-            a,
-            r,
-            nx,
-            rewards is not None,
-            t["succ"],
-            t["cnt"],
-            t["nsucc"],
-            t["total"],
-            self._rew,
-            self._visits,
-            self._h,
-            self._rho,
-            self._scal,
-            self._flags,
-            self._ones,
-            self._ev,
-            self._q,
-        )
+        kernels.f_observe(o, a, r, nx, rewards is not None, *self._learning(), self._q)
         self.steps += 1
 
     def step_array(
@@ -198,10 +170,9 @@ class FactoredController:
         None); this is the fast path for a simulator loop.
         """
         out = np.empty(len(self.agents), dtype=np.int64)
-        t = self._t
         has_r = rewards is not None
         r = rewards if has_r else self._rho
-        kernels.factored_step(
+        kernels.f_step(
             obs,
             actions,
             r,
@@ -211,18 +182,7 @@ class FactoredController:
             self.selection.code,
             self.selection.param(self.steps + 1),
             self._w,
-            t["succ"],
-            t["cnt"],
-            t["nsucc"],
-            t["total"],
-            self._rew,
-            self._visits,
-            self._h,
-            self._rho,
-            self._scal,
-            self._flags,
-            self._ones,
-            self._ev,
+            *self._learning(),
             self._q,
             out,
         )
@@ -257,25 +217,7 @@ class FactoredController:
                 raise ValidationError(
                     f"rewards must be finite with shape {o.shape}; got shape {r.shape}"
                 )
-        t = self._t
-        kernels.factored_observe_batch(
-            o,
-            a,
-            r,
-            nx,
-            rewards is not None,
-            t["succ"],
-            t["cnt"],
-            t["nsucc"],
-            t["total"],
-            self._rew,
-            self._visits,
-            self._h,
-            self._rho,
-            self._scal,
-            self._flags,
-            self._ones,
-        )
+        kernels.f_observe_batch(o, a, r, nx, rewards is not None, *self._learning())
         self.steps += o.shape[0]
 
     # ---- read-outs -------------------------------------------------------------
@@ -283,19 +225,7 @@ class FactoredController:
         """``(A,)`` unweighted ``r_i(s, a) + sum p_i h_i`` of one agent."""
         g = self._index[agent] if isinstance(agent, str) else int(agent)
         q = np.empty(self.n_actions)
-        t = self._t
-        kernels.q_values(
-            int(state),
-            t["succ"][g],
-            t["cnt"][g],
-            t["nsucc"][g],
-            t["total"][g],
-            self._rew[g],
-            self._h[g],
-            self._ones,
-            self._ev,
-            q,
-        )
+        kernels.h1_q(g, int(state), *self._model(), q)
         return q
 
     def greedy_policy(self) -> dict[str, np.ndarray]:
@@ -367,6 +297,27 @@ class FactoredController:
         self._last = None
 
     # ---- helpers -----------------------------------------------------------------
+    def _model(self) -> tuple[np.ndarray, ...]:
+        """Arrays the action values need: succ, cnt, nsucc, total, rew, h."""
+        t = self._t
+        return t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew, self._h
+
+    def _learning(self) -> tuple[np.ndarray, ...]:
+        """Arrays an update needs, in the kernels' argument order."""
+        t = self._t
+        return (
+            t["succ"],
+            t["cnt"],
+            t["nsucc"],
+            t["total"],
+            self._rew,
+            self._visits,
+            self._h,
+            self._rho,
+            self._scal,
+            self._flags,
+        )
+
     def _check_keys(self, mapping: Mapping[str, object], name: str) -> None:
         missing = [a for a in self.agents if a not in mapping]
         if missing:

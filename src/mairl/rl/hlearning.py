@@ -116,38 +116,27 @@ class VectorHLearner:
         self._ev = np.empty(m)
         self._q = np.empty(a)
         self.steps = 0
+        self._refresh_views()
 
     # ---- the online interface -------------------------------------------------
     def action_values(self, state: int) -> np.ndarray:
         """``(A,)`` weighted right-hand sides ``w . (r^a(s) + sum p h)``."""
         s = check_index(state, self.n_states, "state")
         q = np.empty(self.n_actions)
-        t = self._t
-        kernels.q_values(
-            s, t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew, self._h, self._w, self._ev, q
-        )
+        kernels.q_values(s, *self._model(), self._h, self._w, self._ev, q)
         return q
 
     def act(self, state: int) -> int:
         """Choose an action in ``state`` (draws one uniform from the learner's RNG)."""
         s = check_index(state, self.n_states, "state")
-        param = self.selection.param(self.steps)
-        t = self._t
+        sel, u = self.selection, self.rng.random()
+        param = sel.param(self.steps)
+        if self._scalar():
+            v = self._views
+            return int(kernels.h1_act(s, sel.code, param, u, *v[:5], v[6], self._q))
         return int(
             kernels.h_act(
-                s,
-                self.selection.code,
-                param,
-                self.rng.random(),
-                t["succ"],
-                t["cnt"],
-                t["nsucc"],
-                t["total"],
-                self._rew,
-                self._h,
-                self._w,
-                self._ev,
-                self._q,
+                s, sel.code, param, u, *self._model(), self._h, self._w, self._ev, self._q
             )
         )
 
@@ -157,28 +146,29 @@ class VectorHLearner:
         a = check_index(action, self.n_actions, "action")
         s2 = check_index(next_state, self.n_states, "next_state")
         r = self._reward_vector(reward)
+        has_r = reward is not None
         while True:
-            t = self._t
-            status = kernels.h_update(
-                s,
-                a,
-                r,
-                s2,
-                reward is not None,
-                t["succ"],
-                t["cnt"],
-                t["nsucc"],
-                t["total"],
-                self._rew,
-                self._visits,
-                self._h,
-                self._rho,
-                self._w,
-                self._scal,
-                self._flags,
-                self._ev,
-                self._q,
-            )
+            if self._scalar():
+                status = kernels.h1_update(
+                    0, s, a, float(r[0]), s2, has_r, *self._views, self._q, False
+                )
+            else:
+                status = kernels.h_update(
+                    s,
+                    a,
+                    r,
+                    s2,
+                    has_r,
+                    *self._model(),
+                    self._visits,
+                    self._h,
+                    self._rho,
+                    self._w,
+                    self._scal,
+                    self._flags,
+                    self._ev,
+                    self._q,
+                )
             if status == kernels.OK:
                 break
             self._grow()
@@ -205,27 +195,28 @@ class VectorHLearner:
                     f"rewards must be finite with shape ({s.shape[0]}, {self.n_rewards}); "
                     f"got shape {np.shape(rewards)}"
                 )
+        has_r = rewards is not None
         done = 0
         while done < s.shape[0]:
-            t = self._t
-            done += kernels.h_update_batch(
-                s[done:],
-                a[done:],
-                r[done:],
-                s2[done:],
-                rewards is not None,
-                t["succ"],
-                t["cnt"],
-                t["nsucc"],
-                t["total"],
-                self._rew,
-                self._visits,
-                self._h,
-                self._rho,
-                self._w,
-                self._scal,
-                self._flags,
-            )
+            if self._scalar():
+                done += kernels.h1_update_batch(
+                    s[done:], a[done:], r[done:, 0].copy(), s2[done:], has_r, *self._views
+                )
+            else:
+                done += kernels.h_update_batch(
+                    s[done:],
+                    a[done:],
+                    r[done:],
+                    s2[done:],
+                    has_r,
+                    *self._model(),
+                    self._visits,
+                    self._h,
+                    self._rho,
+                    self._w,
+                    self._scal,
+                    self._flags,
+                )
             if done < s.shape[0]:
                 self._grow()
         self.steps += s.shape[0]
@@ -305,6 +296,7 @@ class VectorHLearner:
         self._flags = np.array(arrays["flags"], dtype=np.bool_)
         self.steps = int(meta["steps"])
         self.rng.bit_generator.state = meta["rng"]
+        self._refresh_views()
 
     # ---- helpers ----------------------------------------------------------------
     def _reward_vector(self, reward: object) -> np.ndarray:
@@ -336,6 +328,31 @@ class VectorHLearner:
     def _grow(self) -> None:
         cap = self._t["succ"].shape[2]
         self._t = grow(self._t, min(2 * cap, self.n_states))
+        self._refresh_views()
+
+    def _model(self) -> tuple[np.ndarray, ...]:
+        t = self._t
+        return t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew
+
+    def _scalar(self) -> bool:
+        """One reward with unit weight: use the scalar kernels (same arithmetic)."""
+        return self.n_rewards == 1 and self._w[0] == 1.0
+
+    def _refresh_views(self) -> None:
+        # The scalar kernels take arrays with a leading agent axis of length 1.
+        t = self._t
+        self._views = (
+            t["succ"][None],
+            t["cnt"][None],
+            t["nsucc"][None],
+            t["total"][None],
+            self._rew[None],
+            self._visits[None],
+            self._h[None],
+            self._rho,
+            self._scal[None],
+            self._flags,
+        )
 
 
 class HLearner(VectorHLearner):

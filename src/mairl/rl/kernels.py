@@ -305,8 +305,191 @@ def h_run_tabular(
     return u_act.shape[0], s
 
 
+# ---- scalar fast path ---------------------------------------------------------
+# One reward component and unit weight (HLearner, and every agent of the factored
+# controller). Arrays carry a leading agent axis g: succ/cnt (G, N, A, K),
+# nsucc/total/visits (G, N, A), rew (G, N, A, 1), h (G, N, 1), rho (G,),
+# scal (G, 2). Same arithmetic, in the same order, as the vector kernels.
+
+
+@njit(cache=True, inline="always")
+def _expected1(g, s, b, succ, cnt, nsucc, total, h):
+    tot = total[g, s, b]
+    if tot <= 0.0:
+        return h[g, s, 0]
+    acc = 0.0
+    for k in range(nsucc[g, s, b]):
+        acc += cnt[g, s, b, k] * h[g, succ[g, s, b, k], 0]
+    return acc / tot
+
+
 @njit(cache=True)
-def factored_observe(
+def h1_q(g, s, succ, cnt, nsucc, total, rew, h, q):
+    """``q[b] = rew + E[h]`` of agent g in state s; returns the argmax (lowest index)."""
+    best = 0
+    for b in range(q.shape[0]):
+        q[b] = rew[g, s, b, 0] + _expected1(g, s, b, succ, cnt, nsucc, total, h)
+        if q[b] > q[best]:
+            best = b
+    return best
+
+
+@njit(cache=True)
+def h1_update(
+    g, s, a, r, s2, has_reward, succ, cnt, nsucc, total, rew, visits, h, rho, scal, flags, q, have_q
+):
+    """Scalar twin of :func:`h_update` for agent g."""
+    if not have_q:
+        h1_q(g, s, succ, cnt, nsucc, total, rew, h, q)
+    qmax = q[0]
+    for b in range(1, q.shape[0]):
+        qmax = max(qmax, q[b])
+    greedy = q[a] >= qmax - 1e-12 * (1.0 + abs(qmax))
+    if flags[0]:
+        slot = -1
+        for k in range(nsucc[g, s, a]):
+            if succ[g, s, a, k] == s2:
+                slot = k
+                break
+        if slot < 0:
+            if nsucc[g, s, a] >= succ.shape[3]:
+                return NEEDS_GROWTH
+            slot = nsucc[g, s, a]
+            succ[g, s, a, slot] = s2
+            nsucc[g, s, a] += 1
+        cnt[g, s, a, slot] += 1.0
+        total[g, s, a] += 1.0
+    if flags[1] and has_reward:
+        visits[g, s, a] += 1.0
+        rew[g, s, a, 0] += (r - rew[g, s, a, 0]) * (1.0 / visits[g, s, a])
+    if greedy:
+        alpha = scal[g, 0]
+        rho[g] = (1.0 - alpha) * rho[g] + alpha * (rew[g, s, a, 0] - h[g, s, 0] + h[g, s2, 0])
+        scal[g, 0] = max(alpha / (1.0 + alpha), scal[g, 1])
+    ev = _expected1(g, s, a, succ, cnt, nsucc, total, h)
+    q[a] = rew[g, s, a, 0] + ev
+    best = 0
+    for b in range(1, q.shape[0]):
+        if q[b] > q[best]:
+            best = b
+    if best != a:
+        ev = _expected1(g, s, best, succ, cnt, nsucc, total, h)
+    h[g, s, 0] = rew[g, s, best, 0] + ev - rho[g]
+    return OK
+
+
+@njit(cache=True)
+def h1_update_batch(
+    states,
+    actions,
+    rewards,
+    next_states,
+    has_reward,
+    succ,
+    cnt,
+    nsucc,
+    total,
+    rew,
+    visits,
+    h,
+    rho,
+    scal,
+    flags,
+):
+    """Scalar twin of :func:`h_update_batch` (agent 0; ``rewards`` (T,))."""
+    q = np.empty(rew.shape[2])
+    for t in range(states.shape[0]):
+        status = h1_update(
+            0,
+            states[t],
+            actions[t],
+            rewards[t],
+            next_states[t],
+            has_reward,
+            succ,
+            cnt,
+            nsucc,
+            total,
+            rew,
+            visits,
+            h,
+            rho,
+            scal,
+            flags,
+            q,
+            False,
+        )
+        if status != OK:
+            return t
+    return states.shape[0]
+
+
+@njit(cache=True)
+def h1_run_tabular(
+    s,
+    u_act,
+    u_env,
+    mode,
+    params,
+    env_succ,
+    env_cum,
+    env_nsucc,
+    env_rew,
+    succ,
+    cnt,
+    nsucc,
+    total,
+    rew,
+    visits,
+    h,
+    rho,
+    scal,
+    flags,
+    out_s,
+    out_a,
+    out_r,
+):
+    """Scalar twin of :func:`h_run_tabular` (``env_rew`` (N, A))."""
+    q = np.empty(rew.shape[2])
+    for t in range(u_act.shape[0]):
+        h1_q(0, s, succ, cnt, nsucc, total, rew, h, q)
+        a = select_action(q, mode, params[t], u_act[t])
+        k = 0
+        last = env_nsucc[s, a] - 1
+        while k < last and u_env[t] >= env_cum[s, a, k]:
+            k += 1
+        s2 = env_succ[s, a, k]
+        status = h1_update(
+            0,
+            s,
+            a,
+            env_rew[s, a],
+            s2,
+            True,
+            succ,
+            cnt,
+            nsucc,
+            total,
+            rew,
+            visits,
+            h,
+            rho,
+            scal,
+            flags,
+            q,
+            True,
+        )
+        if status != OK:
+            return t, s
+        out_s[t] = s
+        out_a[t] = a
+        out_r[t] = env_rew[s, a]
+        s = s2
+    return u_act.shape[0], s
+
+
+@njit(cache=True)
+def f_observe(
     obs,
     actions,
     rewards,
@@ -322,48 +505,44 @@ def factored_observe(
     rho,
     scal,
     flags,
-    ones,
-    ev,
     q,
 ):
-    """Per-agent H-learning updates for one joint transition (agent axis first)."""
-    r = np.empty(1)
+    """Per-agent scalar H-learning updates for one joint transition."""
     for g in range(obs.shape[0]):
-        r[0] = rewards[g]
-        h_update(
+        h1_update(
+            g,
             obs[g],
             actions[g],
-            r,
+            rewards[g],
             next_obs[g],
             has_reward,
-            succ[g],
-            cnt[g],
-            nsucc[g],
-            total[g],
-            rew[g],
-            visits[g],
-            h[g],
-            rho[g : g + 1],
-            ones,
-            scal[g],
+            succ,
+            cnt,
+            nsucc,
+            total,
+            rew,
+            visits,
+            h,
+            rho,
+            scal,
             flags,
-            ev,
             q,
+            False,
         )
 
 
 @njit(cache=True)
-def factored_act(obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, ones, ev, q, out):
+def f_act(obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, q, out):
     """Joint action = per-agent choice over ``w[g] * q_g`` (the split joint argmax)."""
     for g in range(obs.shape[0]):
-        q_values(obs[g], succ[g], cnt[g], nsucc[g], total[g], rew[g], h[g], ones, ev, q)
+        h1_q(g, obs[g], succ, cnt, nsucc, total, rew, h, q)
         for b in range(q.shape[0]):
             q[b] *= w[g]
         out[g] = select_action(q, mode, param, u[g])
 
 
 @njit(cache=True)
-def factored_step(
+def f_step(
     obs,
     actions,
     rewards,
@@ -383,13 +562,11 @@ def factored_step(
     rho,
     scal,
     flags,
-    ones,
-    ev,
     q,
     out,
 ):
-    """``factored_observe`` then ``factored_act`` on ``next_obs`` in one call."""
-    factored_observe(
+    """``f_observe`` then ``f_act`` on ``next_obs`` in one call."""
+    f_observe(
         obs,
         actions,
         rewards,
@@ -405,15 +582,13 @@ def factored_step(
         rho,
         scal,
         flags,
-        ones,
-        ev,
         q,
     )
-    factored_act(next_obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, ones, ev, q, out)
+    f_act(next_obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, q, out)
 
 
 @njit(cache=True)
-def factored_observe_batch(
+def f_observe_batch(
     obs,
     actions,
     rewards,
@@ -429,13 +604,11 @@ def factored_observe_batch(
     rho,
     scal,
     flags,
-    ones,
 ):
-    """``factored_observe`` over ``T`` joint transitions, arrays ``(T, G)``."""
-    ev = np.empty(1)
+    """``f_observe`` over ``T`` joint transitions, arrays ``(T, G)``."""
     q = np.empty(rew.shape[2])
     for t in range(obs.shape[0]):
-        factored_observe(
+        f_observe(
             obs[t],
             actions[t],
             rewards[t],
@@ -451,7 +624,11 @@ def factored_observe_batch(
             rho,
             scal,
             flags,
-            ones,
-            ev,
             q,
         )
+
+
+@njit(cache=True)
+def h1_act(s, mode, param, u, succ, cnt, nsucc, total, rew, h, q):
+    h1_q(0, s, succ, cnt, nsucc, total, rew, h, q)
+    return select_action(q, mode, param, u)

@@ -125,6 +125,7 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
         "actions": np.empty(steps, np.int64),
         "rewards": np.empty(steps),
     }
+    env_rew1 = np.ascontiguousarray(env_rew[:, :, 0])
     done = 0
     while done < steps:
         count = steps - done
@@ -132,8 +133,7 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
         # Draw from copies, then advance the real generators by what was used.
         u_act = _peek(learner.rng, count)
         u_env = _peek(env.rng, count)
-        t = learner._t
-        ran, state = kernels.h_run_tabular(
+        env_part = (
             env.state,
             u_act,
             u_env,
@@ -142,22 +142,28 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
             env._succ,
             env._cum,
             env._nsucc,
-            env_rew,
-            t["succ"],
-            t["cnt"],
-            t["nsucc"],
-            t["total"],
-            learner._rew,
-            learner._visits,
-            learner._h,
-            learner._rho,
-            learner._w,
-            learner._scal,
-            learner._flags,
-            out["states"][done:],
-            out["actions"][done:],
-            out["rewards"][done:],
         )
+        outs = (out["states"][done:], out["actions"][done:], out["rewards"][done:])
+        if learner._scalar():
+            ran, state = kernels.h1_run_tabular(*env_part, env_rew1, *learner._views, *outs)
+        else:
+            t = learner._t
+            ran, state = kernels.h_run_tabular(
+                *env_part,
+                env_rew,
+                t["succ"],
+                t["cnt"],
+                t["nsucc"],
+                t["total"],
+                learner._rew,
+                learner._visits,
+                learner._h,
+                learner._rho,
+                learner._w,
+                learner._scal,
+                learner._flags,
+                *outs,
+            )
         learner.rng.random(ran)
         env.rng.random(ran)
         learner.steps += ran
