@@ -5,9 +5,9 @@ Pure functions: demonstrations and options in, a JSON-ready section out (the
 :mod:`mairl.experiments.reproduce`).
 
 *The learner's policy* in Figure 3 is the average-reward optimal policy of the
-learned reward under the estimated model (relative value iteration per agent, on
-the states seen in the data; see :func:`plan_on_visited`), which is the policy
-H-learning converges to on that model. The expert's action
+learned reward under the estimated model (per agent; computed by near-1 discounted
+policy iteration, see :func:`plan_policy`), the policy H-learning converges to on
+that model. The expert's action
 is the decision list's own (exact, not estimated), and the states compared are
 those the expert visited in the seed's full demonstration run.
 """
@@ -31,38 +31,39 @@ def state_label(index: int) -> str:
     return "".join(LEVEL_NAMES[int(v)] for v in decode_state(int(index)))
 
 
-def plan_on_visited(
-    P: np.ndarray, theta: np.ndarray, visits: np.ndarray, *, max_iter: int = 5000
+def plan_policy(
+    P: np.ndarray, theta: np.ndarray, *, gamma: float = 0.999, max_iter: int = 200
 ) -> tuple[np.ndarray, bool]:
-    """Average-reward optimal policy of reward ``theta`` on the states seen in the data.
+    """Optimal policy of state reward ``theta`` under model ``P`` ``(A, N, N)``.
 
-    ``P`` ``(A, N, N)``, ``theta`` ``(N,)``, ``visits`` ``(N, A)``. States never seen
-    are self-loops of the estimate; each would be its own recurrent class with its
-    own gain, so relative value iteration runs on the seen states only (rows
-    renormalised over them). Returns ``(policy (N,), converged)``; unseen states get
-    ``-1``. The policy of the last iterate is used when ``max_iter`` is reached.
+    Policy iteration on the discounted criterion with ``gamma`` close to 1: for
+    ``gamma`` near enough to 1 the discounted-optimal policy is also average-reward
+    optimal (Blackwell optimality), and unlike relative value iteration it is well
+    defined and fast on the multichain models that estimation produces (states never
+    seen are self-loops). Ties go to the lowest action. Returns ``(policy (N,),
+    converged)``.
     """
-    from mairl.mdp import relative_value_iteration
-
-    idx = np.flatnonzero(np.asarray(visits).sum(axis=1) > 0)
-    policy = np.full(P.shape[1], -1, dtype=np.int64)
-    if idx.size == 0:
-        return policy, True
-    sub = P[:, idx][:, :, idx]
-    mass = sub.sum(axis=2, keepdims=True)
-    # a row whose mass left the seen set (only the last tuple's successor) stays put
-    eye = np.broadcast_to(np.eye(idx.size), sub.shape)
-    sub = np.where(mass > 0, sub / np.where(mass > 0, mass, 1.0), eye)
-    sol = relative_value_iteration(sub, np.asarray(theta)[idx], tol=1e-8, max_iter=max_iter)
-    policy[idx] = sol.policy
-    return policy, bool(sol.converged)
+    N = P.shape[1]
+    r = np.asarray(theta, dtype=np.float64)
+    rows = np.arange(N)
+    policy = np.zeros(N, dtype=np.int64)
+    eye = np.eye(N)
+    for _ in range(max_iter):
+        v = np.linalg.solve(eye - gamma * P[policy, rows, :], r)
+        q = r[:, None] + gamma * np.einsum("asn,n->sa", P, v)
+        best = np.argmax(q, axis=1)
+        # keep the current action unless another is clearly better (no cycling on ties)
+        improve = q[rows, best] > q[rows, policy] + 1e-10 * (1.0 + np.abs(q[rows, policy]))
+        if not improve.any():
+            return policy, True
+        policy = np.where(improve, best, policy)
+    return policy, False
 
 
 def learner_policies(rewards: LearnedRewards) -> tuple[np.ndarray, float]:
     """``(M, N)`` planned policies of every agent and the share of converged plans."""
     plans = [
-        plan_on_visited(rewards.transitions[k], rewards.theta[k], rewards.visits[k])
-        for k in range(len(rewards.agents))
+        plan_policy(rewards.transitions[k], rewards.theta[k]) for k in range(len(rewards.agents))
     ]
     return np.stack([p for p, _ in plans]), float(np.mean([c for _, c in plans]))
 

@@ -86,19 +86,28 @@ def learn_rewards(
     ``examples``: keep only the first ``examples`` tuples of every agent (in episode
     and step order, both sources) before estimating; ``None`` uses all.
     """
-    from mairl.irl import solve_per_agent
+    from mairl.irl import PerAgentSolveError, solve, solve_per_agent
 
     if examples is not None:
         demos = _first_tuples(demos, examples)
     models = estimate_agent_models(demos, prior=prior, unseen=unseen)
-    results = solve_per_agent(
-        {agent: (P, pi) for agent, (P, pi, _) in models.items()},
-        executor=executor,
-        regularizer=regularizer,
-        lam=lam,
-        eps=eps,
-        theta_max=theta_max,
-    )
+    options = {"regularizer": regularizer, "lam": lam, "eps": eps, "theta_max": theta_max}
+    problems = {agent: (P, pi) for agent, (P, pi, _) in models.items()}
+    fallback: dict[str, str] = {}
+    try:
+        results = solve_per_agent(problems, executor=executor, **options)
+    except PerAgentSolveError as exc:
+        results = dict(exc.results)
+        # HiGHS's QP solver can stop with "Solve error" on some L2 programs; the
+        # independent dense formulation (cvxpy + Clarabel, the test extra) is a
+        # correct second opinion for these small problems. Without it, re-raise.
+        if not _have_cvxpy():
+            raise
+        for agent in exc.failures:
+            P, pi = problems[agent]
+            results[agent] = solve(P, pi, solver="cvxpy", **options)
+            fallback[str(agent)] = f"cvxpy after HiGHS failed: {exc.failures[agent]}"
+        results = {a: results[a] for a in problems}
     agents = tuple(models)
     meta = {
         "schema": SCHEMA,
@@ -118,6 +127,7 @@ def learn_rewards(
         "unseen": unseen,
         "status": {a: results[a].status for a in agents},
         "solve_seconds": {a: results[a].solve_time for a in agents},
+        "solver_fallback": fallback,
     }
     return LearnedRewards(
         agents=agents,
@@ -128,6 +138,12 @@ def learn_rewards(
         objective=np.array([results[a].objective for a in agents]),
         meta=meta,
     )
+
+
+def _have_cvxpy() -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec("cvxpy") is not None
 
 
 def _first_tuples(demos: Demonstrations, n: int) -> Demonstrations:

@@ -1,0 +1,136 @@
+"""``mairl reproduce`` end to end, the results schema, figures and interrupted runs."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import mairl.plotting
+from mairl.cli import main
+from mairl.experiments.reproduce import ReproduceConfig, check_results, run, write_outputs
+
+FILES = ["results.json", "fig2_rewards.png", "fig3_match.png", "fig4_vehicles.png",
+         "report.md", "report.html"]  # fmt: skip
+
+
+def _check_png(path):
+    with Image.open(path) as img:
+        img.verify()
+    with Image.open(path) as img:
+        assert img.format == "PNG"
+        assert img.size[0] >= 400 and img.size[1] >= 300
+        pixels = np.asarray(img.convert("RGB"))
+    packed = pixels.astype(np.int64) @ np.array([1 << 16, 1 << 8, 1])
+    assert np.unique(packed).size > 20  # lines, text, bands: far from a blank image
+
+
+@pytest.fixture(scope="module")
+def quick_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("repro") / "out"
+    assert main(["reproduce", "--quick", "--out", str(out)]) == 0
+    return out
+
+
+def test_quick_writes_everything(quick_run):
+    names = {p.name for p in quick_run.iterdir()}
+    assert set(FILES) <= names
+    assert not [n for n in names if n.endswith(".tmp")]
+    for name in FILES:
+        if name.endswith(".png"):
+            _check_png(quick_run / name)
+
+
+def test_results_schema(quick_run):
+    results = json.loads((quick_run / "results.json").read_text())
+    check_results(results)
+    assert results["schema"] == "mairl.reproduce/1"
+    cfg = results["config"]
+    assert cfg["quick"] is True
+    fig3 = results["fig3"]
+    assert fig3["examples"] == cfg["examples"] == sorted(fig3["examples"])
+    assert len(fig3["match_mean"]) == len(fig3["examples"])
+    assert np.asarray(fig3["match_per_seed"]).shape == (cfg["seeds"], len(fig3["examples"]))
+    for m, lo, hi in zip(fig3["match_mean"], fig3["match_low"], fig3["match_high"],
+                         strict=True):  # fmt: skip
+        assert 0.0 <= m <= 1.0 and lo <= m <= hi
+    np.testing.assert_allclose(np.mean(fig3["match_per_seed"], axis=0), fig3["match_mean"])
+    fig4 = results["fig4"]
+    assert list(fig4["controllers"]) == [
+        "expert", "learner", "fixed-time", "max-pressure", "true-reward",
+    ]  # fmt: skip
+    for c in fig4["controllers"].values():
+        lo, hi = c["waiting_ci"]
+        assert lo <= c["waiting_mean"] <= hi
+        assert len(c["waiting_per_seed"]) == cfg["seeds"]
+        assert np.isclose(np.mean(c["waiting_per_seed"]), c["waiting_mean"])
+        assert len(c["series_mean"]) == cfg["eval_steps"] // cfg["window"] == len(fig4["time"])
+    cmp = results["comparisons"]["learner_vs_expert"]
+    lw = np.asarray(fig4["controllers"]["learner"]["waiting_per_seed"])
+    ew = np.asarray(fig4["controllers"]["expert"]["waiting_per_seed"])
+    assert np.isclose(cmp["difference"], np.mean(lw - ew))
+    assert set(results["fig2"]["summary"]) == {"l1", "l2", "linf"}
+    assert results["versions"]["numpy"] == np.__version__
+    assert results["timing"]["total_seconds"] > 0
+
+
+def test_report_is_generated_from_numbers(quick_run):
+    results = json.loads((quick_run / "results.json").read_text())
+    md = (quick_run / "report.md").read_text()
+    html = (quick_run / "report.html").read_text()
+    cmp = results["comparisons"]["learner_vs_expert"]
+    assert f"{cmp['difference']:+.2f}" in md
+    if cmp["high"] < 0:
+        assert "the learner beats the expert" in md
+    elif cmp["low"] > 0:
+        assert "the learner does worse than the expert" in md
+    else:
+        assert "cannot be told apart" in md
+    for finding in results["findings"]:
+        assert finding in md
+    # self-contained: every image is embedded, nothing is fetched
+    assert html.count('src="data:image/png;base64,') == 3
+    assert "http://" not in html and "https://" not in html
+
+
+def _tiny() -> ReproduceConfig:
+    return ReproduceConfig.preset(quick=True, seeds=2, examples=(60, 120), eval_steps=40).replace(
+        window=10, pretrain_steps=20
+    )
+
+
+def test_interrupted_run_leaves_no_half_written_file(tmp_path, monkeypatch):
+    results = run(_tiny())
+    calls = {"n": 0}
+    real = mairl.plotting.plot_match
+
+    def broken(section):
+        calls["n"] += 1
+        real(section)
+        raise KeyboardInterrupt  # e.g. Ctrl-C while the figure is being written
+
+    monkeypatch.setattr(mairl.plotting, "plot_match", broken)
+    monkeypatch.setitem(mairl.plotting.FIGURES, "fig3_match.png", ("fig3", broken))
+    out = tmp_path / "out"
+    with pytest.raises(KeyboardInterrupt):
+        write_outputs(results, out)
+    assert calls["n"] == 1
+    names = sorted(p.name for p in out.iterdir())
+    assert "fig3_match.png" not in names and "report.md" not in names
+    assert not [n for n in names if n.startswith(".") or n.endswith(".tmp")]
+    json.loads((out / "results.json").read_text())  # what was written is complete
+    _check_png(out / "fig2_rewards.png")
+
+
+def test_config_presets_and_validation():
+    full = ReproduceConfig.preset()
+    assert full.examples == (1000, 2000, 4000, 8000, 16000) and full.seeds == 5
+    assert full.pretraining == 16000
+    quick = ReproduceConfig.preset(quick=True, seeds=4)
+    assert quick.seeds == 4 and quick.quick
+    with pytest.raises(ValueError, match="window"):
+        ReproduceConfig.preset(eval_steps=10)
+    with pytest.raises(ValueError, match="fig2_agent"):
+        ReproduceConfig.preset(quick=True).replace(grid=(1, 1), fig2_agent="S2")
