@@ -80,11 +80,15 @@ def learn_rewards(
     prior: float = 0.0,
     unseen: str = "pool",
     executor: str = "serial",
+    time_limit: float | None = 5.0,
 ) -> LearnedRewards:
     """Estimate models and solve the per-agent IRL programs.
 
     ``examples``: keep only the first ``examples`` tuples of every agent (in episode
     and step order, both sources) before estimating; ``None`` uses all.
+    ``time_limit``: seconds HiGHS may spend on one agent's program. An agent whose
+    HiGHS solve fails (or hits the limit) is re-solved with the independent dense
+    formulation when cvxpy is installed (recorded in ``meta["solver_fallback"]``).
     """
     from mairl.irl import PerAgentSolveError, solve, solve_per_agent
 
@@ -94,11 +98,13 @@ def learn_rewards(
     options = {"regularizer": regularizer, "lam": lam, "eps": eps, "theta_max": theta_max}
     problems = {agent: (P, pi) for agent, (P, pi, _) in models.items()}
     fallback: dict[str, str] = {}
+    # the LPs take milliseconds; a wall-clock limit stops the rare QP that stalls
+    highs = {"time_limit": float(time_limit)} if time_limit is not None else None
     try:
-        results = solve_per_agent(problems, executor=executor, **options)
+        results = solve_per_agent(problems, executor=executor, options=highs, **options)
     except PerAgentSolveError as exc:
         results = dict(exc.results)
-        # HiGHS's QP solver can stop with "Solve error" on some L2 programs; the
+        # HiGHS's QP solver can stop with "Solve error" or stall on some L2 programs; the
         # independent dense formulation (cvxpy + Clarabel, the test extra) is a
         # correct second opinion for these small problems. Without it, re-raise.
         if not _have_cvxpy():

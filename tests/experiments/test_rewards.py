@@ -1,0 +1,92 @@
+"""Learning rewards from a demonstration table, saving and loading them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import mairl.irl
+from mairl.data import from_columns
+from mairl.experiments.rewards import learn_rewards, load_rewards, save_rewards
+from mairl.irl import solve
+from mairl.mdp import estimate_transitions, random_mdp, relative_value_iteration
+
+
+def _demos(seed: int = 0, n: int = 3000, n_states: int = 9):
+    """Two agents on random MDPs: optimal experts, every 4th action random (exploration)."""
+    rng = np.random.default_rng(seed)
+    cols = {k: [] for k in ("episode", "step", "agent", "state", "action", "next_state", "source")}
+    truth = {}
+    for agent in ("S1", "S2"):
+        P, _ = random_mdp(n_states, 3, seed=rng, branching=3)
+        reward = rng.normal(size=n_states)
+        policy = relative_value_iteration(P, reward).policy
+        truth[agent] = (P, policy)
+        s = 0
+        for t in range(n):
+            explore = t % 4 == 3
+            a = int(rng.integers(3)) if explore else int(policy[s])
+            s2 = int(rng.choice(n_states, p=P[a, s]))
+            for key, v in (("episode", 0), ("step", t), ("agent", agent), ("state", s),
+                           ("action", a), ("next_state", s2),
+                           ("source", "exploration" if explore else "expert")):  # fmt: skip
+                cols[key].append(v)
+            s = s2
+    return from_columns(**cols, n_states=n_states, n_actions=3), truth
+
+
+def test_learn_rewards_agrees_with_a_direct_solve():
+    demos, truth = _demos()
+    rewards = learn_rewards(demos, regularizer="l1", lam=0.1)
+    assert rewards.agents == ("S1", "S2")
+    for k, agent in enumerate(rewards.agents):
+        s, a, s2 = demos.tuples(agent)
+        P = estimate_transitions(s, a, s2, n_states=9, n_actions=3).P
+        np.testing.assert_allclose(rewards.transitions[k], P)
+        seen = rewards.expert_policy[k] >= 0
+        # expert rows only: the policy is the true expert's wherever it was seen
+        np.testing.assert_array_equal(rewards.expert_policy[k][seen], truth[agent][1][seen])
+        direct = solve(P, rewards.expert_policy[k], regularizer="l1", lam=0.1, eps=0.01,
+                       theta_max=1.0)  # fmt: skip
+        assert rewards.objective[k] == pytest.approx(direct.objective, rel=1e-6, abs=1e-8)
+    assert rewards.meta["status"] == {"S1": "optimal", "S2": "optimal"}
+
+
+def test_examples_limit_rows():
+    demos, _ = _demos(n=400)
+    rewards = learn_rewards(demos, examples=100)
+    assert rewards.meta["tuples_per_agent"] == {"S1": 100, "S2": 100}
+    assert rewards.visits.sum(axis=(1, 2)).tolist() == [100, 100]
+
+
+def test_save_load_round_trip(tmp_path):
+    demos, _ = _demos(n=500)
+    rewards = learn_rewards(demos, regularizer="linf")
+    npz, meta = save_rewards(tmp_path / "r", rewards)
+    assert npz.name == "r.npz" and meta.name == "r.json"
+    back = load_rewards(npz)
+    np.testing.assert_array_equal(back.theta, rewards.theta)
+    np.testing.assert_array_equal(back.expert_policy, rewards.expert_policy)
+    assert back.agents == rewards.agents and back.meta["regularizer"] == "linf"
+    with pytest.raises(FileNotFoundError):
+        load_rewards(tmp_path / "missing.npz")
+    (tmp_path / "junk.npz").write_bytes(b"junk")
+    with pytest.raises(ValueError, match="not a rewards"):
+        load_rewards(tmp_path / "junk.npz")
+
+
+def test_failed_highs_solve_falls_back_to_the_dense_solver(monkeypatch):
+    pytest.importorskip("cvxpy")
+    demos, _ = _demos(n=600)
+    expected = learn_rewards(demos, regularizer="l2", lam=0.1)
+    real = mairl.irl.solve_per_agent
+
+    def failing(problems, **kwargs):
+        results = real(problems, **kwargs)
+        failures = {"S2": "SolverError: HiGHS did not reach an optimal solution"}
+        raise mairl.irl.PerAgentSolveError({"S1": results["S1"]}, failures)
+
+    monkeypatch.setattr(mairl.irl, "solve_per_agent", failing)
+    got = learn_rewards(demos, regularizer="l2", lam=0.1)
+    assert list(got.meta["solver_fallback"]) == ["S2"]
+    assert got.objective[1] == pytest.approx(expected.objective[1], rel=1e-4, abs=1e-6)
