@@ -34,11 +34,16 @@ def mean_waiting(controller: Controller, *, seed: int, steps: int, **config) -> 
     return total / steps
 
 
-@pytest.mark.parametrize("seed", [0, 1, 2])
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
 def test_max_pressure_beats_the_paper_experts_under_heavy_demand(seed: int) -> None:
+    # The paper's lists serve a heavy phase for ever and let the other approaches fill up;
+    # max-pressure rotates by queue pressure (measured margin: 20-50 % fewer waiting).
     expert = mean_waiting(DecisionListController(paper_experts()), seed=seed, steps=400, **HEAVY)
-    pressure = mean_waiting(MaxPressureController(), seed=seed, steps=400, **HEAVY)
-    assert pressure < expert, (pressure, expert)
+    for min_green in (0, 5):
+        pressure = mean_waiting(
+            MaxPressureController(min_green=min_green), seed=seed, steps=400, **HEAVY
+        )
+        assert pressure < 0.9 * expert, (min_green, pressure, expert)
 
 
 def test_every_controller_drives_the_env() -> None:
@@ -68,10 +73,15 @@ def test_every_controller_drives_the_env() -> None:
 def test_fixed_time_phases_show_up_in_the_env() -> None:
     env = traffic.parallel_env(rows=2, cols=2, seed=0)
     obs, infos = env.reset(seed=0)
-    controller = FixedTimeController((3, 3, 3, 3))
-    seen = []
-    for _ in range(24):
-        obs, _r, _te, _tr, infos = env.step(controller.act(obs, infos))
-        seen.append(infos["S1"]["phase"])
+    controller = FixedTimeController((3, 2, 0, 1), offsets={"S4": 1})
+    phases, held = [], []
+    for _ in range(12):
+        actions = controller.act(obs, infos)
+        obs, _r, _te, _tr, infos = env.step(actions)
+        assert {a: infos[a]["phase"] for a in obs} == actions
+        phases.append(infos["S1"]["phase"])
+        held.append(infos["S1"]["time_in_phase"])
     env.close()
-    assert set(seen) == {0, 1, 2, 3}
+    assert phases == [0, 0, 0, 1, 1, 3] * 2
+    # The first green was already showing at reset, so only later phases restart their clock.
+    assert held[3:] == [1, 2, 1, 1, 2, 3, 1, 2, 1]
