@@ -242,3 +242,25 @@ def test_errors_point_at_the_token(text: str, token: str, line: int, column: int
 def test_non_text_is_a_type_error() -> None:
     with pytest.raises(TypeError, match="str"):
         parse_decision_list(42)  # type: ignore[arg-type]
+
+
+# ---- unbracketed text: precedence not > and > or, against a sum-of-products reference ----
+literal_st = st.tuples(st.booleans(), compare_st)  # (negated, comparison)
+dnf_st = st.lists(st.lists(literal_st, min_size=1, max_size=3), min_size=1, max_size=4)
+
+
+def dnf_text(dnf: list) -> str:
+    def lit(negated: bool, cmp: tuple) -> str:
+        _, k, op, lvl = cmp
+        return ("not " if negated else "") + f"c{k}{op}{LEVELS[lvl]}"
+
+    return " or ".join(" and ".join(lit(n, c) for n, c in term) for term in dnf)
+
+
+@settings(max_examples=200, deadline=None)
+@given(dnf_st)
+def test_unbracketed_conditions_follow_precedence(dnf: list) -> None:
+    cond = parse_condition(dnf_text(dnf))
+    for levels in all_states():
+        expected = any(all(ref_holds(c, levels) != negated for negated, c in term) for term in dnf)
+        assert bool(cond.holds(np.array(levels))) == expected

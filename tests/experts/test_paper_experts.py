@@ -78,3 +78,8 @@ def test_expert_set_validation() -> None:
         expert_texts(2, 1.5)  # type: ignore[arg-type]
     with pytest.raises(ValidationError, match=r"unknown highway agent\(s\) \['S5'\]"):
         expert_texts(2, 2, highway=["S1", "S5"])
+
+
+def test_constants_are_canonical_text() -> None:
+    for text in (HIGHWAY_EXPERT, SURFACE_EXPERT):
+        assert str(parse_decision_list(text)) == text

@@ -100,8 +100,10 @@ class MaxPressureController:
     """Max-pressure control (Varaiya 2013): each signal greens the phase of largest pressure.
 
     Reads ``infos[agent]["phase_pressure"]`` (shape (4,)), ``"phase"`` and ``"time_in_phase"``.
-    A phase keeps its green while ``time_in_phase < min_green``; on a tie for the largest
-    pressure the current phase stays, otherwise the lowest-numbered tied phase wins.
+    A phase keeps its green while ``time_in_phase < min_green`` (the env counts from the switch,
+    so any lost time is part of the minimum green); on a tie for the largest pressure the
+    current phase stays, otherwise the lowest-numbered tied phase wins. Without a minimum green
+    the signal may switch every step and lose the switching time each time.
     """
 
     def __init__(self, *, min_green: int = 0) -> None:
