@@ -107,6 +107,12 @@ def test_max_pressure_validation() -> None:
         controller.act({"S1": 0}, {})
     with pytest.raises(ValidationError, match=r"shape \(3,\)"):
         controller.act({"S1": 0}, {"S1": info([1.0, 2.0, 3.0])})
+    with pytest.raises(ValidationError, match=r"shape \(4, 1\)"):
+        controller.act({"S1": 0}, {"S1": info([[1.0], [2.0], [3.0], [0.0]])})
+    with pytest.raises(ValidationError, match="finite"):
+        controller.act({"S1": 0}, {"S1": info([1.0, 2.0, np.inf, 0.0])})
+    assert controller.act({"S1": 0}, {"S1": info([1, 5, 2, 0])}) == {"S1": 1}
+    assert controller.act({"S1": 0}, {"S1": {"phase_pressure": [0.0, 1.0, 3.0, 2.0]}}) == {"S1": 2}
     with pytest.raises(ValidationError, match="finite"):
         controller.act({"S1": 0}, {"S1": info([1.0, np.nan, 3.0, 0.0])})
     with pytest.raises(ValidationError, match="0-based phase"):

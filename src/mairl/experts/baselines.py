@@ -5,6 +5,7 @@ Both implement :class:`mairl.experts.base.Controller` and return 0-based phases.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -125,20 +126,24 @@ class MaxPressureController:
         info = infos.get(agent)
         if info is None or "phase_pressure" not in info:
             raise ValidationError(f"infos[{agent!r}] lacks 'phase_pressure'; got {info!r}")
-        pressure = np.asarray(info["phase_pressure"], dtype=np.float64)
-        if pressure.shape != (N_PHASES,) or not np.all(np.isfinite(pressure)):
+        raw = info["phase_pressure"]
+        arr = raw if type(raw) is np.ndarray else np.asarray(raw, dtype=np.float64)
+        pressure = arr.tolist() if arr.shape == (N_PHASES,) else []
+        numbers = all(isinstance(p, (int, float)) and math.isfinite(p) for p in pressure)
+        if not pressure or not numbers:
             raise ValidationError(
                 f"infos[{agent!r}]['phase_pressure'] must be {N_PHASES} finite numbers; "
-                f"got {pressure.tolist()}, shape {pressure.shape}"
+                f"got {arr.tolist()}, shape {arr.shape}"
             )
+        best = max(pressure)
         current = info.get("phase")
         if current is None:
-            return int(np.argmax(pressure))
+            return pressure.index(best)
         if not _is_int(current) or not 0 <= current < N_PHASES:
             raise ValidationError(
                 f"infos[{agent!r}]['phase'] must be a 0-based phase; got {current!r}"
             )
         held = info.get("time_in_phase", self.min_green)
-        if held < self.min_green or pressure[current] >= pressure.max():
+        if held < self.min_green or pressure[current] >= best:
             return int(current)
-        return int(np.argmax(pressure))
+        return pressure.index(best)

@@ -22,6 +22,8 @@ def state_index(agent: str, observation: Any) -> int:
 
     Accepts the ``Discrete(81)`` index or the ``MultiDiscrete([3]*4)`` levels ``(4,)``.
     """
+    if type(observation) is int and 0 <= observation < N_STATES:  # the env's usual case, fast
+        return observation
     arr = np.asarray(observation)
     if not np.issubdtype(arr.dtype, np.integer):
         raise ValidationError(
@@ -163,13 +165,14 @@ class EpsilonNoisy:
         self, observations: Mapping[str, Any], infos: Mapping[str, Mapping[str, Any]] | None = None
     ) -> dict[str, int]:
         chosen = self.controller.act(observations, infos if infos is not None else {})
-        agents = list(chosen)
-        # Draw both numbers for every agent every step, so that the noise stream
-        # does not depend on the wrapped controller's choices.
-        explore = self.rng.random(len(agents)) < self.epsilon
-        random_actions = self.rng.integers(self.n_actions, size=len(agents))
-        self.last_random = {agent: bool(e) for agent, e in zip(agents, explore, strict=True)}
+        n = len(chosen)
+        # Two uniforms per agent every step (explore?, which action), in one call, so that
+        # the noise stream does not depend on the wrapped controller's choices.
+        u = self.rng.random(2 * n)
+        explore = (u[:n] < self.epsilon).tolist()
+        random_actions = np.minimum(u[n:] * self.n_actions, self.n_actions - 1).astype(int).tolist()
+        self.last_random = dict(zip(chosen, explore, strict=True))
         return {
-            agent: int(r) if e else int(chosen[agent])
-            for agent, e, r in zip(agents, explore, random_actions, strict=True)
+            agent: r if e else int(a)
+            for (agent, a), e, r in zip(chosen.items(), explore, random_actions, strict=True)
         }
