@@ -62,6 +62,12 @@ def check_n_actions(n_actions: object) -> int:
     return int(n_actions)
 
 
+def _uniform_actions(uniforms: list[float], n_actions: int) -> list[int]:
+    """Uniforms in [0, 1) -> uniform integers in 0..n_actions-1 (the guard covers rounding)."""
+    top = n_actions - 1
+    return [min(int(x * n_actions), top) for x in uniforms]
+
+
 class DecisionListController:
     """Each agent follows its own decision list (parsed text or :class:`DecisionList`).
 
@@ -122,8 +128,8 @@ class RandomController:
     def act(
         self, observations: Mapping[str, Any], infos: Mapping[str, Mapping[str, Any]] | None = None
     ) -> dict[str, int]:
-        draws = self.rng.integers(self.n_actions, size=len(observations))
-        return {agent: int(a) for agent, a in zip(observations, draws, strict=True)}
+        draws = _uniform_actions(self.rng.random(len(observations)).tolist(), self.n_actions)
+        return dict(zip(observations, draws, strict=True))
 
 
 class EpsilonNoisy:
@@ -170,7 +176,7 @@ class EpsilonNoisy:
         # the noise stream does not depend on the wrapped controller's choices.
         u = self.rng.random(2 * n)
         explore = (u[:n] < self.epsilon).tolist()
-        random_actions = np.minimum(u[n:] * self.n_actions, self.n_actions - 1).astype(int).tolist()
+        random_actions = _uniform_actions(u[n:].tolist(), self.n_actions)
         self.last_random = dict(zip(chosen, explore, strict=True))
         return {
             agent: r if e else int(a)
