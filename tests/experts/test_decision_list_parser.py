@@ -264,3 +264,26 @@ def test_unbracketed_conditions_follow_precedence(dnf: list) -> None:
     for levels in all_states():
         expected = any(all(ref_holds(c, levels) != negated for negated, c in term) for term in dnf)
         assert bool(cond.holds(np.array(levels))) == expected
+
+
+def test_deciding_branch_and_unreachable_branches() -> None:
+    rule = parse_decision_list("if c1>=M then 1; elif c1=H then 2; elif c2=H then 3; else 4")
+    assert rule.unreachable_branches() == (1,)  # c1=H is already taken by c1>=M
+    deciding = rule.deciding_branch()
+    for s, levels in enumerate(all_states()):
+        expected = 0 if levels[0] >= 1 else (2 if levels[1] == 2 else 3)
+        assert deciding[s] == expected
+    assert parse_decision_list("if c1=H then 1; else 2").unreachable_branches() == ()
+
+
+@settings(max_examples=100, deadline=None)
+@given(decision_list_st())
+def test_deciding_branch_agrees_with_the_reference(case: tuple) -> None:
+    text, branches, _default = case
+    rule = parse_decision_list(text)
+    deciding = rule.deciding_branch()
+    for s, levels in enumerate(all_states()):
+        first = next((i for i, (c, _) in enumerate(branches) if ref_holds(c, levels)), None)
+        assert deciding[s] == (len(branches) if first is None else first)
+    used = set(deciding.tolist())
+    assert rule.unreachable_branches() == tuple(i for i in range(len(branches)) if i not in used)

@@ -154,6 +154,7 @@ class DecisionList:
     branches: tuple[Branch, ...]
     default: int
     _table: np.ndarray = field(init=False, repr=False, compare=False, hash=False)
+    _deciding: np.ndarray = field(init=False, repr=False, compare=False, hash=False)
 
     def __post_init__(self) -> None:
         if not isinstance(self.branches, tuple) or not self.branches:
@@ -165,13 +166,25 @@ class DecisionList:
                 raise TypeError(f"decision-list branch must be a Branch; got {branch!r}")
         _check_phase(self.default)
         table = np.full(N_STATES, self.default, dtype=np.int64)
-        decided = np.zeros(N_STATES, dtype=bool)
-        for branch in self.branches:
-            fires = branch.condition.holds(_ALL_LEVELS) & ~decided
+        # deciding[s] = index of the branch that decides state s, len(branches) for the else.
+        deciding = np.full(N_STATES, len(self.branches), dtype=np.int64)
+        for i, branch in enumerate(self.branches):
+            fires = branch.condition.holds(_ALL_LEVELS) & (deciding == len(self.branches))
             table[fires] = branch.phase
-            decided |= fires
+            deciding[fires] = i
         table.setflags(write=False)
+        deciding.setflags(write=False)
         object.__setattr__(self, "_table", table)
+        object.__setattr__(self, "_deciding", deciding)
+
+    def deciding_branch(self) -> np.ndarray:
+        """Branch deciding each state, shape ``(81,)``; ``len(branches)`` stands for the else."""
+        return self._deciding.copy()
+
+    def unreachable_branches(self) -> tuple[int, ...]:
+        """0-based indices of branches that decide no state (earlier branches cover them)."""
+        used = np.bincount(self._deciding, minlength=len(self.branches) + 1)
+        return tuple(int(i) for i in np.flatnonzero(used[:-1] == 0))
 
     def policy_table(self) -> np.ndarray:
         """The 0-based phase chosen in each of the 81 states, shape ``(81,)``, int64 (a copy)."""
