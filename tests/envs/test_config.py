@@ -31,6 +31,7 @@ from mairl.errors import ValidationError
         ({"arrival_process": "bernoulli", "arrival_rate": 1.5}, "Bernoulli"),
         ({"horizon": 0}, "horizon"),
         ({"entry_buffer": 0}, "entry_buffer"),
+        ({"destination_weights": "north"}, "destination_weights"),
     ],
 )
 def test_bad_values_are_named(kwargs: dict, match: str) -> None:
@@ -41,6 +42,8 @@ def test_bad_values_are_named(kwargs: dict, match: str) -> None:
 def test_wrong_types() -> None:
     with pytest.raises(TypeError, match="rows"):
         GridConfig(rows=2.5)  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="ramp_rate"):
+        GridConfig(ramp_rate="high")  # type: ignore[arg-type]
     with pytest.raises(TypeError, match="lanes"):
         GridConfig(lanes=True)  # type: ignore[arg-type]
 
@@ -54,12 +57,12 @@ def test_unknown_keys_are_named() -> None:
 
 def test_destination_weights_are_checked() -> None:
     with pytest.raises(ValidationError, match=r"shape \(8,\) or \(8, 8\)"):
-        TrafficSim(GridConfig(destination_weights=[1.0, 2.0]))
+        GridConfig(destination_weights=[1.0, 2.0])
     with pytest.raises(ValidationError, match="no possible exit"):
-        TrafficSim(GridConfig(destination_weights=[1.0] + [0.0] * 7))
+        GridConfig(destination_weights=[1.0] + [0.0] * 7)
     diag = [[1.0 if i == j else 0.5 for j in range(8)] for i in range(8)]
     with pytest.raises(ValidationError, match="diagonal"):
-        TrafficSim(GridConfig(destination_weights=diag))
+        GridConfig(destination_weights=diag)
 
 
 def test_bad_actions_and_batch() -> None:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 
 from mairl.envs.traffic import GridConfig, TrafficSim, parallel_env
-from mairl.envs.traffic.network import build_network
 from mairl.envs.traffic.sim import destination_cdf
 
 
@@ -52,8 +51,7 @@ def test_batch_members_match_single_runs_and_threads() -> None:
 
 
 def test_destinations_never_u_turn_and_follow_weights() -> None:
-    net = build_network(GridConfig())
-    cdf = destination_cdf(net, None)
+    cdf = destination_cdf(GridConfig())
     probs = np.diff(np.concatenate([np.zeros((8, 1)), cdf], axis=1), axis=1)
     np.testing.assert_allclose(np.diag(probs), 0.0)
     np.testing.assert_allclose(probs[~np.eye(8, dtype=bool)], 1 / 7)

@@ -6,6 +6,8 @@ import itertools
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mairl.envs.traffic import GridConfig, TrafficSim
 from mairl.envs.traffic.network import EAST, NORTH, SOUTH, WEST
@@ -156,3 +158,37 @@ def test_arrival_processes_have_their_rates(process: str, var_ratio: float) -> N
     assert abs(counts.mean() - mean) < 5 * np.sqrt(mean / steps)
     expected_var = mean * var_ratio  # Bernoulli: 4 p (1 - p) = 0.7 * mean at p = 0.3
     assert abs(counts.var() / expected_var - 1) < 0.06
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    rows=st.integers(1, 3),
+    cols=st.integers(1, 3),
+    rate=st.floats(0.0, 0.8),
+    lanes=st.integers(1, 3),
+    length=st.floats(8.0, 120.0),
+    step_seconds=st.sampled_from([0.5, 1.0, 3.0]),
+    lost=st.floats(0.0, 6.0),
+    saturation=st.floats(0.2, 2.5),
+    process=st.sampled_from(["poisson", "bernoulli"]),
+    buffer=st.integers(1, 30),
+    seed=st.integers(0, 2**32),
+)
+def test_invariants_hold_for_any_configuration(
+    rows, cols, rate, lanes, length, step_seconds, lost, saturation, process, buffer, seed
+) -> None:
+    if process == "bernoulli":
+        rate = min(rate, 1.0 / step_seconds)
+    cfg = GridConfig(
+        rows=rows, cols=cols, arrival_rate=rate, ramp_rate=None, lanes=lanes,
+        link_length=length, boundary_length=length, step_seconds=step_seconds, lost_time=lost,
+        saturation_flow=saturation, arrival_process=process, entry_buffer=buffer,
+    )  # fmt: skip
+    sim = TrafficSim(cfg, seed=seed)
+    rng = np.random.default_rng(seed)
+    for t in range(150):
+        sim.step(rng.integers(0, 4, size=rows * cols) if t % 5 == 0 else sim.phase[0])
+        check_invariants(sim)
+        m = sim.measures()
+        if m["exited"]:
+            assert m["mean_delay"] >= 0.0

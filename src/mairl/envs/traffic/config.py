@@ -137,6 +137,7 @@ class GridConfig:
             _choice("reward", self.reward, BUILTIN_REWARDS)
         self._check_thresholds()
         self._check_rates()
+        self.destination_matrix()  # raises on bad destination_weights
         if self.saturation_flow * self.step_seconds > 16:
             raise ValidationError(
                 f"saturation_flow * step_seconds = {self.saturation_flow * self.step_seconds}"
@@ -171,6 +172,10 @@ class GridConfig:
         if not np.all(np.isfinite(arr)) or np.any(arr < 0):
             raise ValidationError(f"arrival_rate must be finite and >= 0; got {arr.tolist()}")
         if self.ramp_rate is not None:
+            if isinstance(self.ramp_rate, bool) or not isinstance(
+                self.ramp_rate, (int, float, np.integer, np.floating)
+            ):
+                raise TypeError(f"ramp_rate must be a number or None; got {self.ramp_rate!r}")
             ramp = float(self.ramp_rate)
             if not math.isfinite(ramp) or ramp < 0:
                 raise ValidationError(f"ramp_rate must be finite and >= 0; got {self.ramp_rate!r}")
@@ -208,6 +213,46 @@ class GridConfig:
 
             rates[ramp_entries(self.rows, self.cols)] = float(ramp)
         return rates
+
+    def destination_matrix(self) -> np.ndarray:
+        """Destination weights, shape (n_entries, n_exits), zero on the diagonal.
+
+        Row e weighs the exits for vehicles from entry e; exit e is entry e's own boundary
+        point, which is never a destination.
+        """
+        k = 2 * (self.rows + self.cols)
+        weights = self.destination_weights
+        if weights is None:
+            w = np.ones((k, k))
+        else:
+            try:
+                w = np.array(weights, dtype=float)
+            except (TypeError, ValueError):
+                raise ValidationError(
+                    f"destination_weights must be numbers; got {weights!r}"
+                ) from None
+            if w.shape == (k,):
+                w = np.broadcast_to(w, (k, k)).copy()
+            elif w.shape == (k, k):
+                if np.any(np.diag(w) != 0):
+                    raise ValidationError(
+                        "destination_weights[e, e] must be 0 (a vehicle cannot leave where it"
+                        f" entered); got diagonal {np.diag(w).tolist()}"
+                    )
+            else:
+                raise ValidationError(
+                    f"destination_weights must have shape ({k},) or ({k}, {k}); got {w.shape}"
+                )
+            if not np.all(np.isfinite(w)) or np.any(w < 0):
+                raise ValidationError(
+                    f"destination_weights must be finite and >= 0; got {w.tolist()}"
+                )
+        np.fill_diagonal(w, 0.0)
+        totals = w.sum(axis=1)
+        if np.any(totals <= 0):
+            bad = np.flatnonzero(totals <= 0).tolist()
+            raise ValidationError(f"destination_weights give entries {bad} no possible exit")
+        return w
 
     def replace(self, **changes: Any) -> GridConfig:
         return dataclasses.replace(self, **changes)

@@ -19,44 +19,16 @@ from mairl.envs.traffic.network import (
     PHASE_MOVES,
     PHASE_N_MOVES,
     PHASE_SIDES,
-    TrafficNetwork,
     build_network,
 )
 from mairl.errors import ValidationError
 
 
-def destination_cdf(net: TrafficNetwork, weights: Any) -> np.ndarray:
-    """Row-wise cumulative destination probabilities, shape (K, K).
-
-    ``weights`` None (uniform over the other exits), shape (K,) (one weight per exit,
-    the entry's own point removed) or (K, K) (row = entry; the diagonal must be 0).
-    """
-    k = net.n_boundary
-    if weights is None:
-        w = np.ones((k, k))
-    else:
-        w = np.asarray(weights, dtype=float)
-        if w.shape == (k,):
-            w = np.broadcast_to(w, (k, k)).copy()
-        elif w.shape == (k, k):
-            if np.any(np.diag(w) != 0):
-                raise ValidationError(
-                    "destination_weights[e, e] must be 0 (a vehicle cannot leave where it"
-                    f" entered); got diagonal {np.diag(w).tolist()}"
-                )
-        else:
-            raise ValidationError(
-                f"destination_weights must have shape ({k},) or ({k}, {k}); got {w.shape}"
-            )
-        if not np.all(np.isfinite(w)) or np.any(w < 0):
-            raise ValidationError("destination_weights must be finite and >= 0")
-    np.fill_diagonal(w, 0.0)
-    totals = w.sum(axis=1)
-    if np.any(totals <= 0):
-        bad = np.flatnonzero(totals <= 0).tolist()
-        raise ValidationError(f"destination_weights give entries {bad} no possible exit")
-    cdf = np.cumsum(w / totals[:, None], axis=1)
-    for e in range(k):  # guard against rounding: the last reachable exit closes at 1
+def destination_cdf(config: GridConfig) -> np.ndarray:
+    """Row-wise cumulative destination probabilities of ``config``, shape (K, K)."""
+    w = config.destination_matrix()
+    cdf = np.cumsum(w / w.sum(axis=1, keepdims=True), axis=1)
+    for e in range(w.shape[0]):  # guard against rounding: the last reachable exit closes at 1
         last = int(np.flatnonzero(w[e] > 0)[-1])
         cdf[e, last:] = 1.0
     return cdf
@@ -107,7 +79,7 @@ class TrafficSim:
             [net.n_nodes, net.n_boundary, cfg.lost_steps, cfg.arrival_process == "bernoulli",
              count_queue], dtype=np.int64,
         )  # fmt: skip
-        self.dest_cdf = destination_cdf(net, cfg.destination_weights)
+        self.dest_cdf = destination_cdf(cfg)
         self._static = (
             static_i, net.link_ff, net.link_cap, net.downstream, net.route_move, net.entry_link,
             net.exit_link, net.route_ff, PHASE_SIDES, PHASE_MOVES, PHASE_N_MOVES, lam,

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from gymnasium import spaces
 
 from mairl.envs.traffic.state_codec import N_LEVELS, N_PHASES, N_STATES
 
-if False:  # pragma: no cover - typing only, avoids an import cycle at runtime
+if TYPE_CHECKING:
     from mairl.envs.traffic.sim import TrafficSim
 
 
