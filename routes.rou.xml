@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 08:06:47.115517 by Eclipse SUMO randomTrips.py v1.28.0
+<!-- generated on 2026-12-13 08:18:04.670173 by Eclipse SUMO randomTrips.py v1.28.0
 <configuration>
-    <net-file value="/tmp/tmpvebjam5l/grid.net.xml"/>
-    <output-trip-file value="/tmp/tmpvebjam5l/trips.rou.xml"/>
+    <net-file value="/tmp/tmpxpw_rdzu/grid.net.xml"/>
+    <output-trip-file value="/tmp/tmpxpw_rdzu/trips.rou.xml"/>
     <fringe-factor value="max"/>
     <seed value="1"/>
     <min-distance value="100.0"/>
@@ -12,12 +12,12 @@
 </configuration>
 -->
 
-<!-- generated on 2026-12-13T08:06:47.064452+00:00 by Eclipse SUMO duarouter 1.28.0
+<!-- generated on 2026-12-13T08:18:04.583438+00:00 by Eclipse SUMO duarouter 1.28.0
 <duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
 
     <input>
-        <net-file value="/tmp/tmpvebjam5l/grid.net.xml"/>
-        <route-files value="/tmp/tmpvebjam5l/trips.rou.xml"/>
+        <net-file value="/tmp/tmpxpw_rdzu/grid.net.xml"/>
+        <route-files value="/tmp/tmpxpw_rdzu/trips.rou.xml"/>
     </input>
 
     <output>

@@ -33,6 +33,34 @@ from mairl.envs.traffic import GridConfig, TrafficSim, parallel_env
 RESULTS = Path(__file__).resolve().parent / "results" / "sim.json"
 
 
+class _Timer:
+    """Wall and process-CPU seconds of a block (CPU time is less hurt by other load)."""
+
+    def __enter__(self) -> _Timer:
+        self.wall, self.cpu = time.perf_counter(), time.process_time()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.wall = time.perf_counter() - self.wall
+        self.cpu = time.process_time() - self.cpu
+
+
+def _row(case: str, grid: str, signals: int, steps: int, timer: _Timer, vehicles: int,
+         **extra: Any) -> dict[str, Any]:  # fmt: skip
+    return {
+        "case": case,
+        "grid": grid,
+        "steps": steps,
+        "seconds": timer.wall,
+        "cpu_seconds": timer.cpu,
+        "intersection_steps_per_s": signals * steps / timer.wall,
+        "intersection_steps_per_cpu_s": signals * steps / timer.cpu,
+        "env_steps_per_s": steps / timer.wall,
+        "vehicles_in_network": vehicles,
+        **extra,
+    }
+
+
 def _rotation(t: int, shape: tuple[int, ...]) -> np.ndarray:
     return np.full(shape, (t // 15) % 4, np.int64)
 
@@ -44,20 +72,12 @@ def bench_core(rows: int, cols: int, *, batch: int, parallel: bool, steps: int) 
     for t in range(300):  # compile and load the network
         sim.step(_rotation(t, shape))
     acts = [_rotation(t, shape) for t in range(300, 300 + steps)]
-    start = time.perf_counter()
-    for a in acts:
-        sim.step(a)
-    seconds = time.perf_counter() - start
-    m = sim.measures(0)
-    return {
-        "case": f"core kernel, B={batch}" + (" threaded" if parallel else ""),
-        "grid": f"{rows}x{cols}",
-        "steps": steps * batch,
-        "seconds": seconds,
-        "intersection_steps_per_s": rows * cols * steps * batch / seconds,
-        "env_steps_per_s": steps * batch / seconds,
-        "vehicles_in_network": m["in_network"],
-    }
+    with _Timer() as timer:
+        for a in acts:
+            sim.step(a)
+    case = f"core kernel, B={batch}" + (" threaded" if parallel else "")
+    return _row(case, f"{rows}x{cols}", rows * cols, steps * batch, timer,
+                sim.measures(0)["in_network"])  # fmt: skip
 
 
 def bench_pettingzoo(steps: int) -> dict[str, Any]:
@@ -68,22 +88,14 @@ def bench_pettingzoo(steps: int) -> dict[str, Any]:
     for k in range(300):
         env.step(dict(zip(agents, draws[k], strict=True)))
     in_network = 0
-    start = time.perf_counter()
-    for k in range(300, 300 + steps):
-        _obs, _rew, _term, _trunc, infos = env.step(dict(zip(agents, draws[k], strict=True)))
-        if not env.agents:
-            in_network = infos["S1"]["in_network"]
-            env.reset()
-    seconds = time.perf_counter() - start
-    return {
-        "case": "PettingZoo ParallelEnv, random policy",
-        "grid": "2x2",
-        "steps": steps,
-        "seconds": seconds,
-        "intersection_steps_per_s": 4 * steps / seconds,
-        "env_steps_per_s": steps / seconds,
-        "vehicles_in_network": in_network or env.sim.measures(0)["in_network"],
-    }
+    with _Timer() as timer:
+        for k in range(300, 300 + steps):
+            _obs, _rew, _te, _tr, infos = env.step(dict(zip(agents, draws[k], strict=True)))
+            if not env.agents:
+                in_network = infos["S1"]["in_network"]
+                env.reset()
+    vehicles = in_network or env.sim.measures(0)["in_network"]
+    return _row("PettingZoo ParallelEnv, random policy", "2x2", 4, steps, timer, vehicles)
 
 
 def bench_sumo(rows: int, cols: int, *, steps: int, warmup: int) -> dict[str, Any]:
@@ -118,23 +130,15 @@ def bench_sumo(rows: int, cols: int, *, steps: int, warmup: int) -> dict[str, An
         try:
             for _ in range(warmup):
                 libsumo.simulationStep()
-            start = time.perf_counter()
-            for _ in range(steps):
-                libsumo.simulationStep()
-            seconds = time.perf_counter() - start
+            with _Timer() as timer:
+                for _ in range(steps):
+                    libsumo.simulationStep()
             in_network = libsumo.vehicle.getIDCount()
             n_tls = len(libsumo.trafficlight.getIDList())
         finally:
             libsumo.close()
-    return {
-        **row,
-        "steps": steps,
-        "seconds": seconds,
-        "intersection_steps_per_s": n_tls * steps / seconds,
-        "env_steps_per_s": steps / seconds,
-        "vehicles_in_network": in_network,
-        "note": f"{n_tls} signals, demand {total_rate:.2f} veh/s",
-    }
+    note = f"{n_tls} signals, demand {total_rate:.2f} veh/s"
+    return _row(row["case"], row["grid"], n_tls, steps, timer, in_network, note=note)
 
 
 def _safe(fn: Any, *args: Any, **kwargs: Any) -> dict[str, Any]:
@@ -150,6 +154,7 @@ def main() -> None:
     args = parser.parse_args()
     scale = 0.1 if args.quick else 1.0
     big = max(20, int(600 * scale))
+    load_before = os.getloadavg()
     rows = [
         bench_core(32, 32, batch=1, parallel=False, steps=big),
         bench_core(32, 32, batch=4, parallel=False, steps=big // 2),
@@ -159,21 +164,29 @@ def main() -> None:
         _safe(bench_sumo, 32, 32, steps=max(10, int(200 * scale)), warmup=300),
         _safe(bench_sumo, 2, 2, steps=int(20_000 * scale), warmup=300),
     ]
-    header = f"{'case':42s} {'grid':6s} {'int.-steps/s':>14s} {'env steps/s':>12s} {'veh.':>6s}"
+    header = (f"{'case':40s} {'grid':6s} {'int.-steps/s':>13s} {'per CPU s':>13s} "
+              f"{'env steps/s':>12s} {'veh.':>6s}")  # fmt: skip
     print(header)
     print("-" * len(header))
     for r in rows:
         if "intersection_steps_per_s" in r:
-            print(f"{r['case']:42s} {r['grid']:6s} {r['intersection_steps_per_s']:14,.0f} "
-                  f"{r['env_steps_per_s']:12,.0f} {r['vehicles_in_network']:6d}")  # fmt: skip
+            print(f"{r['case']:40s} {r['grid']:6s} {r['intersection_steps_per_s']:13,.0f} "
+                  f"{r['intersection_steps_per_cpu_s']:13,.0f} {r['env_steps_per_s']:12,.0f} "
+                  f"{r['vehicles_in_network']:6d}")  # fmt: skip
         else:
-            print(f"{r['case']:42s} {r['grid']:6s} {r.get('note', '')}")
+            print(f"{r['case']:40s} {r['grid']:6s} {r.get('note', '')}")
+    print(
+        f"load average before / after: {load_before[0]:.1f} / {os.getloadavg()[0]:.1f} "
+        f"on {os.cpu_count()} CPUs ('per CPU s' counts this process's CPU time, all threads)"
+    )
     payload = {
         "machine": {
             "python": platform.python_version(),
             "cpus": os.cpu_count(),
             "platform": platform.platform(),
         },
+        "load_average_before": load_before,
+        "load_average_after": os.getloadavg(),
         "quick": args.quick,
         "rows": rows,
     }

@@ -116,9 +116,9 @@ class TrafficParallelEnv(ParallelEnv):
     def _infos(self) -> dict[str, dict[str, Any]]:
         sim = self.sim
         totals = sim.measures(0)
-        counts = sim.phase_counts[0].copy()
-        pressure = sim.phase_pressure[0].copy()
+        counts = sim.phase_counts[0].copy()  # one copy per array; agents get row views
         queues = sim.phase_queues[0].copy()
+        pressure = sim.phase_pressure[0].copy()
         phase = sim.phase[0].tolist()
         tip = sim.time_in_phase[0].tolist()
         lost = sim.lost_left[0].tolist()

@@ -42,8 +42,9 @@ class TrafficSim:
     ``phase``, ``time_in_phase``, ``lost_left``, ``agent_waiting`` (B, n),
     ``phase_counts`` / ``phase_queues`` (B, n, 4) int, ``phase_pressure`` (B, n, 4)
     float, ``levels`` (B, n, 4), ``obs_index`` (B, n) and ``stats`` (B, kernel.N_STATS)
-    describe the state; ``measures(b)`` turns them into a dict. ``parallel`` steps the
-    batch on several threads (default: when B > 1).
+    describe the state; ``measures(b)`` turns them into a dict. ``parallel=True`` steps
+    the batch on Numba threads (worth it on an idle multi-core machine only: a thread
+    that loses its core stalls the whole step).
     """
 
     def __init__(
@@ -51,7 +52,7 @@ class TrafficSim:
         config: GridConfig | None = None,
         *,
         batch_size: int = 1,
-        parallel: bool | None = None,
+        parallel: bool = False,
         seed: int | None = None,
     ) -> None:
         if isinstance(batch_size, bool) or not isinstance(batch_size, (int, np.integer)):
@@ -62,8 +63,7 @@ class TrafficSim:
         self.net = build_network(self.config)
         self.batch_size = int(batch_size)
         self.n_agents = self.config.n_agents
-        self._kernel = K.step_parallel if (parallel or (parallel is None and batch_size > 1)) \
-            else K.step_serial  # fmt: skip
+        self._kernel = K.step_parallel if parallel else K.step_serial
         self._build_static()
         self._allocate()
         self._rng_ready = False
@@ -204,25 +204,25 @@ class TrafficSim:
         State: ``in_network`` (vehicles on links), ``waiting`` (queued at stop lines,
         all intersections), ``buffered`` (waiting to enter), ``time`` (steps).
         """
-        s = self.stats[b]
+        s = self.stats[b].tolist()  # one conversion; the dict below indexes a list
         dt = self.config.step_seconds
-        done = int(s[K.EXITED])
+        done = s[K.EXITED]
         return {
             "time": int(self.clock[b]),
-            "arrivals": int(s[K.ARRIVALS]),
-            "entered": int(s[K.ENTERED]),
+            "arrivals": s[K.ARRIVALS],
+            "entered": s[K.ENTERED],
             "exited": done,
-            "dropped": int(s[K.DROPPED]),
-            "in_network": int(s[K.IN_NETWORK]),
-            "waiting": int(s[K.WAITING]),
-            "buffered": int(s[K.BUFFERED]),
-            "step_arrivals": int(s[K.STEP_ARRIVALS]),
-            "step_entered": int(s[K.STEP_ENTERED]),
-            "throughput": int(s[K.STEP_EXITED]),
-            "step_travel_time": float(s[K.STEP_TRAVEL]) * dt,
-            "step_delay": float(s[K.STEP_DELAY]) * dt,
-            "mean_travel_time": float(s[K.TRAVEL_TOTAL]) * dt / done if done else 0.0,
-            "mean_delay": float(s[K.DELAY_TOTAL]) * dt / done if done else 0.0,
+            "dropped": s[K.DROPPED],
+            "in_network": s[K.IN_NETWORK],
+            "waiting": s[K.WAITING],
+            "buffered": s[K.BUFFERED],
+            "step_arrivals": s[K.STEP_ARRIVALS],
+            "step_entered": s[K.STEP_ENTERED],
+            "throughput": s[K.STEP_EXITED],
+            "step_travel_time": s[K.STEP_TRAVEL] * dt,
+            "step_delay": s[K.STEP_DELAY] * dt,
+            "mean_travel_time": s[K.TRAVEL_TOTAL] * dt / done if done else 0.0,
+            "mean_delay": s[K.DELAY_TOTAL] * dt / done if done else 0.0,
         }
 
     def free_flow_time(self, entry: int, exit_: int) -> float:
