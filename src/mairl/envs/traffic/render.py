@@ -24,13 +24,20 @@ MOVING = (70, 140, 230)
 GREEN, CYAN, AMBER, RED = (40, 220, 60), (40, 220, 220), (250, 190, 20), (160, 20, 20)
 
 
-def render_frame(sim: Any, b: int = 0, *, cell: int = 96) -> np.ndarray:
+def render_frame(sim: Any, b: int = 0, *, cell: int | None = None) -> np.ndarray:
     """Frame of simulation ``b`` of ``sim``: uint8 array (H, W, 3).
 
     ``H = (rows + 1) * cell`` and ``W = (cols + 1) * cell``; ``cell`` is the distance
-    in pixels between neighbouring intersections.
+    in pixels between neighbouring intersections (default: 96, smaller for big grids so
+    that a frame stays under about 800 pixels, but at least 24).
     """
     rows, cols = sim.config.rows, sim.config.cols
+    if cell is None:
+        cell = max(24, min(96, 800 // (max(rows, cols) + 1)))
+    if cell < 12:
+        from mairl.errors import ValidationError
+
+        raise ValidationError(f"cell must be at least 12 pixels; got {cell}")
     img = np.empty(((rows + 1) * cell, (cols + 1) * cell, 3), np.uint8)
     img[:] = BACKGROUND
     half = max(2, cell // 12)  # half the road width; one lane per direction is drawn
