@@ -77,7 +77,8 @@ class GridConfig:
     queued at the stop line), discretised by ``thresholds=(t1, t2)`` to low
     (< t1), medium (< t2) and high. ``observation`` is ``"index"`` (Discrete(81)),
     ``"levels"`` (MultiDiscrete([3]*4)) or ``"counts"``. ``reward`` is ``"queue"``,
-    ``"pressure"``, ``"delay"`` or a callable ``f(sim) -> array (n_agents,)``.
+    ``"pressure"``, ``"delay"`` or a callable ``f(sim) -> array (B, n_agents)``
+    (see ``mairl.envs.traffic.rewards``).
     ``horizon`` steps end an episode by truncation.
     """
 

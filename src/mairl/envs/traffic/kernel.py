@@ -1,6 +1,6 @@
 """Numba kernels of the grid simulator: one call advances B simulations by one step.
 
-All state lives in flat arrays with a leading batch axis ``B`` (see ``SimState``);
+All state lives in flat arrays with a leading batch axis ``B`` (``TrafficSim._state``);
 vehicle ids sit in ring buffers (one travel section per link, one queue per link and
 movement). One step at time ``t`` runs, for every simulation:
 
