@@ -112,6 +112,8 @@ def test_truncation_at_horizon_and_errors() -> None:
         env.step({"S1": 0, "S2": 0, "S4": 0})
     with pytest.raises(ValueError, match="S2"):
         env.step({"S1": 0, "S2": 7, "S3": 0, "S4": 0})
+    with pytest.raises(TypeError, match="S4"):
+        env.step({"S1": 0, "S2": 1, "S3": 0, "S4": 1.5})
 
 
 def test_render_and_gif(tmp_path: Path) -> None:

@@ -17,6 +17,7 @@ measures (``TrafficSim.measures``) in ``info`` with the per-agent arrays ``phase
 
 from __future__ import annotations
 
+import operator
 from typing import Any
 
 import gymnasium as gym
@@ -109,6 +110,8 @@ class TrafficGridEnv(_GridBase):
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         act = np.asarray(action)
+        if act.dtype.kind not in "iu":
+            raise TypeError(f"action must be integers; got dtype {act.dtype}")
         if act.shape != (self.config.n_agents,):
             raise ValidationError(
                 f"action must have shape ({self.config.n_agents},); got {act.shape}"
@@ -159,7 +162,10 @@ class IntersectionEnv(_GridBase):
         return int(obs) if obs.ndim == 0 else obs
 
     def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
-        a = int(action)
+        try:
+            a = operator.index(action)
+        except TypeError:
+            raise TypeError(f"action must be an int in 0..3; got {action!r}") from None
         if not 0 <= a <= 3:
             raise ValidationError(f"action must be in 0..3; got {action!r}")
         t = int(self.sim.clock[0])

@@ -20,6 +20,7 @@ queue / capacity of the approach minus occupancy / capacity of the downstream li
 
 from __future__ import annotations
 
+import operator
 from typing import Any
 
 import numpy as np
@@ -88,9 +89,13 @@ class TrafficParallelEnv(ParallelEnv):
         acts = self._actions[0]
         for i, agent in enumerate(self.possible_agents):
             try:
-                a = actions[agent]
+                a = operator.index(actions[agent])
             except KeyError:
                 raise ValidationError(f"actions has no entry for agent {agent!r}") from None
+            except TypeError:
+                raise TypeError(
+                    f"action of {agent} must be an int; got {actions[agent]!r}"
+                ) from None
             if not 0 <= a <= 3:
                 raise ValidationError(f"action of {agent} must be in 0..3; got {a!r}")
             acts[i] = a
