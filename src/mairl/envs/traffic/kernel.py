@@ -53,7 +53,7 @@ def _uniform(rng, b):
 def _step_one(
     b, actions, static_i, link_ff, link_cap, downstream, route_move, entry_link, exit_link,
     route_ff, phase_sides, phase_moves, phase_n, lam, exp_neg_lam, dest_cdf, sat,
-    thresholds, clock, rng, phase, lost_left, time_in_phase, credit,
+    thresholds, level_weights, clock, rng, phase, lost_left, time_in_phase, credit,
     tr_data, tr_head, tr_cnt, q_data, q_head, q_cnt, mov_cnt, occ, left,
     v_ready, v_gen, v_dest, v_orig, free_stack, free_top,
     buf_gen, buf_dest, buf_head, buf_cnt, stats, agent_wait, phase_counts, phase_queue,
@@ -199,8 +199,8 @@ def _step_one(
     # 6. measures and observations
     _measure(
         b, n_nodes, n_bound, count_queue, link_cap, downstream, n_in, phase_sides, phase_moves,
-        phase_n, thresholds, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats, agent_wait,
-        phase_counts, phase_queue, phase_pressure, levels, obs_index,
+        phase_n, thresholds, level_weights, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats,
+        agent_wait, phase_counts, phase_queue, phase_pressure, levels, obs_index,
     )  # fmt: skip
     clock[b] = t + 1
 
@@ -208,7 +208,7 @@ def _step_one(
 @nb.njit(cache=True)
 def _measure(
     b, n_nodes, n_bound, count_queue, link_cap, downstream, n_in, phase_sides, phase_moves,
-    phase_n, thresholds, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats, agent_wait,
+    phase_n, thresholds, level_weights, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats, agent_wait,
     phase_counts, phase_queue, phase_pressure, levels, obs_index,
 ):  # fmt: skip
     total_wait = 0
@@ -249,7 +249,7 @@ def _measure(
             if count >= thresholds[1]:
                 level = 2
             levels[b, i, p] = level
-            index = index * 3 + level
+            index += level * level_weights[p]
         obs_index[b, i] = index
     stats[b, WAITING] = total_wait
     stats[b, IN_NETWORK] = in_network
@@ -269,14 +269,15 @@ def step_parallel(actions, static, state, out):
 
 @nb.njit(cache=True)
 def measure_all(static_i, link_cap, downstream, exit_link, phase_sides, phase_moves, phase_n,
-                thresholds, occ, q_cnt, mov_cnt, buf_cnt, stats, agent_wait, phase_counts,
-                phase_queue, phase_pressure, levels, obs_index):  # fmt: skip
+                thresholds, level_weights, occ, q_cnt, mov_cnt, buf_cnt, stats, agent_wait,
+                phase_counts, phase_queue, phase_pressure, levels, obs_index):  # fmt: skip
     """Recompute measures and observations without advancing time (after a reset)."""
     n_nodes, n_bound, count_queue = static_i[0], static_i[1], static_i[4]
     for b in range(occ.shape[0]):
         stats[b, BUFFERED] = 0
         _measure(
             b, n_nodes, n_bound, count_queue, link_cap, downstream, 4 * n_nodes, phase_sides,
-            phase_moves, phase_n, thresholds, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats,
-            agent_wait, phase_counts, phase_queue, phase_pressure, levels, obs_index,
+            phase_moves, phase_n, thresholds, level_weights, occ, q_cnt, mov_cnt, buf_cnt,
+            exit_link, stats, agent_wait, phase_counts, phase_queue, phase_pressure, levels,
+            obs_index,
         )  # fmt: skip

@@ -21,7 +21,15 @@ from mairl.envs.traffic.network import (
     PHASE_SIDES,
     build_network,
 )
+from mairl.envs.traffic.state_codec import encode_levels
 from mairl.errors import ValidationError
+
+
+def level_weights() -> np.ndarray:
+    """Weight of each phase's level in the state index, shape (4,), taken from
+    ``state_codec.encode_levels`` (which is linear in the levels), so that the kernel's
+    index is the codec's by construction."""
+    return np.array([encode_levels(row) for row in np.eye(4, dtype=np.int64)], dtype=np.int64)
 
 
 def destination_cdf(config: GridConfig) -> np.ndarray:
@@ -84,6 +92,7 @@ class TrafficSim:
             static_i, net.link_ff, net.link_cap, net.downstream, net.route_move, net.entry_link,
             net.exit_link, net.route_ff, PHASE_SIDES, PHASE_MOVES, PHASE_N_MOVES, lam,
             np.exp(-lam), self.dest_cdf, float(sat), np.asarray(cfg.thresholds, dtype=float),
+            level_weights(),
         )  # fmt: skip
         n_in = 4 * net.n_nodes
         per_step = math.ceil(max(1.0, sat))
@@ -150,7 +159,7 @@ class TrafficSim:
     def _remeasure(self) -> None:
         s = self._static
         K.measure_all(
-            s[0], s[2], s[3], s[6], s[8], s[9], s[10], s[15], self.occ, self.q_cnt,
+            s[0], s[2], s[3], s[6], s[8], s[9], s[10], s[15], s[16], self.occ, self.q_cnt,
             self.mov_cnt, self.buf_cnt, *self._out,
         )  # fmt: skip
 
