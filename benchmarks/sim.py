@@ -75,6 +75,7 @@ def bench_core(rows: int, cols: int, *, batch: int, parallel: bool, steps: int) 
     with _Timer() as timer:
         for a in acts:
             sim.step(a)
+    sim.close()
     case = f"core kernel, B={batch}" + (" threaded" if parallel else "")
     return _row(case, f"{rows}x{cols}", rows * cols, steps * batch, timer,
                 sim.measures(0)["in_network"])  # fmt: skip

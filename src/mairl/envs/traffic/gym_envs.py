@@ -72,6 +72,9 @@ class _GridBase(gym.Env):
         rewards = np.asarray(self._reward_fn(self.sim), dtype=float)[0]
         return rewards, int(self.sim.clock[0]) >= self.config.horizon
 
+    def close(self) -> None:
+        self.sim.close()
+
     def render(self) -> np.ndarray | None:
         if self.render_mode != "rgb_array":
             return None

@@ -17,8 +17,10 @@ movement). One step at time ``t`` runs, for every simulation:
    join the entry buffer, which then fills the entry link up to its capacity;
 6. measures and observations.
 
-Randomness: a splitmix64 stream per simulation (state ``rng``), seeded from NumPy's
-``SeedSequence`` by the caller, so a seed fixes the trajectory whatever B is.
+Batches run serially in one call, or split into ranges stepped on Python threads
+(``step_range`` releases the GIL). Randomness: a splitmix64 stream per simulation
+(state ``rng``), seeded from NumPy's ``SeedSequence`` by the caller, so a seed fixes
+the trajectory whatever B is.
 """
 
 from __future__ import annotations
@@ -255,15 +257,11 @@ def _measure(
     stats[b, IN_NETWORK] = in_network
 
 
-@nb.njit(cache=True)
-def step_serial(actions, static, state, out):
-    for b in range(actions.shape[0]):
-        _step_one(b, actions, *static, *state, *out)
-
-
-@nb.njit(cache=True, parallel=True)
-def step_parallel(actions, static, state, out):
-    for b in nb.prange(actions.shape[0]):
+@nb.njit(cache=True, nogil=True)
+def step_range(lo, hi, actions, static, state, out):
+    """Advance simulations ``lo`` .. ``hi - 1``; releases the GIL, so disjoint ranges can
+    run on Python threads at once (each simulation touches only its own rows)."""
+    for b in range(lo, hi):
         _step_one(b, actions, *static, *state, *out)
 
 

@@ -63,7 +63,7 @@ class TrafficParallelEnv(ParallelEnv):
         self.observation_spaces = {a: obs_space for a in self.possible_agents}
         self.action_spaces = {a: spaces.Discrete(4) for a in self.possible_agents}
         self._reward = resolve_reward(self.config.reward)
-        self._actions = np.zeros((1, self.config.n_agents), np.int64)
+        self._actions = self.sim._actions  # written in place, then the kernel runs
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
 
     def observation_space(self, agent: str) -> spaces.Space[Any]:
@@ -100,7 +100,7 @@ class TrafficParallelEnv(ParallelEnv):
                 raise ValidationError(f"action of {agent} must be in 0..3; got {a!r}")
             acts[i] = a
         sim = self.sim
-        sim._kernel(self._actions, sim._static, sim._state, sim._out)
+        sim._advance()
         rew = -sim.agent_waiting[0] if self._reward is queue_reward else self._reward(sim)[0]
         rewards = dict(zip(self.possible_agents, rew.astype(float).tolist(), strict=True))
         done = int(sim.clock[0]) >= self.config.horizon
@@ -150,7 +150,7 @@ class TrafficParallelEnv(ParallelEnv):
         return render_frame(self.sim)
 
     def close(self) -> None:
-        pass
+        self.sim.close()
 
 
 def parallel_env(

@@ -8,7 +8,10 @@ in the measures are in seconds.
 
 from __future__ import annotations
 
+import itertools
 import math
+import os
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -50,9 +53,9 @@ class TrafficSim:
     ``phase``, ``time_in_phase``, ``lost_left``, ``agent_waiting`` (B, n),
     ``phase_counts`` / ``phase_queues`` (B, n, 4) int, ``phase_pressure`` (B, n, 4)
     float, ``levels`` (B, n, 4), ``obs_index`` (B, n) and ``stats`` (B, kernel.N_STATS)
-    describe the state; ``measures(b)`` turns them into a dict. ``parallel=True`` steps
-    the batch on Numba threads (worth it on an idle multi-core machine only: a thread
-    that loses its core stalls the whole step).
+    describe the state; ``measures(b)`` turns them into a dict. ``parallel=True`` splits
+    the batch over one Python thread per CPU (the kernel releases the GIL); worth it for
+    big grids, where one step costs far more than a thread hand-off.
     """
 
     def __init__(
@@ -71,7 +74,10 @@ class TrafficSim:
         self.net = build_network(self.config)
         self.batch_size = int(batch_size)
         self.n_agents = self.config.n_agents
-        self._kernel = K.step_parallel if parallel else K.step_serial
+        threads = min(os.cpu_count() or 1, self.batch_size) if parallel else 1
+        bounds = np.linspace(0, self.batch_size, threads + 1).round().astype(int).tolist()
+        self._ranges = list(itertools.pairwise(bounds))
+        self._pool_executor: ThreadPoolExecutor | None = None
         self._build_static()
         self._allocate()
         self._rng_ready = False
@@ -178,7 +184,25 @@ class TrafficSim:
         if acts.min() < 0 or acts.max() > 3:
             raise ValidationError(f"actions must be in 0..3; got {acts.tolist()}")
         self._actions[:] = acts
-        self._kernel(self._actions, self._static, self._state, self._out)
+        self._advance()
+
+    def _advance(self) -> None:
+        """Run the kernel on ``self._actions`` (already validated)."""
+        if len(self._ranges) == 1:
+            K.step_range(0, self.batch_size, self._actions, self._static, self._state, self._out)
+            return
+        if self._pool_executor is None:
+            self._pool_executor = ThreadPoolExecutor(len(self._ranges), "mairl-sim")
+        args = (self._actions, self._static, self._state, self._out)
+        jobs = [self._pool_executor.submit(K.step_range, lo, hi, *args) for lo, hi in self._ranges]
+        for job in jobs:
+            job.result()
+
+    def close(self) -> None:
+        """Stop the worker threads of a threaded batch (a later step restarts them)."""
+        if self._pool_executor is not None:
+            self._pool_executor.shutdown()
+            self._pool_executor = None
 
     def add_vehicle(self, entry: int, exit_: int, *, batch: int = 0) -> None:
         """Queue one vehicle from ``entry`` to ``exit_`` in the entry buffer (tests, demos).
