@@ -78,10 +78,10 @@ def test_red_light_holds_and_lost_time_serves_nobody() -> None:
             assert sim.measures()["exited"] == 0
             assert sim.agent_waiting[0, 0] == (1 if t >= ff_entry else 0)
         green = np.array([0])
-        for _ in range(lost):  # lost time: queued, green chosen, nobody served
+        for j in range(lost):  # lost time: queued, green chosen, nobody served
             sim.step(green)
             assert sim.agent_waiting[0, 0] == 1
-            assert sim.lost_left[0, 0] >= 0
+            assert sim.lost_left[0, 0] == lost - 1 - j and sim.phase[0, 0] == 0
         sim.step(green)  # served now
         assert sim.agent_waiting[0, 0] == 0
         exit_step = _run_until_exit(sim, green) - 1
