@@ -30,6 +30,7 @@ from mairl.errors import ValidationError
         ({"arrival_process": "uniform"}, "arrival_process"),
         ({"arrival_process": "bernoulli", "arrival_rate": 1.5}, "Bernoulli"),
         ({"horizon": 0}, "horizon"),
+        ({"arrival_rate": 500.0}, "implausible"),
         ({"entry_buffer": 0}, "entry_buffer"),
         ({"destination_weights": "north"}, "destination_weights"),
     ],

@@ -180,8 +180,13 @@ class GridConfig:
             ramp = float(self.ramp_rate)
             if not math.isfinite(ramp) or ramp < 0:
                 raise ValidationError(f"ramp_rate must be finite and >= 0; got {self.ramp_rate!r}")
+        per_step = self.entry_rates() * self.step_seconds
+        if np.any(per_step > 100):
+            raise ValidationError(
+                "arrival rates above 100 vehicles per entry and step are implausible; got"
+                f" rate * step_seconds = {per_step.max()}"
+            )
         if self.arrival_process == "bernoulli":
-            per_step = self.entry_rates() * self.step_seconds
             if np.any(per_step > 1):
                 bad = per_step[per_step > 1].tolist()
                 raise ValidationError(
