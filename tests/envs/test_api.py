@@ -159,3 +159,7 @@ def test_callable_reward_is_used() -> None:
     env.reset()
     _o, rewards, *_ = env.step({"S1": 0, "S2": 1})
     assert rewards == {"S1": 7.0, "S2": 7.0}
+    bad = traffic.parallel_env(1, 2, seed=0, reward=lambda sim: np.ones(3))
+    bad.reset()
+    with pytest.raises(ValueError, match=r"shape \(1, 2\).*\(3,\)"):
+        bad.step({"S1": 0, "S2": 1})

@@ -69,7 +69,13 @@ class _GridBase(gym.Env):
 
     def _advance(self) -> tuple[np.ndarray, bool]:
         self.sim.step(self._actions)
-        rewards = np.asarray(self._reward_fn(self.sim), dtype=float)[0]
+        rewards = np.asarray(self._reward_fn(self.sim), dtype=float)
+        if rewards.shape != (1, self.config.n_agents):
+            raise ValidationError(
+                f"the reward function must return shape (1, {self.config.n_agents}); "
+                f"got {rewards.shape}"
+            )
+        rewards = rewards[0]
         return rewards, int(self.sim.clock[0]) >= self.config.horizon
 
     def close(self) -> None:

@@ -64,7 +64,6 @@ class TrafficParallelEnv(ParallelEnv):
         self.action_spaces = {a: spaces.Discrete(4) for a in self.possible_agents}
         self._reward = resolve_reward(self.config.reward)
         self._actions = self.sim._actions  # written in place, then the kernel runs
-        self._index = {a: i for i, a in enumerate(self.possible_agents)}
 
     def observation_space(self, agent: str) -> spaces.Space[Any]:
         return self.observation_spaces[agent]
@@ -101,7 +100,7 @@ class TrafficParallelEnv(ParallelEnv):
             acts[i] = a
         sim = self.sim
         sim._advance()
-        rew = -sim.agent_waiting[0] if self._reward is queue_reward else self._reward(sim)[0]
+        rew = -sim.agent_waiting[0] if self._reward is queue_reward else self._custom_reward()
         rewards = dict(zip(self.possible_agents, rew.astype(float).tolist(), strict=True))
         done = int(sim.clock[0]) >= self.config.horizon
         truncations = dict.fromkeys(self.possible_agents, done)
@@ -110,6 +109,15 @@ class TrafficParallelEnv(ParallelEnv):
         if done:
             self.agents = []
         return obs, rewards, terminations, truncations, infos
+
+    def _custom_reward(self) -> np.ndarray:
+        rew = np.asarray(self._reward(self.sim), dtype=float)
+        if rew.shape != (1, self.config.n_agents):
+            raise ValidationError(
+                f"the reward function must return shape (1, {self.config.n_agents}); "
+                f"got {rew.shape}"
+            )
+        return rew[0]
 
     def _observations(self) -> dict[str, Any]:
         mode = self.config.observation
