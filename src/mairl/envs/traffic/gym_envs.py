@@ -49,10 +49,9 @@ class _GridBase(gym.Env):
 
     def _reset_sim(self, seed: int | None) -> None:
         super().reset(seed=seed)
-        # Seed the simulator from the env's np_random so that reset(seed=s) is reproducible.
+        # A seed reseeds the simulator from the env's np_random (reproducible); without
+        # one the simulator's streams continue (they start from fresh entropy).
         sim_seed = None if seed is None else int(self.np_random.integers(2**63))
-        if sim_seed is None and not self.sim._rng_ready:
-            sim_seed = int(self.np_random.integers(2**63))
         self.sim.reset(seed=sim_seed)
 
     def _info(self) -> dict[str, Any]:
