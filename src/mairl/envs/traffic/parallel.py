@@ -20,6 +20,7 @@ queue / capacity of the approach minus occupancy / capacity of the downstream li
 
 from __future__ import annotations
 
+import operator
 from typing import Any
 
 import numpy as np
@@ -62,8 +63,7 @@ class TrafficParallelEnv(ParallelEnv):
         self.observation_spaces = {a: obs_space for a in self.possible_agents}
         self.action_spaces = {a: spaces.Discrete(4) for a in self.possible_agents}
         self._reward = resolve_reward(self.config.reward)
-        self._actions = np.zeros((1, self.config.n_agents), np.int64)
-        self._index = {a: i for i, a in enumerate(self.possible_agents)}
+        self._actions = self.sim._actions  # written in place, then the kernel runs
 
     def observation_space(self, agent: str) -> spaces.Space[Any]:
         return self.observation_spaces[agent]
@@ -88,15 +88,19 @@ class TrafficParallelEnv(ParallelEnv):
         acts = self._actions[0]
         for i, agent in enumerate(self.possible_agents):
             try:
-                a = actions[agent]
+                a = operator.index(actions[agent])
             except KeyError:
                 raise ValidationError(f"actions has no entry for agent {agent!r}") from None
+            except TypeError:
+                raise TypeError(
+                    f"action of {agent} must be an int; got {actions[agent]!r}"
+                ) from None
             if not 0 <= a <= 3:
                 raise ValidationError(f"action of {agent} must be in 0..3; got {a!r}")
             acts[i] = a
         sim = self.sim
-        sim._kernel(self._actions, sim._static, sim._state, sim._out)
-        rew = -sim.agent_waiting[0] if self._reward is queue_reward else self._reward(sim)[0]
+        sim._advance()
+        rew = -sim.agent_waiting[0] if self._reward is queue_reward else self._custom_reward()
         rewards = dict(zip(self.possible_agents, rew.astype(float).tolist(), strict=True))
         done = int(sim.clock[0]) >= self.config.horizon
         truncations = dict.fromkeys(self.possible_agents, done)
@@ -105,6 +109,15 @@ class TrafficParallelEnv(ParallelEnv):
         if done:
             self.agents = []
         return obs, rewards, terminations, truncations, infos
+
+    def _custom_reward(self) -> np.ndarray:
+        rew = np.asarray(self._reward(self.sim), dtype=float)
+        if rew.shape != (1, self.config.n_agents):
+            raise ValidationError(
+                f"the reward function must return shape (1, {self.config.n_agents}); "
+                f"got {rew.shape}"
+            )
+        return rew[0]
 
     def _observations(self) -> dict[str, Any]:
         mode = self.config.observation
@@ -116,9 +129,9 @@ class TrafficParallelEnv(ParallelEnv):
     def _infos(self) -> dict[str, dict[str, Any]]:
         sim = self.sim
         totals = sim.measures(0)
-        counts = sim.phase_counts[0].copy()
-        pressure = sim.phase_pressure[0].copy()
+        counts = sim.phase_counts[0].copy()  # one copy per array; agents get row views
         queues = sim.phase_queues[0].copy()
+        pressure = sim.phase_pressure[0].copy()
         phase = sim.phase[0].tolist()
         tip = sim.time_in_phase[0].tolist()
         lost = sim.lost_left[0].tolist()
@@ -145,7 +158,7 @@ class TrafficParallelEnv(ParallelEnv):
         return render_frame(self.sim)
 
     def close(self) -> None:
-        pass
+        self.sim.close()
 
 
 def parallel_env(
