@@ -313,28 +313,31 @@ def h_run_tabular(
 
 
 @njit(cache=True, inline="always")
-def _expected1(g, s, b, succ, cnt, nsucc, total, h):
-    tot = total[g, s, b]
+def _expected1(srow, crow, n, tot, hh, s):
+    # 1-D row views: much faster in Numba than 4-D indexing in the inner loop.
     if tot <= 0.0:
-        return h[g, s, 0]
+        return hh[s]
     acc = 0.0
-    for k in range(nsucc[g, s, b]):
-        acc += cnt[g, s, b, k] * h[g, succ[g, s, b, k], 0]
+    for k in range(n):
+        acc += crow[k] * hh[srow[k]]
     return acc / tot
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def h1_q(g, s, succ, cnt, nsucc, total, rew, h, q):
     """``q[b] = rew + E[h]`` of agent g in state s; returns the argmax (lowest index)."""
+    hh = h[g, :, 0]
     best = 0
     for b in range(q.shape[0]):
-        q[b] = rew[g, s, b, 0] + _expected1(g, s, b, succ, cnt, nsucc, total, h)
+        q[b] = rew[g, s, b, 0] + _expected1(
+            succ[g, s, b], cnt[g, s, b], nsucc[g, s, b], total[g, s, b], hh, s
+        )
         if q[b] > q[best]:
             best = b
     return best
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def h1_update(
     g, s, a, r, s2, has_reward, succ, cnt, nsucc, total, rew, visits, h, rho, scal, flags, q, have_q
 ):
@@ -345,36 +348,41 @@ def h1_update(
     for b in range(1, q.shape[0]):
         qmax = max(qmax, q[b])
     greedy = q[a] >= qmax - 1e-12 * (1.0 + abs(qmax))
+    srow, crow = succ[g, s, a], cnt[g, s, a]
     if flags[0]:
+        n = nsucc[g, s, a]
         slot = -1
-        for k in range(nsucc[g, s, a]):
-            if succ[g, s, a, k] == s2:
+        for k in range(n):
+            if srow[k] == s2:
                 slot = k
                 break
         if slot < 0:
-            if nsucc[g, s, a] >= succ.shape[3]:
+            if n >= srow.shape[0]:
                 return NEEDS_GROWTH
-            slot = nsucc[g, s, a]
-            succ[g, s, a, slot] = s2
-            nsucc[g, s, a] += 1
-        cnt[g, s, a, slot] += 1.0
+            slot = n
+            srow[slot] = s2
+            nsucc[g, s, a] = n + 1
+        crow[slot] += 1.0
         total[g, s, a] += 1.0
     if flags[1] and has_reward:
         visits[g, s, a] += 1.0
         rew[g, s, a, 0] += (r - rew[g, s, a, 0]) * (1.0 / visits[g, s, a])
+    hh = h[g, :, 0]
     if greedy:
         alpha = scal[g, 0]
-        rho[g] = (1.0 - alpha) * rho[g] + alpha * (rew[g, s, a, 0] - h[g, s, 0] + h[g, s2, 0])
+        rho[g] = (1.0 - alpha) * rho[g] + alpha * (rew[g, s, a, 0] - hh[s] + hh[s2])
         scal[g, 0] = max(alpha / (1.0 + alpha), scal[g, 1])
-    ev = _expected1(g, s, a, succ, cnt, nsucc, total, h)
+    ev = _expected1(srow, crow, nsucc[g, s, a], total[g, s, a], hh, s)
     q[a] = rew[g, s, a, 0] + ev
     best = 0
     for b in range(1, q.shape[0]):
         if q[b] > q[best]:
             best = b
     if best != a:
-        ev = _expected1(g, s, best, succ, cnt, nsucc, total, h)
-    h[g, s, 0] = rew[g, s, best, 0] + ev - rho[g]
+        ev = _expected1(
+            succ[g, s, best], cnt[g, s, best], nsucc[g, s, best], total[g, s, best], hh, s
+        )
+    hh[s] = rew[g, s, best, 0] + ev - rho[g]
     return OK
 
 
@@ -488,7 +496,7 @@ def h1_run_tabular(
     return u_act.shape[0], s
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def f_observe(
     obs,
     actions,
@@ -531,7 +539,7 @@ def f_observe(
         )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def f_act(obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, q, out):
     """Joint action = per-agent choice over ``w[g] * q_g`` (the split joint argmax)."""
     for g in range(obs.shape[0]):
@@ -608,24 +616,27 @@ def f_observe_batch(
     """``f_observe`` over ``T`` joint transitions, arrays ``(T, G)``."""
     q = np.empty(rew.shape[2])
     for t in range(obs.shape[0]):
-        f_observe(
-            obs[t],
-            actions[t],
-            rewards[t],
-            next_obs[t],
-            has_reward,
-            succ,
-            cnt,
-            nsucc,
-            total,
-            rew,
-            visits,
-            h,
-            rho,
-            scal,
-            flags,
-            q,
-        )
+        for g in range(obs.shape[1]):
+            h1_update(
+                g,
+                obs[t, g],
+                actions[t, g],
+                rewards[t, g],
+                next_obs[t, g],
+                has_reward,
+                succ,
+                cnt,
+                nsucc,
+                total,
+                rew,
+                visits,
+                h,
+                rho,
+                scal,
+                flags,
+                q,
+                False,
+            )
 
 
 @njit(cache=True)
