@@ -25,12 +25,15 @@ import numpy as np
 
 from mairl.errors import ValidationError
 from mairl.mdp.model import validate_reward
-from mairl.rl import kernels
+from mairl.rl import kernels as _kernels
 from mairl.rl.hlearning import check_weights
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import TABLE_KEYS, empty_tables, tables_from_transitions
 
+MAX_TABLE_ENTRIES = 50_000_000
 ARRAY_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
+
+kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 
 
 class FactoredController:
@@ -75,6 +78,13 @@ class FactoredController:
         self.selection = make_selection(selection, temperature=temperature, epsilon=epsilon)
         self.rng = learner_rng(seed)
         if transitions is None:
+            # One successor slot per local state: fine for small local spaces (81).
+            if g * n * na * n > MAX_TABLE_ENTRIES:
+                raise ValidationError(
+                    f"{g} agents x {n} states x {n_actions} actions need {g * n * na * n} "
+                    f"successor slots (limit {MAX_TABLE_ENTRIES}); the factored controller "
+                    "is meant for small local state spaces"
+                )
             base = empty_tables(n, na, n)
             self._t = {k: np.repeat(v[None], g, axis=0) for k, v in base.items()}
         else:

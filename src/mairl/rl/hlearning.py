@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from mairl.errors import ValidationError
-from mairl.rl import kernels
+from mairl.rl import kernels as _kernels
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import (
     TABLE_KEYS,
@@ -33,6 +33,8 @@ from mairl.rl.tables import (
 )
 
 STATE_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
+
+kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 
 
 def check_weights(weights: object, n_rewards: int, *, positive: bool = False) -> np.ndarray:
@@ -193,7 +195,7 @@ class VectorHLearner:
             if r.shape[1] != self.n_rewards or not np.all(np.isfinite(r)):
                 raise ValidationError(
                     f"rewards must be finite with shape ({s.shape[0]}, {self.n_rewards}); "
-                    f"got shape {np.shape(rewards)}"
+                    f"got shape {np.asarray(rewards).shape}"
                 )
         has_r = rewards is not None
         done = 0
@@ -308,7 +310,7 @@ class VectorHLearner:
         if r.shape != (self.n_rewards,) or not np.all(np.isfinite(r)):
             raise ValidationError(
                 f"reward must be finite with shape ({self.n_rewards},); "
-                f"got {np.asarray(reward).tolist()} of shape {np.shape(reward)}"
+                f"got {np.asarray(reward).tolist()} of shape {np.asarray(reward).shape}"
             )
         return r
 

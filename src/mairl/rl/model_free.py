@@ -18,9 +18,11 @@ import numpy as np
 
 from mairl.errors import ValidationError
 from mairl.mdp.model import validate_reward
-from mairl.rl import kernels
+from mairl.rl import kernels as _kernels
 from mairl.rl.hlearning import check_index
 from mairl.rl.selection import learner_rng, make_selection
+
+kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 
 
 class _TabularQ:

@@ -139,8 +139,8 @@ class Schedule:
             raise ValidationError(f"{name}: unknown schedule kind {kind!r}")
         return cls(
             kind,
-            float(data["start"]),
-            float(data["end"]),
+            float(data["start"]),  # type: ignore[arg-type]
+            float(data["end"]),  # type: ignore[arg-type]
             float(data["rate"]),  # type: ignore[arg-type]
             None,
             name,

@@ -15,9 +15,11 @@ import numpy as np
 
 from mairl.errors import ValidationError
 from mairl.mdp.model import shape_of, validate_transitions
-from mairl.rl import kernels
+from mairl.rl import kernels as _kernels
 from mairl.rl.hlearning import VectorHLearner
 from mairl.rl.tables import tables_from_transitions, validate_rewards
+
+kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 
 
 class TabularEnv(gym.Env):
@@ -48,7 +50,7 @@ class TabularEnv(gym.Env):
         self._cum = np.cumsum(tab["cnt"], axis=2)
         if start is None:
             self._start = np.full(self.n_states, 1.0 / self.n_states)
-        elif np.ndim(start) == 0:
+        elif np.ndim(start) == 0:  # type: ignore[arg-type]
             self._start = np.zeros(self.n_states)
             self._start[int(start)] = 1.0  # type: ignore[call-overload]
         else:

@@ -212,12 +212,12 @@ def train(
             "loop_rng": loop_rng.bit_generator.state,
             "evaluations": evaluations,
             "env": env_state,
-            "obs": int(obs) if mid_episode else None,
+            "obs": int(obs) if mid_episode and obs is not None else None,
             "episode_steps": ep_steps,
         }
         return save_checkpoint(
-            checkpoint_dir,
-            learner,  # type: ignore[arg-type]
+            checkpoint_dir,  # type: ignore[arg-type]
+            learner,
             arrays={"rewards": rewards[:done_steps]},
             meta=meta,
         )
