@@ -108,7 +108,7 @@ class FactoredController:
         )
         self._scal = np.tile([float(gain_step), float(min_gain_step)], (g, 1))
         self._flags = np.array([transitions is None, theta is None], dtype=np.bool_)
-        self._q = np.empty(na)
+        self._q = np.empty(2 * na)  # values, then expectations (scalar kernels)
         self.steps = 0
         self._last: tuple[np.ndarray, np.ndarray] | None = None
 
@@ -234,9 +234,9 @@ class FactoredController:
     def action_values(self, agent: str | int, state: int) -> np.ndarray:
         """``(A,)`` unweighted ``r_i(s, a) + sum p_i h_i`` of one agent."""
         g = self._index[agent] if isinstance(agent, str) else int(agent)
-        q = np.empty(self.n_actions)
+        q = np.empty(2 * self.n_actions)
         kernels.h1_q(g, int(state), *self._model(), q)
-        return q
+        return q[: self.n_actions].copy()
 
     def greedy_policy(self) -> dict[str, np.ndarray]:
         """agent -> ``(N,)`` greedy local policy."""

@@ -117,6 +117,7 @@ class VectorHLearner:
         self._flags = np.array([transitions is None, reward is None], dtype=np.bool_)
         self._ev = np.empty(m)
         self._q = np.empty(a)
+        self._q2 = np.empty(2 * a)  # scratch of the scalar kernels
         self.steps = 0
         self._refresh_views()
 
@@ -135,7 +136,7 @@ class VectorHLearner:
         param = sel.param(self.steps)
         if self._scalar():
             v = self._views
-            return int(kernels.h1_act(s, sel.code, param, u, *v[:5], v[6], self._q))
+            return int(kernels.h1_act(s, sel.code, param, u, *v[:5], v[6], self._q2))
         return int(
             kernels.h_act(
                 s, sel.code, param, u, *self._model(), self._h, self._w, self._ev, self._q
@@ -152,7 +153,7 @@ class VectorHLearner:
         while True:
             if self._scalar():
                 status = kernels.h1_update(
-                    0, s, a, float(r[0]), s2, has_r, *self._views, self._q, False
+                    0, s, a, float(r[0]), s2, has_r, *self._views, self._q2, False
                 )
             else:
                 status = kernels.h_update(

@@ -325,13 +325,17 @@ def _expected1(srow, crow, n, tot, hh, s):
 
 @njit(cache=True, inline="always")
 def h1_q(g, s, succ, cnt, nsucc, total, rew, h, q):
-    """``q[b] = rew + E[h]`` of agent g in state s; returns the argmax (lowest index)."""
+    """``q[b] = rew + E[h]`` of agent g in state s; returns the argmax (lowest index).
+
+    ``q`` has length ``2 A``: values first, then the expectations ``E[h | s, b]``.
+    """
+    n_actions = rew.shape[2]
     hh = h[g, :, 0]
     best = 0
-    for b in range(q.shape[0]):
-        q[b] = rew[g, s, b, 0] + _expected1(
-            succ[g, s, b], cnt[g, s, b], nsucc[g, s, b], total[g, s, b], hh, s
-        )
+    for b in range(n_actions):
+        ev = _expected1(succ[g, s, b], cnt[g, s, b], nsucc[g, s, b], total[g, s, b], hh, s)
+        q[n_actions + b] = ev
+        q[b] = rew[g, s, b, 0] + ev
         if q[b] > q[best]:
             best = b
     return best
@@ -341,11 +345,12 @@ def h1_q(g, s, succ, cnt, nsucc, total, rew, h, q):
 def h1_update(
     g, s, a, r, s2, has_reward, succ, cnt, nsucc, total, rew, visits, h, rho, scal, flags, q, have_q
 ):
-    """Scalar twin of :func:`h_update` for agent g."""
+    """Scalar twin of :func:`h_update` for agent g (``q`` of length 2 A, see ``h1_q``)."""
+    n_actions = rew.shape[2]
     if not have_q:
         h1_q(g, s, succ, cnt, nsucc, total, rew, h, q)
     qmax = q[0]
-    for b in range(1, q.shape[0]):
+    for b in range(1, n_actions):
         qmax = max(qmax, q[b])
     greedy = q[a] >= qmax - 1e-12 * (1.0 + abs(qmax))
     srow, crow = succ[g, s, a], cnt[g, s, a]
@@ -372,17 +377,14 @@ def h1_update(
         alpha = scal[g, 0]
         rho[g] = (1.0 - alpha) * rho[g] + alpha * (rew[g, s, a, 0] - hh[s] + hh[s2])
         scal[g, 0] = max(alpha / (1.0 + alpha), scal[g, 1])
-    ev = _expected1(srow, crow, nsucc[g, s, a], total[g, s, a], hh, s)
-    q[a] = rew[g, s, a, 0] + ev
+    # Only (s, a) changed and h is not yet touched: the other expectations still hold.
+    q[n_actions + a] = _expected1(srow, crow, nsucc[g, s, a], total[g, s, a], hh, s)
+    q[a] = rew[g, s, a, 0] + q[n_actions + a]
     best = 0
-    for b in range(1, q.shape[0]):
+    for b in range(1, n_actions):
         if q[b] > q[best]:
             best = b
-    if best != a:
-        ev = _expected1(
-            succ[g, s, best], cnt[g, s, best], nsucc[g, s, best], total[g, s, best], hh, s
-        )
-    hh[s] = rew[g, s, best, 0] + ev - rho[g]
+    hh[s] = rew[g, s, best, 0] + q[n_actions + best] - rho[g]
     return OK
 
 
@@ -405,7 +407,7 @@ def h1_update_batch(
     flags,
 ):
     """Scalar twin of :func:`h_update_batch` (agent 0; ``rewards`` (T,))."""
-    q = np.empty(rew.shape[2])
+    q = np.empty(2 * rew.shape[2])
     for t in range(states.shape[0]):
         status = h1_update(
             0,
@@ -458,10 +460,10 @@ def h1_run_tabular(
     out_r,
 ):
     """Scalar twin of :func:`h_run_tabular` (``env_rew`` (N, A))."""
-    q = np.empty(rew.shape[2])
+    q = np.empty(2 * rew.shape[2])
     for t in range(u_act.shape[0]):
         h1_q(0, s, succ, cnt, nsucc, total, rew, h, q)
-        a = select_action(q, mode, params[t], u_act[t])
+        a = select_action(q[: rew.shape[2]], mode, params[t], u_act[t])
         k = 0
         last = env_nsucc[s, a] - 1
         while k < last and u_env[t] >= env_cum[s, a, k]:
@@ -542,11 +544,12 @@ def f_observe(
 @njit(cache=True, inline="always")
 def f_act(obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, q, out):
     """Joint action = per-agent choice over ``w[g] * q_g`` (the split joint argmax)."""
+    n_actions = rew.shape[2]
     for g in range(obs.shape[0]):
         h1_q(g, obs[g], succ, cnt, nsucc, total, rew, h, q)
-        for b in range(q.shape[0]):
+        for b in range(n_actions):
             q[b] *= w[g]
-        out[g] = select_action(q, mode, param, u[g])
+        out[g] = select_action(q[:n_actions], mode, param, u[g])
 
 
 @njit(cache=True)
@@ -614,7 +617,7 @@ def f_observe_batch(
     flags,
 ):
     """``f_observe`` over ``T`` joint transitions, arrays ``(T, G)``."""
-    q = np.empty(rew.shape[2])
+    q = np.empty(2 * rew.shape[2])
     for t in range(obs.shape[0]):
         for g in range(obs.shape[1]):
             h1_update(
@@ -642,4 +645,4 @@ def f_observe_batch(
 @njit(cache=True)
 def h1_act(s, mode, param, u, succ, cnt, nsucc, total, rew, h, q):
     h1_q(0, s, succ, cnt, nsucc, total, rew, h, q)
-    return select_action(q, mode, param, u)
+    return select_action(q[: rew.shape[2]], mode, param, u)
