@@ -66,7 +66,7 @@ def bench_hlearning(n_updates: int, n_python: int) -> dict[str, float]:
     s, a, r, s2 = sampled_transitions(P, R, n_updates, seed=1)
 
     def batch() -> int:
-        learner = HLearner(N, A, seed=0, capacity=N)
+        learner = HLearner(N, A, seed=0)
         learner.update_batch(s, a, r, s2)
         return n_updates
 
@@ -80,7 +80,7 @@ def bench_hlearning(n_updates: int, n_python: int) -> dict[str, float]:
     )
 
     def batch_worst() -> int:
-        learner = HLearner(N, A, seed=0, capacity=N)
+        learner = HLearner(N, A, seed=0)
         learner.update_batch(s_w, a_w, rng.random(n_updates), s2_w)
         return n_updates
 
@@ -89,7 +89,7 @@ def bench_hlearning(n_updates: int, n_python: int) -> dict[str, float]:
     for selection in ("greedy", "boltzmann"):
 
         def compiled(selection: str = selection) -> int:
-            learner = HLearner(N, A, seed=0, selection=selection, temperature=0.5, capacity=N)
+            learner = HLearner(N, A, seed=0, selection=selection, temperature=0.5)
             env = TabularEnv(P, R, seed=1)
             env.reset()
             run_compiled(learner, env, n_updates)
@@ -98,7 +98,7 @@ def bench_hlearning(n_updates: int, n_python: int) -> dict[str, float]:
         out[f"h_compiled_act_sim_learn_per_s ({selection})"] = best_rate(compiled)
 
     def python_update() -> int:
-        learner = HLearner(N, A, seed=0, capacity=N)
+        learner = HLearner(N, A, seed=0)
         for i in range(n_python):
             learner.update(int(s[i]), int(a[i]), float(r[i]), int(s2[i]))
         return n_python
@@ -106,7 +106,7 @@ def bench_hlearning(n_updates: int, n_python: int) -> dict[str, float]:
     out["h_python_update_per_s"] = best_rate(python_update)
 
     def python_loop() -> int:
-        learner = HLearner(N, A, seed=0, capacity=N)
+        learner = HLearner(N, A, seed=0)
         env = TabularEnv(P, R, seed=1)
         st, _ = env.reset()
         for _ in range(n_python):

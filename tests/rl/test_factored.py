@@ -134,3 +134,25 @@ def test_bad_inputs() -> None:
         FactoredController(AGENTS, n_states=N, n_actions=A, theta={"S1": np.zeros(N)})
     with pytest.raises(ValidationError, match="distinct"):
         FactoredController(["S1", "S1"])
+
+
+def test_successor_lists_grow_without_changing_results() -> None:
+    mdps = local_mdps(2)
+    s, a, r, s2 = rollout_tuples(mdps, 600, seed=3)
+    full = FactoredController(AGENTS, n_states=N, n_actions=A, capacity=N, seed=1)
+    batch = FactoredController(AGENTS, n_states=N, n_actions=A, capacity=1, seed=1)
+    stepwise = FactoredController(AGENTS, n_states=N, n_actions=A, capacity=1, seed=1)
+    fused = FactoredController(AGENTS, n_states=N, n_actions=A, capacity=1, seed=1)
+    ref_actions, fused_actions = [], []
+    for t in range(600):
+        full.update_array(s[t], a[t], r[t], s2[t])
+        ref_actions.append(full.act_array(s2[t]))
+        stepwise.update_array(s[t], a[t], r[t], s2[t])
+        stepwise.act_array(s2[t])
+        fused_actions.append(fused.step_array(s[t], a[t], r[t], s2[t]))
+    batch.update_batch(s, a, r, s2)
+    np.testing.assert_array_equal(np.array(fused_actions), np.array(ref_actions))
+    for ctrl in (batch, stepwise, fused):
+        np.testing.assert_array_equal(ctrl.bias, full.bias)
+        np.testing.assert_array_equal(ctrl.gain, full.gain)
+    assert fused.state_dict()[0]["succ"].shape[3] > 1

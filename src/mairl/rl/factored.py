@@ -30,7 +30,6 @@ from mairl.rl.hlearning import check_weights
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import TABLE_KEYS, empty_tables, tables_from_transitions
 
-MAX_TABLE_ENTRIES = 50_000_000
 ARRAY_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
 
 kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
@@ -44,7 +43,8 @@ class FactoredController:
     agent -> state reward ``(N,)`` / state-action reward ``(N, A)``.
     ``transitions``: None (learn) or a mapping agent -> ``P`` (A, N, N).
     ``weights``: ``(G,)`` positive (default equal). Selection options as for
-    :class:`~mairl.rl.hlearning.VectorHLearner`.
+    :class:`~mairl.rl.hlearning.VectorHLearner`. ``capacity``: initial successor
+    slots per (s, a) (default ``min(N, 16)``), doubled when full.
     """
 
     def __init__(
@@ -62,6 +62,7 @@ class FactoredController:
         gain_step: float = 1.0,
         min_gain_step: float = 0.0,
         initial_reward: float = 0.0,
+        capacity: int | None = None,
         seed: int | np.random.Generator | None = None,
     ) -> None:
         names = [f"S{i + 1}" for i in range(agents)] if isinstance(agents, int) else list(agents)
@@ -78,14 +79,8 @@ class FactoredController:
         self.selection = make_selection(selection, temperature=temperature, epsilon=epsilon)
         self.rng = learner_rng(seed)
         if transitions is None:
-            # One successor slot per local state: fine for small local spaces (81).
-            if g * n * na * n > MAX_TABLE_ENTRIES:
-                raise ValidationError(
-                    f"{g} agents x {n} states x {n_actions} actions need {g * n * na * n} "
-                    f"successor slots (limit {MAX_TABLE_ENTRIES}); the factored controller "
-                    "is meant for small local state spaces"
-                )
-            base = empty_tables(n, na, n)
+            cap = min(n, 16) if capacity is None else max(1, min(int(capacity), n))
+            base = empty_tables(n, na, cap)
             self._t = {k: np.repeat(v[None], g, axis=0) for k, v in base.items()}
         else:
             self._check_keys(transitions, "transitions")
@@ -168,7 +163,7 @@ class FactoredController:
         o, nx = self._check_states(obs, "obs"), self._check_states(next_obs, "next_obs")
         a = self._check_actions(actions)
         r = self._check_rewards(rewards)
-        kernels.f_observe(o, a, r, nx, rewards is not None, *self._learning(), self._q)
+        self._observe_from(o, a, r, nx, rewards is not None, 0)
         self.steps += 1
 
     def step_array(
@@ -182,20 +177,28 @@ class FactoredController:
         out = np.empty(len(self.agents), dtype=np.int64)
         has_r = rewards is not None
         r = rewards if has_r else self._rho
-        kernels.f_step(
+        u = self.rng.random(len(self.agents))
+        param = self.selection.param(self.steps + 1)
+        done = kernels.f_step(
             obs,
             actions,
             r,
             next_obs,
             has_r,
-            self.rng.random(len(self.agents)),
+            u,
             self.selection.code,
-            self.selection.param(self.steps + 1),
+            param,
             self._w,
             *self._learning(),
             self._q,
             out,
         )
+        if done < len(self.agents):  # a successor list was full: grow, finish, then act
+            self._grow()
+            self._observe_from(obs, actions, r, next_obs, has_r, done)
+            kernels.f_act(
+                next_obs, u, self.selection.code, param, self._w, *self._model(), self._q, out
+            )
         self.steps += 1
         return out
 
@@ -227,7 +230,14 @@ class FactoredController:
                 raise ValidationError(
                     f"rewards must be finite with shape {o.shape}; got shape {r.shape}"
                 )
-        kernels.f_observe_batch(o, a, r, nx, rewards is not None, *self._learning())
+        pos, end = 0, o.size
+        while True:
+            pos = kernels.f_observe_batch(
+                o, a, r, nx, rewards is not None, *self._learning(), pos // g, pos % g
+            )
+            if pos >= end:
+                break
+            self._grow()
         self.steps += o.shape[0]
 
     # ---- read-outs -------------------------------------------------------------
@@ -307,6 +317,25 @@ class FactoredController:
         self._last = None
 
     # ---- helpers -----------------------------------------------------------------
+    def _observe_from(
+        self, o: np.ndarray, a: np.ndarray, r: np.ndarray, nx: np.ndarray, has_r: bool, start: int
+    ) -> None:
+        g = start
+        while True:
+            g = kernels.f_observe(o, a, r, nx, has_r, *self._learning(), self._q, g)
+            if g >= len(self.agents):
+                return
+            self._grow()
+
+    def _grow(self) -> None:
+        cap = self._t["succ"].shape[3]
+        new = min(2 * cap, self.n_states)
+        for key in ("succ", "cnt"):
+            old = self._t[key]
+            wider = np.zeros((*old.shape[:3], new), dtype=old.dtype)
+            wider[..., :cap] = old
+            self._t[key] = wider
+
     def _model(self) -> tuple[np.ndarray, ...]:
         """Arrays the action values need: succ, cnt, nsucc, total, rew, h."""
         t = self._t

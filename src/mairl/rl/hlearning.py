@@ -100,7 +100,7 @@ class VectorHLearner:
         self.rng = learner_rng(seed)
         n, a, m = self.n_states, self.n_actions, self.n_rewards
         if transitions is None:
-            cap = capacity if capacity is not None else min(n, 32)
+            cap = capacity if capacity is not None else min(n, 16)
             self._t = empty_tables(n, a, max(1, min(int(cap), n)))
         else:
             self._t = tables_from_transitions(transitions, n_states=n, n_actions=a)

@@ -516,10 +516,14 @@ def f_observe(
     scal,
     flags,
     q,
+    g0,
 ):
-    """Per-agent scalar H-learning updates for one joint transition."""
-    for g in range(obs.shape[0]):
-        h1_update(
+    """Per-agent scalar H-learning updates for one joint transition, from agent ``g0``.
+
+    Returns the agent whose successor list is full (nothing changed for it), or G.
+    """
+    for g in range(g0, obs.shape[0]):
+        status = h1_update(
             g,
             obs[g],
             actions[g],
@@ -539,6 +543,9 @@ def f_observe(
             q,
             False,
         )
+        if status != OK:
+            return g
+    return obs.shape[0]
 
 
 @njit(cache=True, inline="always")
@@ -576,8 +583,11 @@ def f_step(
     q,
     out,
 ):
-    """``f_observe`` then ``f_act`` on ``next_obs`` in one call."""
-    f_observe(
+    """``f_observe`` then ``f_act`` on ``next_obs``; returns ``f_observe``'s status.
+
+    When an agent's successor list is full, stops before acting (status < G).
+    """
+    done = f_observe(
         obs,
         actions,
         rewards,
@@ -594,8 +604,11 @@ def f_step(
         scal,
         flags,
         q,
+        0,
     )
-    f_act(next_obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, q, out)
+    if done == obs.shape[0]:
+        f_act(next_obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, q, out)
+    return done
 
 
 @njit(cache=True)
@@ -615,12 +628,18 @@ def f_observe_batch(
     rho,
     scal,
     flags,
+    t0,
+    g0,
 ):
-    """``f_observe`` over ``T`` joint transitions, arrays ``(T, G)``."""
+    """``f_observe`` over ``T`` joint transitions ``(T, G)``, from step t0 and agent g0.
+
+    Returns the flat position ``t * G + g`` where a successor list was full, or ``T * G``.
+    """
     q = np.empty(2 * rew.shape[2])
-    for t in range(obs.shape[0]):
-        for g in range(obs.shape[1]):
-            h1_update(
+    n_agents = obs.shape[1]
+    for t in range(t0, obs.shape[0]):
+        for g in range(g0 if t == t0 else 0, n_agents):
+            status = h1_update(
                 g,
                 obs[t, g],
                 actions[t, g],
@@ -640,6 +659,9 @@ def f_observe_batch(
                 q,
                 False,
             )
+            if status != OK:
+                return t * n_agents + g
+    return obs.shape[0] * n_agents
 
 
 @njit(cache=True)
