@@ -176,7 +176,7 @@ class FactoredController:
         """
         out = np.empty(len(self.agents), dtype=np.int64)
         has_r = rewards is not None
-        r = rewards if has_r else self._rho
+        r: np.ndarray = rewards if rewards is not None else self._rho
         u = self.rng.random(len(self.agents))
         param = self.selection.param(self.steps + 1)
         done = kernels.f_step(

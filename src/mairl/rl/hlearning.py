@@ -16,6 +16,7 @@ that makes the greedy learner try it.
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -49,7 +50,12 @@ def check_weights(weights: object, n_rewards: int, *, positive: bool = False) ->
 
 
 def check_index(value: object, size: int, name: str) -> int:
-    i = int(value)  # type: ignore[call-overload]
+    try:
+        i = int(value)  # type: ignore[call-overload]
+    except (TypeError, ValueError):
+        raise ValidationError(
+            f"{name} must be an integer in 0..{size - 1}; got {value!r}"
+        ) from None
     if i != value or not 0 <= i < size:
         raise ValidationError(f"{name} must be an integer in 0..{size - 1}; got {value!r}")
     return i
@@ -374,7 +380,23 @@ class HLearner(VectorHLearner):
 
     def update(self, state: int, action: int, reward: object, next_state: int) -> None:
         """Learn from one transition; ``reward`` is a float (or None when given)."""
-        super().update(state, action, None if reward is None else [reward], next_state)
+        s = check_index(state, self.n_states, "state")
+        a = check_index(action, self.n_actions, "action")
+        s2 = check_index(next_state, self.n_states, "next_state")
+        if reward is None:
+            if not self.fixed_reward:
+                raise ValidationError("reward=None needs a learner built with a given reward")
+            r = 0.0
+        elif self.fixed_reward:
+            r = 0.0  # the given reward is used
+        else:
+            r = float(reward)  # type: ignore[arg-type]
+            if not math.isfinite(r):
+                raise ValidationError(f"reward must be finite; got {reward!r}")
+        has_r = reward is not None
+        while kernels.h1_update(0, s, a, r, s2, has_r, *self._views, self._q2, False):
+            self._grow()
+        self.steps += 1
 
     @property
     def gain(self) -> float:  # type: ignore[override]
