@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mairl.mdp import estimate_transitions, gain_of, random_mdp, relative_value_iteration
 from mairl.rl import HLearner, Schedule, TabularEnv, VectorHLearner, run_compiled
@@ -203,3 +205,37 @@ def test_scalar_fast_path_equals_generic_kernel() -> None:
     np.testing.assert_array_equal(fast.bias, generic.bias[:, 0])
     assert fast.gain == generic.gain[0]
     np.testing.assert_array_equal(fast.model(), generic.model())
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(
+        st.tuples(st.integers(0, 4), st.integers(0, 2), st.floats(-5, 5), st.integers(0, 4)),
+        min_size=1,
+        max_size=60,
+    ),
+    st.integers(1, 3),
+)
+def test_each_update_is_the_bellman_backup_of_the_learned_model(transitions, n_rewards) -> None:
+    """Recomputed in NumPy from the dense learned model: eqs. (2)/(4) and (3)/(5)."""
+    n, a_count = 5, 3
+    rng = np.random.default_rng(len(transitions))
+    w = rng.random(n_rewards) + 0.1
+    learner = VectorHLearner(n, a_count, n_rewards, weights=w, selection="greedy", capacity=1)
+    for s, a, r, s2 in transitions:
+        reward = np.full(n_rewards, r) * np.arange(1, n_rewards + 1)
+        h_old, rho_old = learner.bias, learner.gain
+        q_old = learner.rewards @ w + np.einsum("asn,nm->sam", learner.model(), h_old)[s] @ w
+        alpha = learner._scal[0]
+        learner.update(s, a, reward, s2)
+        P, R = learner.model(), learner.rewards  # (A, N, N), (N, A, M)
+        greedy = q_old[s, a] >= q_old[s].max() - 1e-12 * (1 + abs(q_old[s].max()))
+        rho = (
+            (1 - alpha) * rho_old + alpha * (R[s, a] - h_old[s] + h_old[s2]) if greedy else rho_old
+        )
+        np.testing.assert_allclose(learner.gain, rho, atol=1e-9)
+        vec_q = R[s] + np.einsum("an,nm->am", P[:, s, :], h_old)  # (A, M)
+        best = int(np.argmax(vec_q @ w))
+        np.testing.assert_allclose(learner.bias[s], vec_q[best] - rho, atol=1e-9)
+        others = np.arange(n) != s
+        np.testing.assert_array_equal(learner.bias[others], h_old[others])
