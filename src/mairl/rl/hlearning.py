@@ -16,12 +16,13 @@ that makes the greedy learner try it.
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
 
 from mairl.errors import ValidationError
-from mairl.rl import kernels
+from mairl.rl import kernels as _kernels
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import (
     TABLE_KEYS,
@@ -33,6 +34,8 @@ from mairl.rl.tables import (
 )
 
 STATE_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
+
+kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 
 
 def check_weights(weights: object, n_rewards: int, *, positive: bool = False) -> np.ndarray:
@@ -47,7 +50,12 @@ def check_weights(weights: object, n_rewards: int, *, positive: bool = False) ->
 
 
 def check_index(value: object, size: int, name: str) -> int:
-    i = int(value)  # type: ignore[call-overload]
+    try:
+        i = int(value)  # type: ignore[call-overload]
+    except (TypeError, ValueError):
+        raise ValidationError(
+            f"{name} must be an integer in 0..{size - 1}; got {value!r}"
+        ) from None
     if i != value or not 0 <= i < size:
         raise ValidationError(f"{name} must be an integer in 0..{size - 1}; got {value!r}")
     return i
@@ -98,7 +106,7 @@ class VectorHLearner:
         self.rng = learner_rng(seed)
         n, a, m = self.n_states, self.n_actions, self.n_rewards
         if transitions is None:
-            cap = capacity if capacity is not None else min(n, 32)
+            cap = capacity if capacity is not None else min(n, 16)
             self._t = empty_tables(n, a, max(1, min(int(cap), n)))
         else:
             self._t = tables_from_transitions(transitions, n_states=n, n_actions=a)
@@ -115,6 +123,7 @@ class VectorHLearner:
         self._flags = np.array([transitions is None, reward is None], dtype=np.bool_)
         self._ev = np.empty(m)
         self._q = np.empty(a)
+        self._q2 = np.empty(2 * a)  # scratch of the scalar kernels
         self.steps = 0
         self._refresh_views()
 
@@ -133,7 +142,7 @@ class VectorHLearner:
         param = sel.param(self.steps)
         if self._scalar():
             v = self._views
-            return int(kernels.h1_act(s, sel.code, param, u, *v[:5], v[6], self._q))
+            return int(kernels.h1_act(s, sel.code, param, u, *v[:5], v[6], self._q2))
         return int(
             kernels.h_act(
                 s, sel.code, param, u, *self._model(), self._h, self._w, self._ev, self._q
@@ -150,7 +159,7 @@ class VectorHLearner:
         while True:
             if self._scalar():
                 status = kernels.h1_update(
-                    0, s, a, float(r[0]), s2, has_r, *self._views, self._q, False
+                    0, s, a, float(r[0]), s2, has_r, *self._views, self._q2, False
                 )
             else:
                 status = kernels.h_update(
@@ -193,7 +202,7 @@ class VectorHLearner:
             if r.shape[1] != self.n_rewards or not np.all(np.isfinite(r)):
                 raise ValidationError(
                     f"rewards must be finite with shape ({s.shape[0]}, {self.n_rewards}); "
-                    f"got shape {np.shape(rewards)}"
+                    f"got shape {np.asarray(rewards).shape}"
                 )
         has_r = rewards is not None
         done = 0
@@ -308,7 +317,7 @@ class VectorHLearner:
         if r.shape != (self.n_rewards,) or not np.all(np.isfinite(r)):
             raise ValidationError(
                 f"reward must be finite with shape ({self.n_rewards},); "
-                f"got {np.asarray(reward).tolist()} of shape {np.shape(reward)}"
+                f"got {np.asarray(reward).tolist()} of shape {np.asarray(reward).shape}"
             )
         return r
 
@@ -371,7 +380,23 @@ class HLearner(VectorHLearner):
 
     def update(self, state: int, action: int, reward: object, next_state: int) -> None:
         """Learn from one transition; ``reward`` is a float (or None when given)."""
-        super().update(state, action, None if reward is None else [reward], next_state)
+        s = check_index(state, self.n_states, "state")
+        a = check_index(action, self.n_actions, "action")
+        s2 = check_index(next_state, self.n_states, "next_state")
+        if reward is None:
+            if not self.fixed_reward:
+                raise ValidationError("reward=None needs a learner built with a given reward")
+            r = 0.0
+        elif self.fixed_reward:
+            r = 0.0  # the given reward is used
+        else:
+            r = float(reward)  # type: ignore[arg-type]
+            if not math.isfinite(r):
+                raise ValidationError(f"reward must be finite; got {reward!r}")
+        has_r = reward is not None
+        while kernels.h1_update(0, s, a, r, s2, has_r, *self._views, self._q2, False):
+            self._grow()
+        self.steps += 1
 
     @property
     def gain(self) -> float:  # type: ignore[override]
