@@ -561,10 +561,7 @@ def _parse(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> argpa
         config = load_toml(args.config)
         sub = _subparser(parser, args.command)
         env = apply_config(sub, config, command=args.command, source=str(args.config))
-        try:
-            args = parser.parse_args(argv)
-        except SystemExit:
-            raise
+        args = parser.parse_args(argv)  # again, now with the file's values as defaults
         args.env_config = env
     return args
 

@@ -82,7 +82,7 @@ def plot_rewards(fig2: Mapping[str, Any]) -> bytes:
         for reg in regs
     ]
     table = table_ax.table(
-        cellText=rows, colLabels=["regulariser", "range max-min (all states)", "zero rewards"],
+        cellText=rows, colLabels=["regulariser", "range max-min (agent mean)", "zero rewards"],
         loc="center", cellLoc="center",
     )  # fmt: skip
     table.scale(1.0, 1.3)

@@ -200,11 +200,16 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
 
     with timer.stage("fig2_regularizers"):
         by_reg: dict[str, list[Any]] = {}
-        for reg in cfg.regularizers:
-            if reg == "l1":
-                by_reg[reg] = l1_full
-            else:
-                by_reg[reg] = [learn_rewards(d, regularizer=reg, **irl_kw) for d in demos]
+        others = [r for r in cfg.regularizers if r != "l1"]
+        with progress_bar(len(others) * cfg.seeds, desc="irl (fig 2)", enabled=progress) as bar:
+            for reg in cfg.regularizers:
+                if reg == "l1":
+                    by_reg[reg] = l1_full
+                    continue
+                by_reg[reg] = []
+                for d in demos:
+                    by_reg[reg].append(learn_rewards(d, regularizer=reg, **irl_kw))
+                    bar.update(1)
         fig2 = fig2_section(by_reg, demos, agent=cfg.fig2_agent, n_states=cfg.fig2_states)
 
     agents = list(demos[0].agents)
