@@ -90,6 +90,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         backend=args.backend,
         env_options=_env_options(args),
         green_time=args.green_time,
+        min_green=args.min_green,
         gif=args.gif,
         gif_steps=args.gif_steps,
         progress=_progress(args),
@@ -197,6 +198,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
         backend=args.backend,
         env_options=_env_options(args),
         green_time=args.green_time,
+        min_green=args.min_green,
         progress=_progress(args),
     )
     print(format_comparison(result))
@@ -270,6 +272,12 @@ def _add_run_options(p: argparse.ArgumentParser, *, steps: int) -> None:
         type=positive_int,
         default=10,
         help="green time (steps) per phase of the fixed-time baseline (default 10)",
+    )
+    p.add_argument(
+        "--min-green",
+        type=nonnegative_int,
+        default=5,
+        help="steps max-pressure holds a phase before switching (default 5)",
     )
 
 

@@ -264,7 +264,7 @@ def render_markdown(results: Mapping[str, Any], figures: Sequence[str]) -> str:
                     [
                         REG_NAMES.get(r, r),
                         f"{f2['summary'][r]['range_mean']:.4g}",
-                        _ci(*f2["summary"][r]["range_ci"], 4),
+                        _ci(f2["summary"][r]["range_ci"][0], f2["summary"][r]["range_ci"][1], 4),
                         f"{100 * f2['summary'][r]['sparsity_mean']:.1f}%",
                         _ci(*(100 * v for v in f2["summary"][r]["sparsity_ci"])),
                     ]

@@ -138,7 +138,9 @@ class Demonstrations:
         }
         for k in range(self.counts.shape[1]):
             cols[f"count_{k + 1}"] = pa.array(self.counts[:, k], pa.int64())
-        meta = {"version": SCHEMA_VERSION, "n_states": self.n_states, "n_actions": self.n_actions}
+        meta: dict[str, object] = {
+            "version": SCHEMA_VERSION, "n_states": self.n_states, "n_actions": self.n_actions,
+        }  # fmt: skip
         meta.update({k: v for k, v in self.extra.items() if k not in meta})
         return pa.table(cols).replace_schema_metadata({METADATA_KEY: json.dumps(meta).encode()})
 

@@ -68,7 +68,11 @@ def parse_controller_specs(text: str | Sequence[str]) -> list[tuple[str, str, st
 
 
 def factories_from_specs(
-    specs: Sequence[tuple[str, str, str | None]], *, grid: tuple[int, int], green_time: int
+    specs: Sequence[tuple[str, str, str | None]],
+    *,
+    grid: tuple[int, int],
+    green_time: int = 10,
+    min_green: int = 5,
 ) -> dict[str, tuple[str, Factory]]:
     """name -> (label, seed -> fresh controller). Learners are reloaded for every seed."""
     out: dict[str, tuple[str, Factory]] = {}
@@ -76,7 +80,7 @@ def factories_from_specs(
 
         def factory(seed: int, kind: str = kind, path: str | None = path) -> Any:
             return make_controller(kind, grid=grid, seed=seed, learner=path,
-                                   green_time=green_time)  # fmt: skip
+                                   green_time=green_time, min_green=min_green)  # fmt: skip
 
         label = LABELS[kind] if name == kind else name
         out[name] = (label, factory)
@@ -157,11 +161,12 @@ def compare_controllers(
     backend: str = "builtin",
     env_options: Mapping[str, Any] | None = None,
     green_time: int = 10,
+    min_green: int = 5,
     progress: bool = False,
 ) -> dict[str, Any]:
     """``mairl evaluate``: controllers given as text specs (see :func:`parse_controller_specs`)."""
     factories = factories_from_specs(
-        parse_controller_specs(controllers), grid=grid, green_time=green_time
+        parse_controller_specs(controllers), grid=grid, green_time=green_time, min_green=min_green
     )
     return evaluate_factories(
         factories, grid=grid, steps=steps, seeds=seeds, window=window, backend=backend,

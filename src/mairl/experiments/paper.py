@@ -183,8 +183,8 @@ def fig2_section(
         section["reward_high"][reg] = ci["high"].tolist()
         section["reward_per_seed"][reg] = theta.tolist()
         # range and sparsity per seed: averaged over agents, then CI over seeds
-        ranges = [np.mean([reward_summary(t)["range"] for t in r.theta]) for r in runs]
-        sparsity = [np.mean([reward_summary(t)["sparsity"] for t in r.theta]) for r in runs]
+        ranges = [float(np.mean([reward_summary(t)["range"] for t in r.theta])) for r in runs]
+        sparsity = [float(np.mean([reward_summary(t)["sparsity"] for t in r.theta])) for r in runs]
         r_mean, r_ci = _ci_pair(ranges)
         s_mean, s_ci = _ci_pair(sparsity)
         section["summary"][reg] = {

@@ -176,8 +176,12 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
     demo_seeds = [cfg.seed + k for k in k_seeds]
     eval_seeds = [cfg.seed + 1000 + k for k in k_seeds]
     pre_seeds = [cfg.seed + 2000 + k for k in k_seeds]
-    env_kw = {"grid": cfg.grid, "backend": cfg.backend, "env_options": cfg.env_options}
-    irl_kw = {"lam": cfg.lam, "eps": cfg.eps, "theta_max": cfg.theta_max,
+    env_kw: dict[str, Any] = {
+        "grid": cfg.grid,
+        "backend": cfg.backend,
+        "env_options": cfg.env_options,
+    }
+    irl_kw: dict[str, Any] = {"lam": cfg.lam, "eps": cfg.eps, "theta_max": cfg.theta_max,
               "executor": cfg.executor}  # fmt: skip
     n_max = max(cfg.examples)
 

@@ -95,8 +95,12 @@ def learn_rewards(
     if examples is not None:
         demos = _first_tuples(demos, examples)
     models = estimate_agent_models(demos, prior=prior, unseen=unseen)
-    options = {"regularizer": regularizer, "lam": lam, "eps": eps, "theta_max": theta_max}
-    problems = {agent: (P, pi) for agent, (P, pi, _) in models.items()}
+    options: dict[str, Any] = {
+        "regularizer": regularizer, "lam": lam, "eps": eps, "theta_max": theta_max,
+    }  # fmt: skip
+    problems: dict[Any, tuple[np.ndarray, np.ndarray]] = {
+        agent: (P, pi) for agent, (P, pi, _) in models.items()
+    }
     fallback: dict[str, str] = {}
     # the LPs take milliseconds; a wall-clock limit stops the rare QP that stalls
     highs = {"time_limit": float(time_limit)} if time_limit is not None else None

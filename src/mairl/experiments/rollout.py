@@ -67,9 +67,13 @@ def make_controller(
     seed: int | None = None,
     learner: Any = None,
     green_time: int = 10,
+    min_green: int = 5,
 ) -> Any:
     """A controller by name: ``expert``, ``fixed-time``, ``max-pressure``, ``random`` or
-    ``learner`` (``learner`` is then a loaded learner or a path to a saved one)."""
+    ``learner`` (``learner`` is then a loaded learner or a path to a saved one).
+
+    ``green_time``: steps per phase of fixed-time; ``min_green``: steps max-pressure holds
+    a phase before it may switch (the simulator charges lost time on every switch)."""
     from mairl import experts
 
     if name == "expert":
@@ -77,7 +81,7 @@ def make_controller(
     if name == "fixed-time":
         return experts.FixedTimeController(green_time)
     if name == "max-pressure":
-        return experts.MaxPressureController()
+        return experts.MaxPressureController(min_green=min_green)
     if name == "random":
         return experts.RandomController(seed=seed)
     if name == "learner":

@@ -20,6 +20,7 @@ def simulate(
     backend: str = "builtin",
     env_options: Mapping[str, Any] | None = None,
     green_time: int = 10,
+    min_green: int = 5,
     gif: str | None = None,
     gif_steps: int = 200,
     progress: bool = False,
@@ -29,7 +30,7 @@ def simulate(
 
     def factory(seed: int) -> Any:
         return make_controller(controller, grid=grid, seed=seed, learner=learner,
-                               green_time=green_time)  # fmt: skip
+                               green_time=green_time, min_green=min_green)  # fmt: skip
 
     result = evaluate_factories(
         {controller: (LABELS[controller], factory)}, grid=grid, steps=steps, seeds=seeds,
