@@ -130,6 +130,18 @@ def test_render_and_gif(tmp_path: Path) -> None:
     assert red > 0 and green > 0
     assert traffic.parallel_env().render() is None
 
+    class Rotate:  # a Controller-like object: reset(seed=) and act(observations, infos)
+        def reset(self, *, seed: int | None = None) -> None:
+            self.calls = 0
+
+        def act(self, observations: dict, infos: dict) -> dict[str, int]:
+            self.calls += 1
+            return {a: (self.calls // 10) % 4 for a in observations}
+
+    policy = Rotate()
+    traffic.record_episode_gif(env, tmp_path / "rot.gif", policy=policy, steps=30, seed=1)
+    assert policy.calls == 30 and env.sim.phase[0].tolist() == [3] * 4
+
 
 def test_intersection_env_controls_one_signal_and_rotates_the_others() -> None:
     env = traffic.IntersectionEnv(2, 2, agent="S3", others_green=5.0, reward="delay")
