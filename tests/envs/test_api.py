@@ -112,6 +112,8 @@ def test_truncation_at_horizon_and_errors() -> None:
         env.step({"S1": 0, "S2": 0, "S4": 0})
     with pytest.raises(ValueError, match="S2"):
         env.step({"S1": 0, "S2": 7, "S3": 0, "S4": 0})
+    with pytest.raises(TypeError, match="S4"):
+        env.step({"S1": 0, "S2": 1, "S3": 0, "S4": 1.5})
 
 
 def test_render_and_gif(tmp_path: Path) -> None:
@@ -127,3 +129,49 @@ def test_render_and_gif(tmp_path: Path) -> None:
     green = np.all(frame == (40, 220, 60), axis=2).sum()
     assert red > 0 and green > 0
     assert traffic.parallel_env().render() is None
+
+    class Rotate:  # a Controller-like object: reset(seed=) and act(observations, infos)
+        def reset(self, *, seed: int | None = None) -> None:
+            self.calls = 0
+
+        def act(self, observations: dict, infos: dict) -> dict[str, int]:
+            self.calls += 1
+            return {a: (self.calls // 10) % 4 for a in observations}
+
+    policy = Rotate()
+    traffic.record_episode_gif(env, tmp_path / "rot.gif", policy=policy, steps=30, seed=1)
+    assert policy.calls == 30 and env.sim.phase[0].tolist() == [3] * 4
+
+
+def test_intersection_env_controls_one_signal_and_rotates_the_others() -> None:
+    env = traffic.IntersectionEnv(2, 2, agent="S3", others_green=5.0, reward="delay")
+    obs, info = env.reset(seed=0)
+    for t in range(40):
+        obs, reward, terminated, truncated, info = env.step(2)
+        assert info["phase"][2] == 2
+        assert all(info["phase"][i] == (t // 5) % 4 for i in (0, 1, 3))
+        assert reward == float(traffic.REWARDS["delay"](env.sim)[0, 2])
+        assert not terminated and not truncated
+    assert obs == int(env.sim.obs_index[0, 2])
+
+
+def test_grid_env_sums_rewards_and_stacks_observations() -> None:
+    env = traffic.TrafficGridEnv(rows=1, cols=2, reward="pressure", observation="counts")
+    obs, _info = env.reset(seed=1)
+    for t in range(50):
+        obs, reward, _te, _tr, info = env.step(np.array([t // 10 % 4, 1]))
+    assert obs.shape == (2, 4) and np.array_equal(obs, info["phase_counts"])
+    assert reward == float(traffic.REWARDS["pressure"](env.sim)[0].sum())
+    with pytest.raises(ValueError, match=r"shape \(2,\)"):
+        env.step(np.array([0, 1, 2]))
+
+
+def test_callable_reward_is_used() -> None:
+    env = traffic.parallel_env(1, 2, seed=0, reward=lambda sim: np.ones((1, 2)) * 7.0)
+    env.reset()
+    _o, rewards, *_ = env.step({"S1": 0, "S2": 1})
+    assert rewards == {"S1": 7.0, "S2": 7.0}
+    bad = traffic.parallel_env(1, 2, seed=0, reward=lambda sim: np.ones(3))
+    bad.reset()
+    with pytest.raises(ValueError, match=r"shape \(1, 2\).*\(3,\)"):
+        bad.step({"S1": 0, "S2": 1})

@@ -17,6 +17,7 @@ measures (``TrafficSim.measures``) in ``info`` with the per-agent arrays ``phase
 
 from __future__ import annotations
 
+import operator
 from typing import Any
 
 import gymnasium as gym
@@ -48,10 +49,9 @@ class _GridBase(gym.Env):
 
     def _reset_sim(self, seed: int | None) -> None:
         super().reset(seed=seed)
-        # Seed the simulator from the env's np_random so that reset(seed=s) is reproducible.
+        # A seed reseeds the simulator from the env's np_random (reproducible); without
+        # one the simulator's streams continue (they start from fresh entropy).
         sim_seed = None if seed is None else int(self.np_random.integers(2**63))
-        if sim_seed is None and not self.sim._rng_ready:
-            sim_seed = int(self.np_random.integers(2**63))
         self.sim.reset(seed=sim_seed)
 
     def _info(self) -> dict[str, Any]:
@@ -68,8 +68,17 @@ class _GridBase(gym.Env):
 
     def _advance(self) -> tuple[np.ndarray, bool]:
         self.sim.step(self._actions)
-        rewards = np.asarray(self._reward_fn(self.sim), dtype=float)[0]
+        rewards = np.asarray(self._reward_fn(self.sim), dtype=float)
+        if rewards.shape != (1, self.config.n_agents):
+            raise ValidationError(
+                f"the reward function must return shape (1, {self.config.n_agents}); "
+                f"got {rewards.shape}"
+            )
+        rewards = rewards[0]
         return rewards, int(self.sim.clock[0]) >= self.config.horizon
+
+    def close(self) -> None:
+        self.sim.close()
 
     def render(self) -> np.ndarray | None:
         if self.render_mode != "rgb_array":
@@ -109,6 +118,8 @@ class TrafficGridEnv(_GridBase):
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         act = np.asarray(action)
+        if act.dtype.kind not in "iu":
+            raise TypeError(f"action must be integers; got dtype {act.dtype}")
         if act.shape != (self.config.n_agents,):
             raise ValidationError(
                 f"action must have shape ({self.config.n_agents},); got {act.shape}"
@@ -159,7 +170,10 @@ class IntersectionEnv(_GridBase):
         return int(obs) if obs.ndim == 0 else obs
 
     def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
-        a = int(action)
+        try:
+            a = operator.index(action)
+        except TypeError:
+            raise TypeError(f"action must be an int in 0..3; got {action!r}") from None
         if not 0 <= a <= 3:
             raise ValidationError(f"action must be in 0..3; got {action!r}")
         t = int(self.sim.clock[0])

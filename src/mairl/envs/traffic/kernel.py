@@ -1,6 +1,6 @@
 """Numba kernels of the grid simulator: one call advances B simulations by one step.
 
-All state lives in flat arrays with a leading batch axis ``B`` (see ``SimState``);
+All state lives in flat arrays with a leading batch axis ``B`` (``TrafficSim._state``);
 vehicle ids sit in ring buffers (one travel section per link, one queue per link and
 movement). One step at time ``t`` runs, for every simulation:
 
@@ -17,8 +17,10 @@ movement). One step at time ``t`` runs, for every simulation:
    join the entry buffer, which then fills the entry link up to its capacity;
 6. measures and observations.
 
-Randomness: a splitmix64 stream per simulation (state ``rng``), seeded from NumPy's
-``SeedSequence`` by the caller, so a seed fixes the trajectory whatever B is.
+Batches run serially in one call, or split into ranges stepped on Python threads
+(``step_range`` releases the GIL). Randomness: a splitmix64 stream per simulation
+(state ``rng``), seeded from NumPy's ``SeedSequence`` by the caller, so a seed fixes
+the trajectory whatever B is.
 """
 
 from __future__ import annotations
@@ -53,7 +55,7 @@ def _uniform(rng, b):
 def _step_one(
     b, actions, static_i, link_ff, link_cap, downstream, route_move, entry_link, exit_link,
     route_ff, phase_sides, phase_moves, phase_n, lam, exp_neg_lam, dest_cdf, sat,
-    thresholds, clock, rng, phase, lost_left, time_in_phase, credit,
+    thresholds, level_weights, clock, rng, phase, lost_left, time_in_phase, credit,
     tr_data, tr_head, tr_cnt, q_data, q_head, q_cnt, mov_cnt, occ, left,
     v_ready, v_gen, v_dest, v_orig, free_stack, free_top,
     buf_gen, buf_dest, buf_head, buf_cnt, stats, agent_wait, phase_counts, phase_queue,
@@ -199,8 +201,8 @@ def _step_one(
     # 6. measures and observations
     _measure(
         b, n_nodes, n_bound, count_queue, link_cap, downstream, n_in, phase_sides, phase_moves,
-        phase_n, thresholds, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats, agent_wait,
-        phase_counts, phase_queue, phase_pressure, levels, obs_index,
+        phase_n, thresholds, level_weights, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats,
+        agent_wait, phase_counts, phase_queue, phase_pressure, levels, obs_index,
     )  # fmt: skip
     clock[b] = t + 1
 
@@ -208,7 +210,7 @@ def _step_one(
 @nb.njit(cache=True)
 def _measure(
     b, n_nodes, n_bound, count_queue, link_cap, downstream, n_in, phase_sides, phase_moves,
-    phase_n, thresholds, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats, agent_wait,
+    phase_n, thresholds, level_weights, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats, agent_wait,
     phase_counts, phase_queue, phase_pressure, levels, obs_index,
 ):  # fmt: skip
     total_wait = 0
@@ -249,34 +251,31 @@ def _measure(
             if count >= thresholds[1]:
                 level = 2
             levels[b, i, p] = level
-            index = index * 3 + level
+            index += level * level_weights[p]
         obs_index[b, i] = index
     stats[b, WAITING] = total_wait
     stats[b, IN_NETWORK] = in_network
 
 
-@nb.njit(cache=True)
-def step_serial(actions, static, state, out):
-    for b in range(actions.shape[0]):
-        _step_one(b, actions, *static, *state, *out)
-
-
-@nb.njit(cache=True, parallel=True)
-def step_parallel(actions, static, state, out):
-    for b in nb.prange(actions.shape[0]):
+@nb.njit(cache=True, nogil=True)
+def step_range(lo, hi, actions, static, state, out):
+    """Advance simulations ``lo`` .. ``hi - 1``; releases the GIL, so disjoint ranges can
+    run on Python threads at once (each simulation touches only its own rows)."""
+    for b in range(lo, hi):
         _step_one(b, actions, *static, *state, *out)
 
 
 @nb.njit(cache=True)
 def measure_all(static_i, link_cap, downstream, exit_link, phase_sides, phase_moves, phase_n,
-                thresholds, occ, q_cnt, mov_cnt, buf_cnt, stats, agent_wait, phase_counts,
-                phase_queue, phase_pressure, levels, obs_index):  # fmt: skip
+                thresholds, level_weights, occ, q_cnt, mov_cnt, buf_cnt, stats, agent_wait,
+                phase_counts, phase_queue, phase_pressure, levels, obs_index):  # fmt: skip
     """Recompute measures and observations without advancing time (after a reset)."""
     n_nodes, n_bound, count_queue = static_i[0], static_i[1], static_i[4]
     for b in range(occ.shape[0]):
         stats[b, BUFFERED] = 0
         _measure(
             b, n_nodes, n_bound, count_queue, link_cap, downstream, 4 * n_nodes, phase_sides,
-            phase_moves, phase_n, thresholds, occ, q_cnt, mov_cnt, buf_cnt, exit_link, stats,
-            agent_wait, phase_counts, phase_queue, phase_pressure, levels, obs_index,
+            phase_moves, phase_n, thresholds, level_weights, occ, q_cnt, mov_cnt, buf_cnt,
+            exit_link, stats, agent_wait, phase_counts, phase_queue, phase_pressure, levels,
+            obs_index,
         )  # fmt: skip

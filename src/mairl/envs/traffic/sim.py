@@ -8,7 +8,10 @@ in the measures are in seconds.
 
 from __future__ import annotations
 
+import itertools
 import math
+import os
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -21,7 +24,15 @@ from mairl.envs.traffic.network import (
     PHASE_SIDES,
     build_network,
 )
+from mairl.envs.traffic.state_codec import encode_levels
 from mairl.errors import ValidationError
+
+
+def level_weights() -> np.ndarray:
+    """Weight of each phase's level in the state index, shape (4,), taken from
+    ``state_codec.encode_levels`` (which is linear in the levels), so that the kernel's
+    index is the codec's by construction."""
+    return np.array([encode_levels(row) for row in np.eye(4, dtype=np.int64)], dtype=np.int64)
 
 
 def destination_cdf(config: GridConfig) -> np.ndarray:
@@ -42,8 +53,9 @@ class TrafficSim:
     ``phase``, ``time_in_phase``, ``lost_left``, ``agent_waiting`` (B, n),
     ``phase_counts`` / ``phase_queues`` (B, n, 4) int, ``phase_pressure`` (B, n, 4)
     float, ``levels`` (B, n, 4), ``obs_index`` (B, n) and ``stats`` (B, kernel.N_STATS)
-    describe the state; ``measures(b)`` turns them into a dict. ``parallel`` steps the
-    batch on several threads (default: when B > 1).
+    describe the state; ``measures(b)`` turns them into a dict. ``parallel=True`` splits
+    the batch over one Python thread per CPU (the kernel releases the GIL); worth it for
+    big grids, where one step costs far more than a thread hand-off.
     """
 
     def __init__(
@@ -51,7 +63,7 @@ class TrafficSim:
         config: GridConfig | None = None,
         *,
         batch_size: int = 1,
-        parallel: bool | None = None,
+        parallel: bool = False,
         seed: int | None = None,
     ) -> None:
         if isinstance(batch_size, bool) or not isinstance(batch_size, (int, np.integer)):
@@ -62,8 +74,10 @@ class TrafficSim:
         self.net = build_network(self.config)
         self.batch_size = int(batch_size)
         self.n_agents = self.config.n_agents
-        self._kernel = K.step_parallel if (parallel or (parallel is None and batch_size > 1)) \
-            else K.step_serial  # fmt: skip
+        threads = min(os.cpu_count() or 1, self.batch_size) if parallel else 1
+        bounds = np.linspace(0, self.batch_size, threads + 1).round().astype(int).tolist()
+        self._ranges = list(itertools.pairwise(bounds))
+        self._pool_executor: ThreadPoolExecutor | None = None
         self._build_static()
         self._allocate()
         self._rng_ready = False
@@ -84,6 +98,7 @@ class TrafficSim:
             static_i, net.link_ff, net.link_cap, net.downstream, net.route_move, net.entry_link,
             net.exit_link, net.route_ff, PHASE_SIDES, PHASE_MOVES, PHASE_N_MOVES, lam,
             np.exp(-lam), self.dest_cdf, float(sat), np.asarray(cfg.thresholds, dtype=float),
+            level_weights(),
         )  # fmt: skip
         n_in = 4 * net.n_nodes
         per_step = math.ceil(max(1.0, sat))
@@ -150,7 +165,7 @@ class TrafficSim:
     def _remeasure(self) -> None:
         s = self._static
         K.measure_all(
-            s[0], s[2], s[3], s[6], s[8], s[9], s[10], s[15], self.occ, self.q_cnt,
+            s[0], s[2], s[3], s[6], s[8], s[9], s[10], s[15], s[16], self.occ, self.q_cnt,
             self.mov_cnt, self.buf_cnt, *self._out,
         )  # fmt: skip
 
@@ -169,7 +184,25 @@ class TrafficSim:
         if acts.min() < 0 or acts.max() > 3:
             raise ValidationError(f"actions must be in 0..3; got {acts.tolist()}")
         self._actions[:] = acts
-        self._kernel(self._actions, self._static, self._state, self._out)
+        self._advance()
+
+    def _advance(self) -> None:
+        """Run the kernel on ``self._actions`` (already validated)."""
+        if len(self._ranges) == 1:
+            K.step_range(0, self.batch_size, self._actions, self._static, self._state, self._out)
+            return
+        if self._pool_executor is None:
+            self._pool_executor = ThreadPoolExecutor(len(self._ranges), "mairl-sim")
+        args = (self._actions, self._static, self._state, self._out)
+        jobs = [self._pool_executor.submit(K.step_range, lo, hi, *args) for lo, hi in self._ranges]
+        for job in jobs:
+            job.result()
+
+    def close(self) -> None:
+        """Stop the worker threads of a threaded batch (a later step restarts them)."""
+        if self._pool_executor is not None:
+            self._pool_executor.shutdown()
+            self._pool_executor = None
 
     def add_vehicle(self, entry: int, exit_: int, *, batch: int = 0) -> None:
         """Queue one vehicle from ``entry`` to ``exit_`` in the entry buffer (tests, demos).
@@ -204,25 +237,25 @@ class TrafficSim:
         State: ``in_network`` (vehicles on links), ``waiting`` (queued at stop lines,
         all intersections), ``buffered`` (waiting to enter), ``time`` (steps).
         """
-        s = self.stats[b]
+        s = self.stats[b].tolist()  # one conversion; the dict below indexes a list
         dt = self.config.step_seconds
-        done = int(s[K.EXITED])
+        done = s[K.EXITED]
         return {
             "time": int(self.clock[b]),
-            "arrivals": int(s[K.ARRIVALS]),
-            "entered": int(s[K.ENTERED]),
+            "arrivals": s[K.ARRIVALS],
+            "entered": s[K.ENTERED],
             "exited": done,
-            "dropped": int(s[K.DROPPED]),
-            "in_network": int(s[K.IN_NETWORK]),
-            "waiting": int(s[K.WAITING]),
-            "buffered": int(s[K.BUFFERED]),
-            "step_arrivals": int(s[K.STEP_ARRIVALS]),
-            "step_entered": int(s[K.STEP_ENTERED]),
-            "throughput": int(s[K.STEP_EXITED]),
-            "step_travel_time": float(s[K.STEP_TRAVEL]) * dt,
-            "step_delay": float(s[K.STEP_DELAY]) * dt,
-            "mean_travel_time": float(s[K.TRAVEL_TOTAL]) * dt / done if done else 0.0,
-            "mean_delay": float(s[K.DELAY_TOTAL]) * dt / done if done else 0.0,
+            "dropped": s[K.DROPPED],
+            "in_network": s[K.IN_NETWORK],
+            "waiting": s[K.WAITING],
+            "buffered": s[K.BUFFERED],
+            "step_arrivals": s[K.STEP_ARRIVALS],
+            "step_entered": s[K.STEP_ENTERED],
+            "throughput": s[K.STEP_EXITED],
+            "step_travel_time": s[K.STEP_TRAVEL] * dt,
+            "step_delay": s[K.STEP_DELAY] * dt,
+            "mean_travel_time": s[K.TRAVEL_TOTAL] * dt / done if done else 0.0,
+            "mean_delay": s[K.DELAY_TOTAL] * dt / done if done else 0.0,
         }
 
     def free_flow_time(self, entry: int, exit_: int) -> float:
