@@ -196,3 +196,26 @@ def test_expert_is_near_gain_optimal_for_theta(planted) -> None:
             best = relative_value_iteration(case.P, res.theta)
             own = evaluate_policy(case.P, case.expert, res.theta).gain
             assert 0 <= best.gain - own + 1e-9 <= eps * np.ptp(best.bias) + 2e-9
+
+
+@pytest.mark.parametrize("regularizer", REGULARIZERS)
+def test_clarabel_backend_solves_the_same_sparse_program(regularizer: str, planted) -> None:
+    for seed in range(12):
+        case = planted(900 + seed, partial=seed % 2 == 0)
+        kw = dict(regularizer=regularizer, lam=case.lam, eps=case.eps)
+        ours = solve(case.P, case.expert, **kw)
+        ipm = solve(case.P, case.expert, **kw, solver="clarabel")
+        assert ipm.objective == pytest.approx(ours.objective, rel=1e-6, abs=1e-8)
+        assert np.nanmin(constraint_values(case.P, case.expert, ipm.theta, eps=case.eps)) > -1e-6
+
+
+def test_large_sparse_grid_highs_and_clarabel_agree() -> None:
+    from mairl.mdp.gridworld import windy_gridworld
+
+    g = windy_gridworld(12, 12, wind=0.3)
+    simplex = solve(g.P, g.expert, eps=0.01)
+    ipm = solve(g.P, g.expert, eps=0.01, options={"solver": "ipm"})
+    direct = solve(g.P, g.expert, eps=0.01, solver="clarabel")
+    assert simplex.objective > 1.0
+    assert ipm.objective == pytest.approx(simplex.objective, rel=1e-6)
+    assert direct.objective == pytest.approx(simplex.objective, rel=1e-6)

@@ -72,6 +72,7 @@ def test_bad_policy(mdp, policy, match: str) -> None:
         ({"theta_max": -0.1}, "theta_max must be >= 0; got -0.1"),
         ({"regularizer": "l3"}, "regularizer must be one of l1, l2, linf, l1\\+linf; got 'l3'"),
         ({"solver": "gurobi"}, "solver must be one of"),
+        ({"solver": "clarabel", "options": {"no_such": 1}}, "Clarabel has no setting"),
         ({"options": {"no_such_option": 1}}, "HiGHS rejected option 'no_such_option'"),
     ],
 )

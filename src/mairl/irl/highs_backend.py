@@ -43,6 +43,7 @@ class ColumnLayout:
     n_components: int
     n_margins: int
     has_z: bool
+    n_alternatives: int = 1
 
     @property
     def n_theta_cols(self) -> int:
@@ -88,6 +89,7 @@ class SparseProgram:
     row_lower: np.ndarray
     row_upper: np.ndarray
     hessian: sp.csc_matrix | None
+    weights: np.ndarray | None = None
 
 
 def build_program(
@@ -106,7 +108,7 @@ def build_program(
     split = regularizer != "l2"
     has_z = regularizer in ("linf", "l1+linf")
     n_comp = 0 if weights is None else weights.size
-    lay = ColumnLayout(n, split, n_comp, n_d, has_z)
+    lay = ColumnLayout(n, split, n_comp, n_d, has_z, n_alt)
     inf = np.inf
 
     eye = sp.identity(n, format="csr", dtype=np.float64)
@@ -166,6 +168,10 @@ def build_program(
         upper[:n] = theta_max
     lower[lay.components_start : lay.v_start] = -theta_max
     upper[lay.components_start : lay.v_start] = theta_max
+    # |v| <= theta_max / eps is implied (||G^{-1}||_inf = 1 / eps); stating it keeps every
+    # column boxed, which the interior-point solver needs on large problems.
+    lower[lay.v_start : lay.t_start] = -theta_max / eps
+    upper[lay.v_start : lay.t_start] = theta_max / eps
     cost[lay.t_start : lay.t_start + n_d] = -1.0
     lower[lay.t_start : lay.t_start + n_d] = 0.0
     if has_z:
@@ -179,7 +185,15 @@ def build_program(
         hessian = sp.csc_matrix(sp.diags(diag))
         hessian.eliminate_zeros()
     return SparseProgram(
-        lay, cost, lower, upper, matrix, np.concatenate(row_lo), np.concatenate(row_hi), hessian
+        lay,
+        cost,
+        lower,
+        upper,
+        matrix,
+        np.concatenate(row_lo),
+        np.concatenate(row_hi),
+        hessian,
+        weights,
     )
 
 
@@ -224,8 +238,42 @@ def _new_highs():  # type: ignore[no-untyped-def]
     return h
 
 
+def _set_initial_basis(h, program: SparseProgram) -> None:  # type: ignore[no-untyped-def]
+    """Start the simplex at theta = 0 with v, t basic and one tight margin row per state.
+
+    The default slack basis spends about N pivots just bringing the free value variables
+    into the basis; this basis is feasible (everything is 0) and roughly halves the
+    iterations on traffic-sized problems. Block-triangular, hence non-singular:
+    ``G`` for the value rows, ``-w_k I`` for the combination rows, ``I`` for ``t``.
+    """
+    import highspy
+
+    lay = program.layout
+    n, n_d, n_alt = lay.n_states, lay.n_margins, lay.n_alternatives
+    status = highspy.HighsBasisStatus
+    lookup = [status.kLower, status.kBasic, status.kUpper]
+    col = np.zeros(lay.n_cols, dtype=np.int8)  # 0: at lower bound
+    col[lay.v_start : lay.t_start + n_d] = 1  # v and t basic
+    if program.weights is not None:
+        start = lay.components_start + int(np.argmax(program.weights)) * n
+        col[start : start + n] = 1
+    n_rows = program.matrix.shape[0]
+    row = np.ones(n_rows, dtype=np.int8)
+    n_eq = n * (2 if lay.n_components else 1)
+    row[:n_eq] = 0  # equality rows: nonbasic
+    row[n_eq + np.arange(n_d) * n_alt] = 2  # first alternative's margin row is tight
+    # Free v columns must not be "at lower"; they are basic. Bounds of the rest are finite.
+    basis = highspy.HighsBasis()
+    basis.col_status = [lookup[i] for i in col]
+    basis.row_status = [lookup[i] for i in row]
+    basis.valid = True
+    basis.alien = False
+    if h.setBasis(basis) != highspy.HighsStatus.kOk:
+        raise SolverError("HiGHS rejected the initial basis", status="basis error")
+
+
 @dataclass(frozen=True)
-class HighsSolution:
+class ProgramSolution:
     x: np.ndarray
     objective: float
     status: str
@@ -235,7 +283,7 @@ class HighsSolution:
 
 def solve_program(
     program: SparseProgram, options: Mapping[str, object] | None = None
-) -> HighsSolution:
+) -> ProgramSolution:
     """Pass the program to HiGHS once and solve it; raise ``SolverError`` unless optimal.
 
     ``options`` are HiGHS option names and values, e.g. ``{"solver": "ipm"}`` or
@@ -292,6 +340,8 @@ def solve_program(
         )
     if status == highspy.HighsStatus.kError:
         raise SolverError("HiGHS rejected the model (passModel error)", status="load error")
+    if program.hessian is None and chosen.get("solver", "choose") in ("choose", "simplex"):
+        _set_initial_basis(h, program)
     start = time.perf_counter()
     h.run()
     elapsed = time.perf_counter() - start
@@ -306,4 +356,6 @@ def solve_program(
         + int(info.ipm_iteration_count)
         + int(info.qp_iteration_count)
     )
-    return HighsSolution(x, float(info.objective_function_value), name.lower(), iterations, elapsed)
+    return ProgramSolution(
+        x, float(info.objective_function_value), name.lower(), iterations, elapsed
+    )

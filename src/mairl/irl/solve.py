@@ -11,7 +11,7 @@ import numpy as np
 from mairl.errors import ValidationError
 from mairl.irl.problem import IRLProblem, build_problem, regularizer_value, validate_options
 
-SOLVERS = ("highs", "cvxpy")
+SOLVERS = ("highs", "clarabel", "cvxpy")
 
 
 @dataclass(frozen=True)
@@ -138,13 +138,18 @@ def _solve_any(
     )
     backend = _validate_solver(solver)
     problem = build_problem(P, policy)
-    if backend == "highs":
+    if backend in ("highs", "clarabel"):
         from mairl.irl.highs_backend import build_program, solve_program
 
         program = build_program(
             problem, regularizer=reg, lam=lam_f, eps=eps_f, theta_max=tmax, weights=weights
         )
-        sol = solve_program(program, options)
+        if backend == "highs":
+            sol = solve_program(program, options)
+        else:
+            from mairl.irl.clarabel_backend import solve_program_clarabel
+
+            sol = solve_program_clarabel(program, options)
         lay = program.layout
         theta, v = lay.theta(sol.x), lay.values(sol.x)
         comps = lay.components(sol.x) if weights is not None else None
@@ -206,10 +211,13 @@ def solve(
         lam: regularisation weight, ``>= 0``.
         eps: conditioning of ``G``, in ``(0, 1)``; not a discount and not used for acting.
         theta_max: bound on every ``|theta_j|``, ``>= 0``.
-        solver: ``"highs"`` (sparse value-variable formulation, default) or ``"cvxpy"``
-            (independent dense-inverse formulation with Clarabel; small problems only).
+        solver: ``"highs"`` (default: the sparse value-variable program, dual simplex from a
+            theta = 0 basis, vertex solutions), ``"clarabel"`` (the same sparse program by a
+            direct sparse interior-point method; much faster beyond a few thousand states) or
+            ``"cvxpy"`` (an independent dense-inverse formulation; small problems only).
         options: backend options: HiGHS option names (e.g. ``{"solver": "ipm"}``,
-            ``"simplex"``, ``"pdlp"``, ``"time_limit"``) or keyword arguments of cvxpy's solve.
+            ``"simplex"``, ``"pdlp"``, ``"time_limit"``), Clarabel settings
+            (``{"tol_gap_rel": 1e-9}``) or keyword arguments of cvxpy's solve.
 
     Raises:
         ValidationError: bad shapes, probabilities, actions or options.
