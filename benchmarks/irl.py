@@ -1,0 +1,268 @@
+"""Speed of the inverse average-reward programs (mairl.irl).
+
+Rows:
+
+1. one traffic-sized problem (81 states, 4 actions, full policy, L1), median over repeats,
+   model building included: a traffic-like factored MDP with a decision-list expert, and a
+   random MDP (10 successors per row) with an expert optimal for a planted reward;
+2. 1,024 traffic-sized problems through ``solve_per_agent``, serial and with a process pool;
+3. windy grid worlds (wind 0.3, 4 actions), N = 1,024 .. 10,000, each in a fresh subprocess
+   that reports wall time and peak memory (``ru_maxrss``, minus the RSS after imports),
+   for the sparse program (HiGHS simplex, HiGHS IPM, Clarabel) and for a dense
+   single-inverse formulation (dense ``G^{-1}``, then an LP in theta only).
+
+Usage: ``PYTHONPATH=src python benchmarks/irl.py [--quick]``. Prints a table and writes
+``benchmarks/results/irl.json`` (atomically).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE / "results" / "irl.json"
+
+
+# --- instances -------------------------------------------------------------------------
+
+
+def traffic_like_mdp(seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """A factored 3^4-state intersection: ``(P (4, 81, 81), decision-list expert (81,))``.
+
+    Phase ``i``'s density level (0 low, 1 medium, 2 high) drops one level with
+    probability 0.6 when it is green and rises one level with probability ``q_i`` when
+    red; the phases move independently, so a row has at most 16 non-zeros.
+    """
+    rng = np.random.default_rng(seed)
+    arrivals = np.array([0.35, 0.2, 0.15, 0.3]) * rng.uniform(0.7, 1.3, size=4)
+    levels = np.array(np.unravel_index(np.arange(81), (3, 3, 3, 3))).T  # (81, 4)
+    P = np.zeros((4, 81, 81))
+    for a in range(4):
+        # per-phase next-level distributions, shape (81, 4, 3)
+        move = np.zeros((81, 4, 3))
+        for i in range(4):
+            lv = levels[:, i]
+            if i == a:
+                down = np.where(lv > 0, 0.6, 0.0)
+                move[np.arange(81), i, np.maximum(lv - 1, 0)] += down
+                move[np.arange(81), i, lv] += 1 - down
+            else:
+                up = np.where(lv < 2, arrivals[i], 0.0)
+                move[np.arange(81), i, np.minimum(lv + 1, 2)] += up
+                move[np.arange(81), i, lv] += 1 - up
+        joint = np.einsum("si,sj,sk,sl->sijkl", *(move[:, i] for i in range(4)))
+        P[a] = joint.reshape(81, 81)
+    # Decision list in the seed's style: serve a high phase (1, 4, 2, 3), then a medium one.
+    expert = np.full(81, 1)
+    for level in (1, 2):  # later rules override earlier ones: fill low priority first
+        for phase in (2, 1, 3, 0):
+            expert[levels[:, phase] == level] = phase
+    return P, expert
+
+
+def random_planted(seed: int) -> tuple[np.ndarray, np.ndarray]:
+    from mairl.mdp import policy_iteration, random_mdp
+
+    P, _ = random_mdp(81, 4, seed=seed, branching=10)
+    reward = np.random.default_rng(seed).normal(size=81)
+    return P, policy_iteration(P, reward).policy
+
+
+# --- timing helpers --------------------------------------------------------------------
+
+
+def time_single(P, policy, *, repeats: int, **kw) -> dict:
+    from mairl.irl import solve
+
+    solve(P, policy, **kw)  # warm-up: imports, HiGHS banner
+    wall, cpu = [], []
+    for _ in range(repeats):
+        t, c = time.perf_counter(), time.process_time()
+        res = solve(P, policy, **kw)
+        wall.append(time.perf_counter() - t)
+        cpu.append(time.process_time() - c)
+    return {
+        "median_ms": 1e3 * statistics.median(wall),
+        "median_cpu_ms": 1e3 * statistics.median(cpu),
+        "iterations": res.iterations,
+        "objective": res.objective,
+    }
+
+
+def time_many(n: int, executor: str) -> dict:
+    from mairl.irl import solve_per_agent
+
+    problems = {f"agent{i}": traffic_like_mdp(i) for i in range(n)}
+    t = time.perf_counter()
+    out = solve_per_agent(problems, executor=executor, n_jobs=2)
+    wall = time.perf_counter() - t
+    return {"n_problems": len(out), "total_s": wall, "per_problem_ms": 1e3 * wall / n}
+
+
+# --- grid rows, one subprocess each ----------------------------------------------------
+
+
+def _rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: KiB
+
+
+def dense_inverse_solve(P: list, policy: np.ndarray, *, lam: float, eps: float) -> dict:
+    """Eq. 18 with an explicit dense ``G^{-1}``: an LP in (theta, t) with dense rows."""
+    from scipy.optimize import linprog
+
+    n_actions, n = len(P), P[0].shape[0]
+    dense = [m.toarray() for m in P]
+    rows = np.arange(n)
+    p_pi = np.stack([dense[policy[s]][s] for s in rows])
+    g_inv = np.linalg.inv(np.eye(n) - (1 - eps) * p_pi)
+    alts = [(policy + j) % n_actions for j in range(1, n_actions)]
+    m_blocks = [(p_pi - np.stack([dense[a[s]][s] for s in rows])) @ g_inv for a in alts]
+    m = np.vstack(m_blocks)  # (n (A-1), n); block j, row s
+    t_sel = np.tile(np.eye(n), (n_actions - 1, 1))
+    # variables: p (n), q (n), t (n); theta = p - q; rows: t - M theta <= 0
+    a_ub = np.hstack([-m, m, t_sel])
+    c = np.concatenate([np.full(2 * n, lam), -np.ones(n)])
+    bounds = [(0, 1.0)] * (2 * n) + [(0, None)] * n
+    res = linprog(c, A_ub=a_ub, b_ub=np.zeros(a_ub.shape[0]), bounds=bounds, method="highs")
+    if res.status != 0:
+        raise RuntimeError(res.message)
+    return {"objective": -float(res.fun), "nnz": int(np.count_nonzero(a_ub))}
+
+
+def grid_row(side: int, method: str) -> dict:
+    """Runs inside a fresh subprocess."""
+    from mairl.irl import solve
+    from mairl.mdp.gridworld import windy_gridworld
+
+    g = windy_gridworld(side, side, wind=0.3)
+    base = _rss_mb()
+    t = time.perf_counter()
+    if method == "dense-inverse":
+        out = dense_inverse_solve(g.P, g.expert, lam=1.0, eps=0.01)
+    else:
+        kw = {
+            "highs-simplex": {"solver": "highs"},
+            "highs-ipm": {"solver": "highs", "options": {"solver": "ipm"}},
+            "clarabel": {"solver": "clarabel"},
+        }[method]
+        res = solve(g.P, g.expert, lam=1.0, eps=0.01, **kw)
+        out = {"objective": res.objective, "iterations": res.iterations}
+    out["seconds"] = time.perf_counter() - t
+    out["peak_rss_mb"] = _rss_mb()
+    out["rss_after_imports_mb"] = base
+    out["transition_nnz"] = int(sum(m.nnz for m in g.P))
+    return out
+
+
+def run_grid_row(side: int, method: str, timeout: float) -> dict:
+    cmd = [sys.executable, __file__, "--grid-row", str(side), method]
+    env = dict(os.environ)
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
+    except subprocess.TimeoutExpired:
+        return {"status": f"timeout after {timeout:.0f} s"}
+    if proc.returncode != 0:
+        return {"status": "error: " + proc.stderr.strip().splitlines()[-1]}
+    out = json.loads(proc.stdout.strip().splitlines()[-1])
+    out["status"] = "ok"
+    return out
+
+
+# --- main ------------------------------------------------------------------------------
+
+
+def write_json(data: dict) -> None:
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=RESULTS.parent, suffix=".tmp")
+    with os.fdopen(fd, "w") as fh:
+        json.dump(data, fh, indent=2)
+    os.replace(tmp, RESULTS)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer repeats, smaller grids")
+    parser.add_argument("--grid-row", nargs=2, metavar=("SIDE", "METHOD"), help=argparse.SUPPRESS)
+    parser.add_argument("--timeout", type=float, default=240.0, help="seconds per grid row")
+    args = parser.parse_args(argv)
+    if args.grid_row:
+        print(json.dumps(grid_row(int(args.grid_row[0]), args.grid_row[1])))
+        return 0
+
+    repeats = 10 if args.quick else 40
+    load = os.getloadavg()[0]
+    data: dict = {
+        "cpu_count": os.cpu_count(),
+        "load_average_at_start": load,
+        "single": [],
+        "per_agent": [],
+        "grid": [],
+    }
+    print(f"load average at start: {load:.1f} on {os.cpu_count()} cores (timings are wall clock)")
+    print("\n1. one 81-state, 4-action problem, L1, eps 0.01 (build + solve)")
+    print(f"{'instance':<34}{'lam':>6}{'median ms':>11}{'cpu ms':>9}{'iters':>7}{'objective':>12}")
+    for name, maker in (
+        ("traffic-like, decision list", traffic_like_mdp),
+        ("random 10-successor, planted", random_planted),
+    ):
+        P, pol = maker(0)
+        for lam in (1.0, 0.1):
+            row = {"instance": name, "lam": lam, **time_single(P, pol, repeats=repeats, lam=lam)}
+            data["single"].append(row)
+            print(
+                f"{name:<34}{lam:>6}{row['median_ms']:>11.2f}{row['median_cpu_ms']:>9.2f}"
+                f"{row['iterations']:>7}{row['objective']:>12.4f}"
+            )
+
+    n_many = 256 if args.quick else 1024
+    print(f"\n2. {n_many} traffic-like problems through solve_per_agent (lam 1, L1)")
+    for executor in ("serial", "process"):
+        row = {"executor": executor, **time_many(n_many, executor)}
+        data["per_agent"].append(row)
+        print(
+            f"{executor:<10} total {row['total_s']:7.2f} s "
+            f"  {row['per_problem_ms']:6.2f} ms/problem"
+        )
+
+    print("\n3. windy grid world, wind 0.3, lam 1, eps 0.01 (fresh subprocess per row)")
+    print(
+        f"{'method':<16}{'N':>7}{'seconds':>10}{'peak MB':>10}{'+MB':>8}{'objective':>13}  status"
+    )
+    sides = (16, 32, 64) if args.quick else (32, 64, 100)
+    plan = [(m, s) for s in sides for m in ("clarabel", "highs-ipm", "highs-simplex")]
+    plan += [("dense-inverse", s) for s in ((16, 32) if args.quick else (16, 32, 45))]
+    for method, side in plan:
+        if method == "highs-simplex" and side >= 100:
+            row = {"status": "skipped: simplex took minutes at N = 4,096"}
+        else:
+            row = run_grid_row(side, method, args.timeout)
+        row.update(method=method, n_states=side * side)
+        data["grid"].append(row)
+        if row["status"] == "ok":
+            extra = row["peak_rss_mb"] - row["rss_after_imports_mb"]
+            print(
+                f"{method:<16}{side * side:>7}{row['seconds']:>10.2f}{row['peak_rss_mb']:>10.0f}"
+                f"{extra:>8.0f}{row['objective']:>13.4f}  ok"
+            )
+        else:
+            print(f"{method:<16}{side * side:>7}{'':>41}  {row['status']}")
+        write_json(data)
+    data["load_average_at_end"] = os.getloadavg()[0]
+    write_json(data)
+    print(f"\nwrote {RESULTS}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
