@@ -55,3 +55,18 @@ def test_hlearner_on_the_single_intersection(selection: str) -> None:
     res = train(env, learner, steps=200, seed=0)
     assert res.steps == 200 and learner.steps == 200
     assert learner.gain <= 0
+
+
+def test_h_learning_on_the_queue_reward_beats_uniform_random_signals() -> None:
+    """The upper-reference baseline: learning on the env's own reward cuts queues."""
+    learned, uniform = [], []
+    for seed in (0, 1):
+        for out, kwargs in (
+            (uniform, {"selection": "epsilon", "epsilon": 1.0}),
+            (learned, {"temperature": 0.5}),
+        ):
+            env = parallel_env(rows=2, cols=2, seed=seed, horizon=2000)
+            ctrl = FactoredController(env.possible_agents, seed=seed, **kwargs)
+            res = train(env, ctrl, steps=12_000, seed=seed)
+            out.append(res.rewards[6000:].mean())  # minus vehicles queued, summed over signals
+    assert np.mean(learned) > 0.85 * np.mean(uniform)  # rewards are negative: fewer queued
