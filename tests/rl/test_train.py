@@ -207,3 +207,69 @@ def test_train_drives_a_parallel_env_and_resumes(tmp_path) -> None:
     res = train(env2, ctrl2, steps=400, seed=1, checkpoint_dir=tmp_path, resume=True)
     np.testing.assert_array_equal(res.rewards, ref.rewards)
     np.testing.assert_array_equal(ctrl2.bias, ctrl.bias)
+
+
+def test_weights_change_between_episodes_and_resume_exactly(tmp_path) -> None:
+    def alternate(episodes: int, learner) -> None:
+        learner.set_weights([1.0, 0.0] if episodes % 2 else [0.0, 1.0])
+
+    ref_learner, ref_env = make("vector")
+    seen = []
+    ref = train(
+        ref_env,
+        ref_learner,
+        steps=600,
+        seed=4,
+        episode_length=100,
+        on_episode_end=lambda e, lr: (alternate(e, lr), seen.append(lr.weights.tolist())),
+    )
+    assert seen[:2] == [[1.0, 0.0], [0.0, 1.0]]
+    learner, env = make("vector")
+    with pytest.raises(Crash):
+        train(
+            env,
+            learner,
+            steps=600,
+            seed=4,
+            episode_length=100,
+            on_episode_end=alternate,
+            checkpoint_dir=tmp_path,
+            checkpoint_every=100,
+            callback=crash_at(350),
+        )
+    learner, env = make("vector")
+    res = train(
+        env,
+        learner,
+        steps=600,
+        seed=4,
+        episode_length=100,
+        on_episode_end=alternate,
+        checkpoint_dir=tmp_path,
+        resume=True,
+    )
+    np.testing.assert_array_equal(res.rewards, ref.rewards)
+    np.testing.assert_array_equal(learner.weights, ref_learner.weights)
+    np.testing.assert_array_equal(learner.bias, ref_learner.bias)
+
+
+def test_vector_rewards_are_reported_with_current_weights() -> None:
+    learner = VectorHLearner(6, 2, 2, weights=[1.0, 0.0], seed=1)
+    env = TabularEnv(P, [R, np.full(6, 5.0)], n_rewards=2, seed=2)
+    logged = []
+
+    def flip(episodes: int, lr) -> None:
+        lr.set_weights([0.0, 1.0])
+
+    res = train(
+        env,
+        learner,
+        steps=200,
+        seed=0,
+        episode_length=100,
+        on_episode_end=flip,
+        callback=lambda step, r: logged.append(r),
+    )
+    assert np.all(res.rewards[:100] < 1.0)  # first component: R in [0, 1)
+    np.testing.assert_array_equal(res.rewards[100:], 5.0)  # second component after the flip
+    assert logged == res.rewards.tolist()

@@ -51,8 +51,6 @@ class _Single:
 
     def __init__(self, env: Any, learner: Any) -> None:
         self.env, self.learner = env, learner
-        w = getattr(learner, "weights", None)
-        self.w = None if w is None else np.asarray(w)
 
     def reset(self, seed: int) -> Any:
         obs, _ = self.env.reset(seed=seed)
@@ -64,13 +62,11 @@ class _Single:
         nxt = int(nxt)
         r_arr = np.asarray(r, dtype=np.float64)
         self.learner.update(obs, a, r if r_arr.ndim == 0 else r_arr, nxt)
-        scalar = (
-            float(r_arr)
-            if r_arr.ndim == 0
-            else float(
-                (self.w if self.w is not None and self.w.shape == r_arr.shape else 1.0) @ r_arr
-            )
-        )
+        if r_arr.ndim == 0:
+            return nxt, float(r_arr), bool(term or trunc)
+        # A vector reward is reported as w . r with the learner's current weights.
+        w = np.asarray(getattr(self.learner, "weights", np.ones_like(r_arr)))
+        scalar = float((w if w.shape == r_arr.shape else np.ones_like(r_arr)) @ r_arr)
         return nxt, scalar, bool(term or trunc)
 
 
@@ -161,6 +157,7 @@ def train(
     resume: bool = False,
     progress: bool = False,
     callback: Callable[[int, float], None] | None = None,
+    on_episode_end: Callable[[int, Any], None] | None = None,
 ) -> TrainResult:
     """Train ``learner`` on ``env`` for ``steps`` steps in total (counting resumed ones).
 
@@ -170,7 +167,9 @@ def train(
     on a :class:`TabularEnv`, the exact gain of the greedy policy).
     ``checkpoint_every`` steps (at the next episode end) a checkpoint is written
     to ``checkpoint_dir``; ``resume=True`` continues from the one found there.
-    ``callback(step, reward)`` is called after every step.
+    ``callback(step, reward)`` is called after every step and
+    ``on_episode_end(episodes_done, learner)`` after every episode (before any
+    checkpoint), e.g. to change a vector learner's weights between episodes.
     """
     for name, v in (
         ("steps", steps),
@@ -247,6 +246,8 @@ def train(
         if ended or (episode_length is not None and ep_steps >= episode_length):
             in_episode = False
             episodes += 1
+            if on_episode_end is not None:
+                on_episode_end(episodes, learner)
             if checkpoint_every is not None and done_steps - last_ckpt >= checkpoint_every:
                 saved, last_ckpt = checkpoint(False), done_steps
     if bar is not None:
