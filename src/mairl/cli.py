@@ -469,8 +469,8 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument(
         "--temperature",
         type=positive_float,
-        default=0.05,
-        help="Boltzmann temperature (default 0.05)",
+        default=0.002,
+        help="Boltzmann temperature (default 0.002)",
     )
     train.add_argument(
         "--epsilon",

@@ -139,6 +139,17 @@ def _fig4_findings(fig4: Mapping[str, Any], comparisons: Mapping[str, Any]) -> l
             f"(95% CI {_ci(early['low'], early['high'])}); in the last {late['fraction']:.0%}"
             f" it is {late['difference']:+.2f} (95% CI {_ci(late['low'], late['high'])})."
         )
+    greedy = comparisons.get("greedy_learner_vs_expert")
+    if greedy is not None:
+        verdict = _verdict(
+            greedy, "it beats the expert", "it does worse than the expert",
+            "it cannot be told apart from the expert",
+        )  # fmt: skip
+        out.append(
+            f"The same learner with greedy selection, minus the expert: "
+            f"{greedy['difference']:+.2f} (95% CI {_ci(greedy['low'], greedy['high'])}): "
+            f"{verdict}."
+        )
     for key, name in (
         ("learner_vs_fixed_time", "fixed-time"),
         ("learner_vs_max_pressure", "max-pressure"),

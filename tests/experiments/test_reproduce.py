@@ -59,7 +59,7 @@ def test_results_schema(quick_run):
     np.testing.assert_allclose(np.mean(fig3["match_per_seed"], axis=0), fig3["match_mean"])
     fig4 = results["fig4"]
     assert list(fig4["controllers"]) == [
-        "expert", "learner", "fixed-time", "max-pressure", "true-reward",
+        "expert", "learner", "learner-greedy", "fixed-time", "max-pressure", "true-reward",
     ]  # fmt: skip
     for c in fig4["controllers"].values():
         lo, hi = c["waiting_ci"]

@@ -210,6 +210,10 @@ def fig4_comparisons(fig4: Mapping[str, Any], *, fraction: float = 0.1) -> dict[
     for name, key in pairs.items():
         if name in ctrl:
             out[key] = paired_difference(learner, ctrl[name]["waiting_per_seed"])
+    if "learner-greedy" in ctrl and "expert" in ctrl:
+        out["greedy_learner_vs_expert"] = paired_difference(
+            ctrl["learner-greedy"]["waiting_per_seed"], ctrl["expert"]["waiting_per_seed"]
+        )
     if "expert" in ctrl and "series_per_seed" in ctrl["learner"]:
         lrn = np.asarray(ctrl["learner"]["series_per_seed"])
         exp = np.asarray(ctrl["expert"]["series_per_seed"])

@@ -12,7 +12,8 @@ evaluation seed ``seed + 1000 + k``, pre-training seed ``seed + 2000 + k``):
 4. Figure 4: run on the evaluation seed, ``eval_steps`` steps each: the expert, the
    learner (L1 rewards from ``max(examples)`` tuples, vector H-learning with
    Boltzmann selection, warm-started from the same demonstrations and learning
-   online), fixed-time, max-pressure, and H-learning on the true reward
+   online), the same learner with greedy selection, fixed-time, max-pressure, and
+   H-learning on the true reward
    (pre-trained online for ``pretrain_steps`` steps, the same amount of experience
    as the learner's demonstrations by default).
 
@@ -31,7 +32,8 @@ evaluation seed ``seed + 1000 + k``, pre-training seed ``seed + 2000 + k``):
           throughput_*, travel_time_*, delay_*, series_mean|series_low|series_high,
           series_per_seed}}},
     comparisons {learner_vs_expert, learner_vs_expert_early, learner_vs_expert_late,
-                 learner_vs_fixed_time, learner_vs_max_pressure, learner_vs_true_reward:
+                 learner_vs_fixed_time, learner_vs_max_pressure, learner_vs_true_reward,
+                 greedy_learner_vs_expert:
                  {difference, low, high, n[, fraction]}},
     findings [str]
 
@@ -53,7 +55,7 @@ from typing import Any
 from mairl.errors import ValidationError
 
 SCHEMA = "mairl.reproduce/1"
-FIG4_ORDER = ("expert", "learner", "fixed-time", "max-pressure", "true-reward")
+FIG4_ORDER = ("expert", "learner", "learner-greedy", "fixed-time", "max-pressure", "true-reward")
 
 
 @dataclass(frozen=True)
@@ -76,7 +78,7 @@ class ReproduceConfig:
     fig2_states: int = 8
     eval_steps: int = 2000
     window: int = 20
-    temperature: float = 0.05
+    temperature: float = 0.002
     reward_scale: float = 10.0
     pretrain_steps: int | None = None
     green_time: int = 10
@@ -235,6 +237,12 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
         return build_learner(agents=agents, rewards=l1_full[k], temperature=cfg.temperature,
                              seed=seed, warm_start=demos[k])  # fmt: skip
 
+    def greedy_factory(seed: int) -> Any:
+        # the same learner acting greedily: separates the reward from the exploration
+        k = eval_seeds.index(seed)
+        return build_learner(agents=agents, rewards=l1_full[k], selection="greedy", seed=seed,
+                             warm_start=demos[k])  # fmt: skip
+
     def true_factory(seed: int) -> Any:
         # a fresh copy of the pre-trained learner, so each seed starts from the same state
         k = eval_seeds.index(seed)
@@ -246,6 +254,7 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
     factories = {
         "expert": (LABELS["expert"], lambda s: make_controller("expert", grid=cfg.grid)),
         "learner": (LABELS["learner"], learner_factory),
+        "learner-greedy": (LABELS["learner-greedy"], greedy_factory),
         "fixed-time": (
             f"fixed-time ({cfg.green_time}-step greens)",
             lambda s: make_controller("fixed-time", green_time=cfg.green_time),

@@ -29,6 +29,7 @@ LABELS = {
     "max-pressure": "max-pressure",
     "random": "random",
     "learner": "learner (IRL reward, H-learning)",
+    "learner-greedy": "learner, greedy selection",
     "true-reward": "H-learning, true reward",
 }
 
