@@ -113,8 +113,16 @@ def time_many(n: int, executor: str) -> dict:
 # --- grid rows, one subprocess each ----------------------------------------------------
 
 
-def _rss_mb() -> float:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: KiB
+def _peak_rss_mb() -> float:
+    """Peak resident memory of this process (VmHWM; ru_maxrss survives exec on Linux)."""
+    try:
+        with open("/proc/self/status") as fh:
+            for line in fh:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
 def dense_inverse_solve(P: list, policy: np.ndarray, *, lam: float, eps: float) -> dict:
@@ -142,11 +150,15 @@ def dense_inverse_solve(P: list, policy: np.ndarray, *, lam: float, eps: float) 
 
 def grid_row(side: int, method: str) -> dict:
     """Runs inside a fresh subprocess."""
+    import clarabel  # noqa: F401 - load the solvers before the baseline measurement
+    import highspy  # noqa: F401
+    import scipy.optimize  # noqa: F401
+
     from mairl.irl import solve
     from mairl.mdp.gridworld import windy_gridworld
 
     g = windy_gridworld(side, side, wind=0.3)
-    base = _rss_mb()
+    base = _peak_rss_mb()
     t = time.perf_counter()
     if method == "dense-inverse":
         out = dense_inverse_solve(g.P, g.expert, lam=1.0, eps=0.01)
@@ -159,7 +171,7 @@ def grid_row(side: int, method: str) -> dict:
         res = solve(g.P, g.expert, lam=1.0, eps=0.01, **kw)
         out = {"objective": res.objective, "iterations": res.iterations}
     out["seconds"] = time.perf_counter() - t
-    out["peak_rss_mb"] = _rss_mb()
+    out["peak_rss_mb"] = _peak_rss_mb()
     out["rss_after_imports_mb"] = base
     out["transition_nnz"] = int(sum(m.nnz for m in g.P))
     return out

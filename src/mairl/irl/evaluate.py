@@ -7,7 +7,7 @@ import scipy.sparse.linalg as spla
 
 from mairl.errors import ValidationError
 from mairl.irl.problem import build_problem, regularizer_value, validate_options
-from mairl.mdp.model import expected_next
+from mairl.mdp.model import expected_next, validate_transitions
 
 
 def _theta_array(theta: object, n: int) -> np.ndarray:
@@ -31,10 +31,7 @@ def constraint_values(P: object, policy: object, theta: object, *, eps: float = 
     problem = build_problem(P, policy)
     theta_arr = _theta_array(theta, problem.n_states)
     g = problem.conditioning_matrix(float(eps)).tocsc()
-    v = spla.spsolve(g, theta_arr) if problem.n_states > 1 else theta_arr / g.toarray()[0]
-    v = np.asarray(v, dtype=np.float64).reshape(problem.n_states)
-    from mairl.mdp.model import validate_transitions
-
+    v = np.atleast_1d(spla.spsolve(g, theta_arr)).astype(np.float64)
     by_action = expected_next(validate_transitions(P), v)  # (N, A): P_a(s) v
     expert = problem.p_pi @ v
     out = expert[:, None] - by_action

@@ -7,6 +7,9 @@ import os
 from collections.abc import Hashable, Mapping
 from typing import Any
 
+import numpy as np
+import scipy.sparse as sp
+
 from mairl.errors import MairlError, ValidationError
 from mairl.irl.solve import IRLResult, solve
 
@@ -44,6 +47,14 @@ def _solve_chunk(
         except Exception as exc:  # reported per agent, never lost
             out.append((agent, None, f"{type(exc).__name__}: {exc}"))
     return out
+
+
+def _compact(P: Any) -> Any:
+    """A mostly-zero dense ``(A, N, N)`` array as CSR matrices: a cheaper pickle for a pool."""
+    if isinstance(P, np.ndarray) and P.ndim == 3 and P.size:
+        if np.count_nonzero(P) < 0.3 * P.size:
+            return [sp.csr_matrix(m) for m in P]
+    return P
 
 
 def _chunks(items: list[Any], n_chunks: int) -> list[list[Any]]:
@@ -105,7 +116,7 @@ def solve_per_agent(
         from concurrent.futures import ProcessPoolExecutor
 
         workers = min(n_jobs or os.cpu_count() or 1, len(items))
-        tasks = _chunks(items, workers * chunks_per_job)
+        tasks = _chunks([(a, _compact(P), pol) for a, P, pol in items], workers * chunks_per_job)
         # spawn: HiGHS keeps a thread pool, and forking a threaded process is unsafe.
         ctx = multiprocessing.get_context("spawn")
         with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
