@@ -26,6 +26,7 @@ import numpy as np
 from mairl.errors import ValidationError
 from mairl.mdp.model import validate_reward
 from mairl.rl import kernels as _kernels
+from mairl.rl import scalar_kernels as _scalar
 from mairl.rl.hlearning import check_weights
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import TABLE_KEYS, empty_tables, tables_from_transitions
@@ -33,6 +34,7 @@ from mairl.rl.tables import TABLE_KEYS, empty_tables, tables_from_transitions
 ARRAY_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
 
 kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
+scalar: Any = _scalar
 
 
 class FactoredController:
@@ -144,7 +146,7 @@ class FactoredController:
         """``(G,)`` actions for local states ``obs`` (G,)."""
         o = self._check_states(obs, "obs")
         out = np.empty(len(self.agents), dtype=np.int64)
-        kernels.f_act(
+        scalar.f_act(
             o,
             self.rng.random(len(self.agents)),
             self.selection.code,
@@ -179,7 +181,7 @@ class FactoredController:
         r: np.ndarray = rewards if rewards is not None else self._rho
         u = self.rng.random(len(self.agents))
         param = self.selection.param(self.steps + 1)
-        done = kernels.f_step(
+        done = scalar.f_step(
             obs,
             actions,
             r,
@@ -196,7 +198,7 @@ class FactoredController:
         if done < len(self.agents):  # a successor list was full: grow, finish, then act
             self._grow()
             self._observe_from(obs, actions, r, next_obs, has_r, done)
-            kernels.f_act(
+            scalar.f_act(
                 next_obs, u, self.selection.code, param, self._w, *self._model(), self._q, out
             )
         self.steps += 1
@@ -232,7 +234,7 @@ class FactoredController:
                 )
         pos, end = 0, o.size
         while True:
-            pos = kernels.f_observe_batch(
+            pos = scalar.f_observe_batch(
                 o, a, r, nx, rewards is not None, *self._learning(), pos // g, pos % g
             )
             if pos >= end:
@@ -245,7 +247,7 @@ class FactoredController:
         """``(A,)`` unweighted ``r_i(s, a) + sum p_i h_i`` of one agent."""
         g = self._index[agent] if isinstance(agent, str) else int(agent)
         q = np.empty(2 * self.n_actions)
-        kernels.h1_q(g, int(state), *self._model(), q)
+        scalar.h1_q(g, int(state), *self._model(), q)
         return q[: self.n_actions].copy()
 
     def greedy_policy(self) -> dict[str, np.ndarray]:
@@ -307,6 +309,9 @@ class FactoredController:
                 f"checkpoint is for {meta.get('class')} with agents {meta.get('agents')}; "
                 f"this controller has agents {self.agents}"
             )
+        missing = [k for k in ARRAY_KEYS if k not in arrays]
+        if missing:
+            raise ValidationError(f"checkpoint arrays lack {missing}")
         self._t = {k: np.array(arrays[k]) for k in TABLE_KEYS}
         self._rew, self._visits = np.array(arrays["rew"]), np.array(arrays["visits"])
         self._h, self._rho = np.array(arrays["h"]), np.array(arrays["rho"])
@@ -322,7 +327,7 @@ class FactoredController:
     ) -> None:
         g = start
         while True:
-            g = kernels.f_observe(o, a, r, nx, has_r, *self._learning(), self._q, g)
+            g = scalar.f_observe(o, a, r, nx, has_r, *self._learning(), self._q, g)
             if g >= len(self.agents):
                 return
             self._grow()

@@ -23,6 +23,7 @@ import numpy as np
 
 from mairl.errors import ValidationError
 from mairl.rl import kernels as _kernels
+from mairl.rl import scalar_kernels as _scalar
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import (
     TABLE_KEYS,
@@ -36,6 +37,7 @@ from mairl.rl.tables import (
 STATE_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
 
 kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
+scalar: Any = _scalar
 
 
 def check_weights(weights: object, n_rewards: int, *, positive: bool = False) -> np.ndarray:
@@ -142,7 +144,7 @@ class VectorHLearner:
         param = sel.param(self.steps)
         if self._scalar():
             v = self._views
-            return int(kernels.h1_act(s, sel.code, param, u, *v[:5], v[6], self._q2))
+            return int(scalar.h1_act(s, sel.code, param, u, *v[:5], v[6], self._q2))
         return int(
             kernels.h_act(
                 s, sel.code, param, u, *self._model(), self._h, self._w, self._ev, self._q
@@ -158,7 +160,7 @@ class VectorHLearner:
         has_r = reward is not None
         while True:
             if self._scalar():
-                status = kernels.h1_update(
+                status = scalar.h1_update(
                     0, s, a, float(r[0]), s2, has_r, *self._views, self._q2, False
                 )
             else:
@@ -208,7 +210,7 @@ class VectorHLearner:
         done = 0
         while done < s.shape[0]:
             if self._scalar():
-                done += kernels.h1_update_batch(
+                done += scalar.h1_update_batch(
                     s[done:], a[done:], r[done:, 0].copy(), s2[done:], has_r, *self._views
                 )
             else:
@@ -394,7 +396,7 @@ class HLearner(VectorHLearner):
             if not math.isfinite(r):
                 raise ValidationError(f"reward must be finite; got {reward!r}")
         has_r = reward is not None
-        while kernels.h1_update(0, s, a, r, s2, has_r, *self._views, self._q2, False):
+        while scalar.h1_update(0, s, a, r, s2, has_r, *self._views, self._q2, False):
             self._grow()
         self.steps += 1
 

@@ -16,10 +16,12 @@ import numpy as np
 from mairl.errors import ValidationError
 from mairl.mdp.model import shape_of, validate_transitions
 from mairl.rl import kernels as _kernels
+from mairl.rl import scalar_kernels as _scalar
 from mairl.rl.hlearning import VectorHLearner
 from mairl.rl.tables import tables_from_transitions, validate_rewards
 
 kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
+scalar: Any = _scalar
 
 
 class TabularEnv(gym.Env):
@@ -147,7 +149,7 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
         )
         outs = (out["states"][done:], out["actions"][done:], out["rewards"][done:])
         if learner._scalar():
-            ran, state = kernels.h1_run_tabular(*env_part, env_rew1, *learner._views, *outs)
+            ran, state = scalar.h1_run_tabular(*env_part, env_rew1, *learner._views, *outs)
         else:
             t = learner._t
             ran, state = kernels.h_run_tabular(
