@@ -45,7 +45,14 @@ def _fig2_findings(fig2: Mapping[str, Any]) -> list[str]:
     )
     out = [f"Reward range (max - min over all states, averaged over the agents): {parts}."]
     by_range = sorted(regs, key=lambda r: summary[r]["range_mean"])
-    if len(regs) == 3:
+    values = [summary[r]["range_mean"] for r in regs]
+    if max(values) - min(values) <= 1e-6 * max(1.0, abs(max(values))):
+        out.append(
+            f"All regularisers give the same range ({values[0]:.3g}): the bound "
+            "|theta| <= theta_max binds for each, so the range does not separate them here "
+            "(the paper reports L2 smallest and L-infinity largest)."
+        )
+    elif len(regs) == 3:
         paper_order = by_range[0] == "l2" and by_range[-1] == "linf"
         out.append(
             f"Ordered by range: {' < '.join(REG_NAMES[r] for r in by_range)}; the paper "

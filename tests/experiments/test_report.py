@@ -68,3 +68,24 @@ def test_html_embeds_images_and_escapes():
     assert "&lt;x&gt;" in html
     assert 'src="data:image/png;base64,iVBORyBmYWtl"' in html
     assert "<td>1</td>" in html
+
+
+def _fig2(ranges):
+    return {
+        "fig2": {
+            "agent": "S1",
+            "summary": {
+                r: {"range_mean": v, "range_ci": [v, v], "sparsity_mean": 0.5}
+                for r, v in ranges.items()
+            },
+        }
+    }
+
+
+def test_fig2_range_wording():
+    text = " ".join(findings(_fig2({"l1": 1.5, "l2": 1.0, "linf": 2.0})))
+    assert "L2 < L1 < L-infinity" in text and "this run matches" in text
+    text = " ".join(findings(_fig2({"l1": 1.0, "l2": 2.0, "linf": 1.5})))
+    assert "does not match" in text
+    text = " ".join(findings(_fig2({"l1": 2.0, "l2": 2.0 - 1e-12, "linf": 2.0})))
+    assert "same range" in text
