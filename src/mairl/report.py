@@ -25,6 +25,11 @@ def _ci(low: float, high: float, digits: int = 3) -> str:
     return f"[{low:.{digits}g}, {high:.{digits}g}]"
 
 
+def _num(value: Any) -> str:
+    # None: the measure is undefined for this run (e.g. no trip finished)
+    return "n/a" if value is None else f"{value:.3g}"
+
+
 def _verdict(diff: Mapping[str, Any], better: str, worse: str, same: str) -> str:
     # a difference "counts" only when its 95% interval excludes zero
     if diff["high"] < 0:
@@ -327,7 +332,7 @@ def render_markdown(results: Mapping[str, Any], figures: Sequence[str]) -> str:
         for c in f4["controllers"].values():
             rows.append(
                 [c["label"], f"{c['waiting_mean']:.3f}", _ci(*c["waiting_ci"])]
-                + [f"{c.get(k, float('nan')):.3g}" for k in ("throughput_mean", "travel_time_mean")]
+                + [_num(c.get(k)) for k in ("throughput_mean", "travel_time_mean")]
             )
         parts += [
             "## Figure 4: vehicles waiting",

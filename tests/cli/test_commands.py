@@ -171,3 +171,16 @@ def test_evaluate(workdir, tmp_path, capsys):
         assert lo <= c["waiting_mean"] <= hi
         assert len(c["waiting_per_seed"]) == 2
     assert "mine" in capsys.readouterr().out
+
+
+def test_reproduce_other_grid_and_config(tmp_path):
+    cfg = tmp_path / "r.toml"
+    cfg.write_text("[reproduce]\nquick = true\nseeds = 2\nexamples = [100, 200]\neval-steps = 40\n")
+    out = tmp_path / "out"
+    assert main(["reproduce", "--config", str(cfg), "--grid", "1x2", "--out", str(out),
+                 "--no-progress"]) == 0  # fmt: skip
+    results = json.loads((out / "results.json").read_text())
+    assert results["config"]["grid"] == "1x2"
+    assert results["fig3"]["examples"] == [100, 200]
+    assert results["fig3"]["agents"] == ["S1", "S2"]
+    assert results["fig4"]["steps"] == 40 and results["fig4"]["n_seeds"] == 2
