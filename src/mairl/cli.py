@@ -132,7 +132,7 @@ def _cmd_irl(args: argparse.Namespace) -> int:
     from mairl.data import read_demonstrations
     from mairl.experiments.rewards import format_rewards, learn_rewards, save_rewards
 
-    demos = read_demonstrations(args.demos)
+    demos = read_demonstrations(args.demos, n_states=args.n_states, n_actions=args.n_actions)
     rewards = learn_rewards(
         demos,
         regularizer=args.regularizer,
@@ -385,6 +385,18 @@ def build_parser() -> argparse.ArgumentParser:
     irl.add_argument("--no-progress", action="store_true", help="hide progress bars")
     irl.add_argument(
         "--demos", metavar="FILE", required=True, help="demonstration table (.parquet or .csv)"
+    )
+    irl.add_argument(
+        "--n-states",
+        type=positive_int,
+        default=None,
+        help="number of local states (default: the file's metadata, else 81)",
+    )
+    irl.add_argument(
+        "--n-actions",
+        type=positive_int,
+        default=None,
+        help="number of actions (default: the file's metadata, else 4)",
     )
     irl.add_argument(
         "--regularizer", choices=REGULARIZERS, default="l1", help="regulariser (default l1)"

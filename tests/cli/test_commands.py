@@ -184,3 +184,24 @@ def test_reproduce_other_grid_and_config(tmp_path):
     assert results["fig3"]["examples"] == [100, 200]
     assert results["fig3"]["agents"] == ["S1", "S2"]
     assert results["fig4"]["steps"] == 40 and results["fig4"]["n_seeds"] == 2
+
+
+def test_irl_on_a_user_log_with_other_sizes(tmp_path, capsys):
+    # a hand-written CSV of a 3-state, 2-action agent
+    rng = np.random.default_rng(0)
+    lines = ["episode,step,agent,state,action,next_state,source"]
+    s = 0
+    for t in range(300):
+        a = int(rng.integers(2)) if t % 3 == 0 else s % 2
+        s2 = (s + 1 + a) % 3
+        lines.append(f"0,{t},robot,{s},{a},{s2},{'exploration' if t % 3 == 0 else 'expert'}")
+        s = s2
+    log = tmp_path / "log.csv"
+    log.write_text("\n".join(lines) + "\n")
+    out = tmp_path / "r.npz"
+    assert main(["irl", "--demos", str(log), "--n-states", "3", "--n-actions", "2",
+                 "--out", str(out)]) == 0  # fmt: skip
+    rewards = load_rewards(out)
+    assert rewards.agents == ("robot",) and rewards.theta.shape == (1, 3)
+    assert main(["irl", "--demos", str(log), "--n-states", "2", "--out", str(out)]) == 2
+    assert "column 'state': 2 is out of range" in capsys.readouterr().err

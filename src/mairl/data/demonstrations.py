@@ -102,17 +102,23 @@ class Demonstrations:
             mask &= self.source == source
         return self._take(np.flatnonzero(mask))
 
-    def first(self, n: int, *, source: str) -> Demonstrations:
-        """The first ``n`` rows of ``source`` of every agent, in (episode, step) order.
+    def first(self, n: int, *, source: str | None = None) -> Demonstrations:
+        """The first ``n`` rows of every agent (of ``source``, or of any source when
+        ``None``), in (episode, step) order; the result keeps table order.
 
         An agent with fewer rows keeps all of them. Used to study how results
         change with the number of examples.
         """
         if n < 0:
             raise ValidationError(f"n must be >= 0; got {n}")
+        if source is not None and source not in SOURCES:
+            raise ValidationError(f"source must be one of {SOURCES}; got {source!r}")
         keep = []
         for name in self.agents:
-            idx = np.flatnonzero((self.agent == name) & (self.source == source))
+            mask = self.agent == name
+            if source is not None:
+                mask = mask & (self.source == source)
+            idx = np.flatnonzero(mask)
             order = np.lexsort((self.step[idx], self.episode[idx]))
             keep.append(idx[order[:n]])
         idx = np.sort(np.concatenate(keep)) if keep else np.zeros(0, dtype=np.int64)

@@ -93,7 +93,7 @@ def learn_rewards(
     from mairl.irl import PerAgentSolveError, solve, solve_per_agent
 
     if examples is not None:
-        demos = _first_tuples(demos, examples)
+        demos = demos.first(examples)
     models = estimate_agent_models(demos, prior=prior, unseen=unseen)
     options: dict[str, Any] = {
         "regularizer": regularizer, "lam": lam, "eps": eps, "theta_max": theta_max,
@@ -154,16 +154,6 @@ def _have_cvxpy() -> bool:
     import importlib.util
 
     return importlib.util.find_spec("cvxpy") is not None
-
-
-def _first_tuples(demos: Demonstrations, n: int) -> Demonstrations:
-    """The first ``n`` rows of each agent in (episode, step) order, any source."""
-    keep = []
-    for agent in demos.agents:
-        idx = np.flatnonzero(demos.agent == agent)
-        order = np.lexsort((demos.step[idx], demos.episode[idx]))
-        keep.append(idx[order[:n]])
-    return demos._take(np.sort(np.concatenate(keep)))
 
 
 def _paths(path: str | os.PathLike[str]) -> tuple[Path, Path]:
