@@ -107,8 +107,8 @@ def validate_policy(
         raise ValidationError(f"policy must have shape ({n_states},); got shape {arr.shape}")
     if arr.size and not np.issubdtype(arr.dtype, np.integer):
         if not np.all(np.isfinite(arr)) or np.any(arr != np.round(arr)):
-            bad = int(np.flatnonzero(~np.isfinite(arr) | (arr != np.round(arr)))[0])
-            raise ValidationError(f"policy[{bad}] = {arr[bad]} is not an integer action")
+            first = int(np.flatnonzero(~np.isfinite(arr) | (arr != np.round(arr)))[0])
+            raise ValidationError(f"policy[{first}] = {arr[first]} is not an integer action")
     arr = arr.astype(np.int64)
     low = -1 if allow_missing else 0
     bad = np.flatnonzero((arr < low) | (arr >= n_actions))
