@@ -228,57 +228,40 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
-# --- parser -----------------------------------------------------------------------------
+# --- parser ---------------------------------------------------------------------------
+
+
+def _opt(p: argparse.ArgumentParser, flag: str, kind: Any, default: Any, text: str,
+         **kwargs: Any) -> None:  # fmt: skip
+    """One option; ``kind`` is a type function or a list of choices; the default is shown."""
+    hidden = default is None or default is False or default == []  # (0 == False: no `in`)
+    shown = "" if hidden else f" (default {default})"
+    if isinstance(kind, list):
+        kwargs["choices"] = kind
+    elif kind is not None:
+        kwargs["type"] = kind
+    p.add_argument(flag, default=default, help=text + shown, **kwargs)
 
 
 def _add_common(p: argparse.ArgumentParser, *, env: bool = True) -> None:
     p.add_argument("--config", metavar="FILE", help="TOML file with option values")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    _opt(p, "--seed", int, 0, "random seed")
     p.add_argument("--no-progress", action="store_true", help="hide progress bars")
     if env:
+        _opt(p, "--grid", parse_grid, "2x2", "rows x columns of intersections", metavar="RxC")
+        _opt(p, "--backend", BACKENDS, "builtin", "traffic simulator")
         p.add_argument(
-            "--grid",
-            type=parse_grid,
-            default="2x2",
-            metavar="RxC",
-            help="rows x columns of intersections (default 2x2)",
-        )
-        p.add_argument(
-            "--backend",
-            choices=BACKENDS,
-            default="builtin",
-            help="traffic simulator (default builtin)",
-        )
-        p.add_argument(
-            "--env",
-            action="append",
-            default=[],
-            metavar="KEY=VALUE",
+            "--env", action="append", default=[], metavar="KEY=VALUE",
             help="environment / demand option, e.g. --env arrival_rate=0.08 (repeatable; "
             "also the [env] table of --config)",
-        )
+        )  # fmt: skip
 
 
 def _add_run_options(p: argparse.ArgumentParser, *, steps: int) -> None:
-    p.add_argument("--steps", type=positive_int, default=steps, help=f"steps per run ({steps})")
-    p.add_argument(
-        "--window",
-        type=positive_int,
-        default=20,
-        help="window (steps) for averaging vehicles waiting (default 20)",
-    )
-    p.add_argument(
-        "--green-time",
-        type=positive_int,
-        default=10,
-        help="green time (steps) per phase of the fixed-time baseline (default 10)",
-    )
-    p.add_argument(
-        "--min-green",
-        type=nonnegative_int,
-        default=5,
-        help="steps max-pressure holds a phase before switching (default 5)",
-    )
+    _opt(p, "--steps", positive_int, steps, "steps per run")
+    _opt(p, "--window", positive_int, 20, "window (steps) for averaging vehicles waiting")
+    _opt(p, "--green-time", positive_int, 10, "steps per phase of the fixed-time baseline")
+    _opt(p, "--min-green", nonnegative_int, 5, "steps max-pressure holds a phase")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -295,13 +278,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Solve the average-reward IRL program on a built-in example MDP.",
     )
     ex.add_argument("--config", metavar="FILE", help="TOML file with option values")
-    ex.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    ex.add_argument(
-        "--regularizer",
-        choices=REGULARIZERS,
-        default="l1",
-        help="regulariser of the IRL program (default l1)",
-    )
+    _opt(ex, "--seed", int, 0, "random seed")
+    _opt(ex, "--regularizer", REGULARIZERS, "l1", "regulariser of the IRL program")
     ex.set_defaults(func=_cmd_example)
 
     sim = sub.add_parser(
@@ -311,32 +289,13 @@ def build_parser() -> argparse.ArgumentParser:
         "measures (vehicles waiting, in the network, throughput, travel time, delay).",
     )
     _add_common(sim)
-    sim.add_argument(
-        "--controller",
-        choices=CONTROLLER_CHOICES,
-        default="expert",
-        help="controller to run (default expert)",
-    )
-    sim.add_argument(
-        "--learner",
-        metavar="FILE",
-        help="saved learner (.npz from mairl train) for --controller learner",
-    )
+    _opt(sim, "--controller", CONTROLLER_CHOICES, "expert", "controller to run")
+    _opt(sim, "--learner", None, None, "saved learner (.npz of mairl train)", metavar="FILE")
     _add_run_options(sim, steps=1000)
-    sim.add_argument(
-        "--seeds",
-        type=positive_int,
-        default=1,
-        help="number of seeds, starting at --seed (default 1)",
-    )
-    sim.add_argument("--gif", metavar="FILE", help="write an animation of the first seed")
-    sim.add_argument(
-        "--gif-steps",
-        type=positive_int,
-        default=200,
-        help="steps shown in the animation (default 200)",
-    )
-    sim.add_argument("--out", metavar="FILE", help="write the measures as JSON")
+    _opt(sim, "--seeds", positive_int, 1, "number of seeds, starting at --seed")
+    _opt(sim, "--gif", None, None, "write an animation of the first seed", metavar="FILE")
+    _opt(sim, "--gif-steps", positive_int, 200, "steps shown in the animation")
+    _opt(sim, "--out", None, None, "write the measures as JSON", metavar="FILE")
     sim.set_defaults(func=_cmd_simulate)
 
     demo = sub.add_parser(
@@ -347,31 +306,12 @@ def build_parser() -> argparse.ArgumentParser:
         "action was drawn are marked source=exploration.",
     )
     _add_common(demo)
-    demo.add_argument(
-        "--steps",
-        type=positive_int,
-        default=16_000,
-        help="steps per episode = tuples per agent (default 16000)",
-    )
-    demo.add_argument("--episodes", type=positive_int, default=1, help="episodes (default 1)")
-    demo.add_argument(
-        "--epsilon",
-        type=_probability,
-        default=0.2,
-        help="probability of a random action per agent and step (default 0.2)",
-    )
-    demo.add_argument(
-        "--exploration-steps",
-        type=nonnegative_int,
-        default=0,
-        help="extra steps of a uniformly random controller (default 0)",
-    )
-    demo.add_argument(
-        "--out",
-        metavar="FILE",
-        default="demonstrations.parquet",
-        help="output file, .parquet or .csv (default demonstrations.parquet)",
-    )
+    _opt(demo, "--steps", positive_int, 16_000, "steps per episode = tuples per agent")
+    _opt(demo, "--episodes", positive_int, 1, "episodes")
+    _opt(demo, "--epsilon", _probability, 0.2, "probability of a random action per agent/step")
+    _opt(demo, "--exploration-steps", nonnegative_int, 0, "extra steps of a random controller")
+    _opt(demo, "--out", None, "demonstrations.parquet", "output, .parquet or .csv",
+         metavar="FILE")  # fmt: skip
     demo.set_defaults(func=_cmd_demonstrate)
 
     irl = sub.add_parser(
@@ -381,68 +321,22 @@ def build_parser() -> argparse.ArgumentParser:
         "its average-reward IRL program; save the rewards as .npz with JSON metadata.",
     )
     irl.add_argument("--config", metavar="FILE", help="TOML file with option values")
-    irl.add_argument("--seed", type=int, default=0, help="random seed (unused; default 0)")
+    _opt(irl, "--seed", int, 0, "random seed (unused)")
     irl.add_argument("--no-progress", action="store_true", help="hide progress bars")
-    irl.add_argument(
-        "--demos", metavar="FILE", required=True, help="demonstration table (.parquet or .csv)"
-    )
-    irl.add_argument(
-        "--n-states",
-        type=positive_int,
-        default=None,
-        help="number of local states (default: the file's metadata, else 81)",
-    )
-    irl.add_argument(
-        "--n-actions",
-        type=positive_int,
-        default=None,
-        help="number of actions (default: the file's metadata, else 4)",
-    )
-    irl.add_argument(
-        "--regularizer", choices=REGULARIZERS, default="l1", help="regulariser (default l1)"
-    )
-    irl.add_argument(
-        "--lam", type=_nonnegative_float, default=1.0, help="regularisation weight (default 1)"
-    )
-    irl.add_argument(
-        "--eps",
-        type=positive_float,
-        default=0.01,
-        help="conditioning of G = I - (1 - eps) P_pi (default 0.01)",
-    )
-    irl.add_argument(
-        "--theta-max", type=positive_float, default=1.0, help="bound on every |theta| (default 1)"
-    )
-    irl.add_argument(
-        "--examples",
-        type=positive_int,
-        default=None,
-        help="use only the first N tuples of every agent (default all)",
-    )
-    irl.add_argument(
-        "--prior",
-        type=_nonnegative_float,
-        default=0.0,
-        help="Dirichlet pseudo-count of the transition estimate (default 0)",
-    )
-    irl.add_argument(
-        "--unseen",
-        choices=["pool", "uniform", "self"],
-        default="pool",
-        help="rule for (state, action) pairs never seen (default pool)",
-    )
-    irl.add_argument(
-        "--executor",
-        choices=EXECUTORS,
-        default="serial",
-        help="run the per-agent programs serially or in processes",
-    )
-    irl.add_argument(
-        "--out",
-        metavar="FILE",
-        default="rewards.npz",
-        help="output .npz; metadata goes to the same name with .json",
-    )
+    irl.add_argument("--demos", metavar="FILE", required=True,
+                     help="demonstration table (.parquet or .csv)")  # fmt: skip
+    _opt(irl, "--n-states", positive_int, None, "local states (default: file metadata, else 81)")
+    _opt(irl, "--n-actions", positive_int, None, "actions (default: file metadata, else 4)")
+    _opt(irl, "--regularizer", REGULARIZERS, "l1", "regulariser")
+    _opt(irl, "--lam", _nonnegative_float, 0.1, "regularisation weight")
+    _opt(irl, "--eps", positive_float, 0.01, "conditioning of G = I - (1 - eps) P_pi")
+    _opt(irl, "--theta-max", positive_float, 1.0, "bound on every |theta|")
+    _opt(irl, "--examples", positive_int, None, "use the first N tuples per agent (default all)")
+    _opt(irl, "--prior", _nonnegative_float, 0.0, "Dirichlet pseudo-count of the model")
+    _opt(irl, "--unseen", ["pool", "uniform", "self"], "pool", "rule for unseen (s, a) pairs")
+    _opt(irl, "--executor", EXECUTORS, "serial", "how the per-agent programs run")
+    _opt(irl, "--out", None, "rewards.npz", "output .npz; metadata in the .json next to it",
+         metavar="FILE")  # fmt: skip
     irl.set_defaults(func=_cmd_irl)
 
     train = sub.add_parser(
@@ -452,50 +346,18 @@ def build_parser() -> argparse.ArgumentParser:
         "and bias per agent, equal weights) on the traffic grid; save the learner.",
     )
     _add_common(train)
-    train.add_argument("--rewards", metavar="FILE", help="rewards .npz from mairl irl")
-    train.add_argument(
-        "--true-reward",
-        action="store_true",
-        help="use the environment's reward (minus vehicles waiting)",
-    )
-    train.add_argument(
-        "--steps", type=positive_int, default=20_000, help="training steps (default 20000)"
-    )
-    train.add_argument(
-        "--demos",
-        metavar="FILE",
-        help="demonstrations to warm-start the learner's models from (with --rewards)",
-    )
-    train.add_argument(
-        "--reward-scale",
-        type=positive_float,
-        default=10.0,
-        help="with --true-reward: divide the env reward by this (default 10 vehicles)",
-    )
-    train.add_argument(
-        "--selection",
-        choices=SELECTIONS,
-        default="boltzmann",
-        help="action selection (default boltzmann)",
-    )
-    train.add_argument(
-        "--temperature",
-        type=positive_float,
-        default=0.002,
-        help="Boltzmann temperature (default 0.002)",
-    )
-    train.add_argument(
-        "--epsilon",
-        type=_probability,
-        default=0.1,
-        help="exploration probability of --selection epsilon (default 0.1)",
-    )
-    train.add_argument(
-        "--out",
-        metavar="FILE",
-        default="learner.npz",
-        help="output .npz; metadata goes to the same name with .json",
-    )
+    _opt(train, "--rewards", None, None, "rewards .npz from mairl irl", metavar="FILE")
+    train.add_argument("--true-reward", action="store_true",
+                       help="use the environment's reward (minus vehicles waiting)")  # fmt: skip
+    _opt(train, "--steps", positive_int, 20_000, "training steps")
+    _opt(train, "--demos", None, None, "demonstrations to warm-start from (with --rewards)",
+         metavar="FILE")  # fmt: skip
+    _opt(train, "--reward-scale", positive_float, 10.0, "--true-reward: env reward divided by")
+    _opt(train, "--selection", SELECTIONS, "boltzmann", "action selection")
+    _opt(train, "--temperature", positive_float, 0.002, "Boltzmann temperature")
+    _opt(train, "--epsilon", _probability, 0.1, "exploration probability of --selection epsilon")
+    _opt(train, "--out", None, "learner.npz", "output .npz; metadata in the .json next to it",
+         metavar="FILE")  # fmt: skip
     train.set_defaults(func=_cmd_train)
 
     ev = sub.add_parser(
@@ -505,15 +367,12 @@ def build_parser() -> argparse.ArgumentParser:
         "measure with a 95%% Student-t confidence interval over seeds.",
     )
     _add_common(ev)
-    ev.add_argument(
-        "--controllers",
-        default="expert,fixed-time,max-pressure",
-        help="comma-separated: expert, fixed-time, max-pressure, random, learner=FILE "
-        "(default expert,fixed-time,max-pressure)",
-    )
+    _opt(ev, "--controllers", None, "expert,fixed-time,max-pressure",
+         "comma-separated: expert, fixed-time, max-pressure, random, "
+         "[NAME:]learner=FILE")  # fmt: skip
     _add_run_options(ev, steps=1000)
-    ev.add_argument("--seeds", type=positive_int, default=5, help="number of seeds (default 5)")
-    ev.add_argument("--out", metavar="FILE", help="write the comparison as JSON")
+    _opt(ev, "--seeds", positive_int, 5, "number of seeds, starting at --seed")
+    _opt(ev, "--out", None, None, "write the comparison as JSON", metavar="FILE")
     ev.set_defaults(func=_cmd_evaluate)
 
     rep = sub.add_parser(
@@ -525,45 +384,16 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _add_common(rep)
     rep.add_argument("--quick", action="store_true", help="small budgets (seconds, for a check)")
-    rep.add_argument(
-        "--out", metavar="DIR", default="mairl-out", help="output folder (default mairl-out)"
-    )
-    rep.add_argument(
-        "--seeds", type=positive_int, default=None, help="number of seeds (default 5; quick 3)"
-    )
-    rep.add_argument(
-        "--examples",
-        type=parse_int_list,
-        default=None,
-        help="example counts of Figure 3, e.g. 1000,2000,4000,8000,16000",
-    )
-    rep.add_argument(
-        "--eval-steps", type=positive_int, default=None, help="steps of each Figure 4 run"
-    )
-    rep.add_argument(
-        "--epsilon",
-        type=_probability,
-        default=None,
-        help="exploration probability while demonstrating (default 0.2)",
-    )
-    rep.add_argument(
-        "--lam",
-        type=_nonnegative_float,
-        default=None,
-        help="IRL regularisation weight (default 0.1)",
-    )
-    rep.add_argument(
-        "--temperature",
-        type=positive_float,
-        default=None,
-        help="Boltzmann temperature of the learner",
-    )
-    rep.add_argument(
-        "--executor",
-        choices=EXECUTORS,
-        default=None,
-        help="how the per-agent IRL programs run (default serial)",
-    )
+    _opt(rep, "--out", None, "mairl-out", "output folder", metavar="DIR")
+    # None: the preset's value (paper settings, or --quick)
+    _opt(rep, "--seeds", positive_int, None, "number of seeds (default 5; quick 3)")
+    _opt(rep, "--examples", parse_int_list, None,
+         "example counts of Figure 3 (default 1000,2000,4000,8000,16000)")  # fmt: skip
+    _opt(rep, "--eval-steps", positive_int, None, "steps of each Figure 4 run (default 2000)")
+    _opt(rep, "--epsilon", _probability, None, "exploration while demonstrating (default 0.2)")
+    _opt(rep, "--lam", _nonnegative_float, None, "IRL regularisation weight (default 0.1)")
+    _opt(rep, "--temperature", positive_float, None, "learner's temperature (default 0.002)")
+    _opt(rep, "--executor", EXECUTORS, None, "how the IRL programs run (default serial)")
     rep.set_defaults(func=_cmd_reproduce)
     return parser
 
