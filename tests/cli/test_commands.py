@@ -112,7 +112,7 @@ def test_irl_output(workdir):
     assert rewards.theta.shape == (4, 81)
     assert np.all(np.abs(rewards.theta) <= 1.0 + 1e-9)
     assert set(meta["status"].values()) == {"optimal"}
-    assert meta["regularizer"] == "l1"
+    assert meta["regularizer"] == "l1" and meta["lam"] == 0.1
 
 
 def test_irl_examples_and_regularizer(workdir, tmp_path):
