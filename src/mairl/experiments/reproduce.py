@@ -332,12 +332,11 @@ def write_outputs(results: dict[str, Any], out: str | os.PathLike[str]) -> dict[
     written.update(figures)
     written.update(write_report(results, folder, figures=figures))
     if demos is not None:
-        written["demonstrations.parquet"] = write_demonstrations(
-            folder / "demonstrations_seed0.parquet", demos
-        )
+        path = write_demonstrations(folder / "demonstrations_seed0.parquet", demos)
+        written[path.name] = path
     if rewards is not None:
         npz, meta = save_rewards(folder / "rewards_l1_seed0.npz", rewards)
-        written["rewards.npz"], written["rewards.json"] = npz, meta
+        written[npz.name], written[meta.name] = npz, meta
     return written
 
 
