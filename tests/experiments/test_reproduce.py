@@ -134,3 +134,16 @@ def test_config_presets_and_validation():
         ReproduceConfig.preset(eval_steps=10)
     with pytest.raises(ValueError, match="fig2_agent"):
         ReproduceConfig.preset(quick=True).replace(grid=(1, 1), fig2_agent="S2")
+
+
+def test_without_matplotlib_the_report_is_still_written(tmp_path, monkeypatch, capsys):
+    results = run(_tiny())
+
+    def missing(*args, **kwargs):
+        raise ImportError("figures need matplotlib: pip install 'mairl[plot]'")
+
+    monkeypatch.setattr(mairl.plotting, "_figure", missing)
+    written = write_outputs(results, tmp_path)
+    assert "report.md" in written and "fig3_match.png" not in written
+    assert "mairl[plot]" in capsys.readouterr().err
+    assert "![Figure" not in (tmp_path / "report.md").read_text()

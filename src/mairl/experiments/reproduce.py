@@ -328,7 +328,14 @@ def write_outputs(results: dict[str, Any], out: str | os.PathLike[str]) -> dict[
     check_results(results)
     written: dict[str, Path] = {}
     written["results.json"] = write_json(folder / "results.json", results)
-    figures = write_figures(results, folder)
+    try:
+        figures = write_figures(results, folder)
+    except ImportError as exc:
+        # without the plot extra the numbers and the report are still useful
+        import sys
+
+        print(f"mairl: warning: no figures written: {exc}", file=sys.stderr)
+        figures = {}
     written.update(figures)
     written.update(write_report(results, folder, figures=figures))
     if demos is not None:
