@@ -37,7 +37,13 @@ def solve_program_clarabel(
     up = np.isfinite(program.row_upper) & ~eq
     lo = np.isfinite(program.row_lower) & ~eq
     eye = sp.identity(n, format="csr")
-    bu, bl = np.isfinite(program.upper), np.isfinite(program.lower)
+    # The bounds |v| <= theta_max / eps are implied; as cone rows they only cost time here
+    # (measured: a third fewer iterations on a 100 x 100 grid without them).
+    lay = program.layout
+    boxed = np.ones(n, dtype=bool)
+    boxed[lay.v_start : lay.t_start] = False
+    bu = np.isfinite(program.upper) & boxed
+    bl = np.isfinite(program.lower) & boxed
     stacked = sp.csc_matrix(sp.vstack([a[eq], a[up], -a[lo], eye[bu], -eye[bl]]))
     rhs = np.concatenate(
         [

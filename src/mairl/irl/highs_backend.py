@@ -26,6 +26,7 @@ import threading
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
@@ -130,7 +131,7 @@ def build_program(
     blocks = [[-theta_block, zeros(n, n_cmp_cols), g, zeros(n, n_d), zeros(n, z_cols)]]
     row_lo = [np.zeros(n)]
     row_hi = [np.zeros(n)]
-    if n_comp:
+    if weights is not None and n_comp:
         mix = sp.hstack([w * eye for w in weights])
         blocks.append([theta_block, -mix, zeros(n, n), zeros(n, n_d), zeros(n, z_cols)])
         row_lo.append(np.zeros(n))
@@ -203,7 +204,7 @@ _banner_lock = threading.Lock()
 _banner_shown = False
 
 
-def _new_highs():  # type: ignore[no-untyped-def]
+def _new_highs() -> Any:
     """A silent ``highspy.Highs``.
 
     HiGHS prints a copyright banner to the C stdout on the first construction in a
@@ -238,7 +239,7 @@ def _new_highs():  # type: ignore[no-untyped-def]
     return h
 
 
-def _set_initial_basis(h, program: SparseProgram) -> None:  # type: ignore[no-untyped-def]
+def _set_initial_basis(h: Any, program: SparseProgram) -> None:
     """Start the simplex at theta = 0 with v, t basic and one tight margin row per state.
 
     The default slack basis spends about N pivots just bringing the free value variables
