@@ -97,10 +97,17 @@ def plot_match(fig3: Mapping[str, Any]) -> bytes:
     high = np.asarray(fig3["match_high"], dtype=float)
     fig = _figure(6.4, 4.4)
     ax = fig.add_subplot()
-    ax.fill_between(ex, low, high, alpha=0.25, label="95% CI over seeds")
-    ax.plot(ex, mean, marker="o", label=f"mean of {fig3.get('n_seeds', '?')} seeds")
+    ax.fill_between(ex, low, high, alpha=0.25, color="tab:blue", label="95% CI over seeds")
+    ax.plot(ex, mean, marker="o", color="tab:blue",
+            label=f"optimal policy of the learned reward (mean of {fig3.get('n_seeds', '?')} "
+            "seeds)")  # fmt: skip
     for row in fig3.get("match_per_seed", []):
         ax.plot(ex, row, color="grey", alpha=0.3, linewidth=0.7)
+    if "hlearner_match_mean" in fig3:
+        ax.fill_between(ex, fig3["hlearner_match_low"], fig3["hlearner_match_high"], alpha=0.15,
+                        color="tab:orange")  # fmt: skip
+        ax.plot(ex, fig3["hlearner_match_mean"], marker="s", linestyle="--", color="tab:orange",
+                label="H-learner warm-started on the same tuples (greedy)")  # fmt: skip
     ax.set_xscale("log", base=2)
     ax.set_xticks(ex)
     ax.set_xticklabels([f"{int(v):,}" for v in ex], fontsize=8)

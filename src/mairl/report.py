@@ -86,6 +86,18 @@ def _fig3_findings(fig3: Mapping[str, Any]) -> list[str]:
         )
         + f" (mean and 95% CI over {fig3['n_seeds']} seeds)."
     ]
+    if "hlearner_match_mean" in fig3:
+        h = fig3["hlearner_match_mean"]
+        out.append(
+            "The H-learner warm-started on the same tuples (greedy policy) matches the expert in "
+            + "; ".join(
+                f"{n:,}: {m:.2f} {_ci(lo, hi, 2)}"
+                for n, m, lo, hi in zip(
+                    ex, h, fig3["hlearner_match_low"], fig3["hlearner_match_high"], strict=True
+                )
+            )
+            + "."
+        )
     if len(ex) >= 2:
         growth = fig3["growth"]
         trend = _verdict(

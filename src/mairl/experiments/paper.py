@@ -7,7 +7,8 @@ Pure functions: demonstrations and options in, a JSON-ready section out (the
 *The learner's policy* in Figure 3 is the average-reward optimal policy of the
 learned reward under the estimated model (per agent; computed by near-1 discounted
 policy iteration, see :func:`plan_policy`), the policy H-learning converges to on
-that model. The expert's action
+that model. ``hlearner_match_*`` also reports the greedy policy of the H-learner
+warm-started from the same tuples (the learner as it starts acting). The expert's action
 is the decision list's own (exact, not estimated), and the states compared are
 those the expert visited in the seed's full demonstration run.
 """
@@ -103,7 +104,10 @@ def fig3_section(
     (default the largest count), reused by Figures 2 and 4.
     """
     keep = max(examples) if keep is None else keep
+    from mairl.experiments.training import build_learner
+
     per_seed, per_agent, kept, n_visited, converged = [], [], [], [], []
+    h_seed = []
     for demos in demos_by_seed:
         agents = demos.agents
         tables = np.stack([np.asarray(expert_tables[a]) for a in agents])
@@ -112,12 +116,18 @@ def fig3_section(
         for k, a in enumerate(agents):
             visited[k, np.unique(full.select(agent=a).state)] = True
         n_visited.append(int(visited.sum()))
-        row, row_agents = [], []
+        row, row_agents, h_row = [], [], []
         for n in examples:
             rewards = learn_rewards(demos, regularizer="l1", examples=n, **irl_options)
             policies, conv = learner_policies(rewards)
             converged.append(conv)
             frac, by_agent = match_fraction(policies, tables, visited)
+            # the H-learner itself, warm-started from the same n tuples: its greedy policy
+            learner = build_learner(agents=list(agents), rewards=rewards, selection="greedy",
+                                    warm_start=demos.first(n))  # fmt: skip
+            greedy = learner.greedy_policy()
+            h_row.append(match_fraction(np.stack([greedy[a] for a in agents]), tables,
+                                        visited)[0])  # fmt: skip
             row.append(frac)
             row_agents.append(by_agent)
             if n == keep:
@@ -125,6 +135,7 @@ def fig3_section(
             if tick:
                 tick()
         per_seed.append(row)
+        h_seed.append(h_row)
         per_agent.append(row_agents)
     arr = np.asarray(per_seed)
     ci = mean_ci(arr)
@@ -139,6 +150,10 @@ def fig3_section(
         "match_per_agent": per_agent,
         "agents": list(demos_by_seed[0].agents),
         "visited_states_per_seed": n_visited,
+        "hlearner_match_mean": mean_ci(np.asarray(h_seed))["mean"].tolist(),
+        "hlearner_match_low": mean_ci(np.asarray(h_seed))["low"].tolist(),
+        "hlearner_match_high": mean_ci(np.asarray(h_seed))["high"].tolist(),
+        "hlearner_match_per_seed": h_seed,
         "planner_converged_share": float(np.mean(converged)),
     }
     if len(examples) >= 2:
