@@ -71,14 +71,15 @@ def learner_policies(rewards: LearnedRewards) -> tuple[np.ndarray, float]:
 
 def match_fraction(
     policies: np.ndarray, expert_tables: np.ndarray, visited: np.ndarray
-) -> tuple[float, list[float]]:
+) -> tuple[float, list[float | None]]:
     """Share of visited (agent, state) pairs where ``policies`` equals the expert's.
 
-    All arrays ``(M, N)``; ``visited`` bool. Returns the pooled fraction and one per agent.
+    All arrays ``(M, N)``; ``visited`` bool. Returns the pooled fraction and one per agent
+    (``None`` for an agent without visited states).
     """
     agree = (policies == expert_tables) & visited
     per_agent = [
-        float(agree[k].sum() / visited[k].sum()) if visited[k].any() else float("nan")
+        float(agree[k].sum() / visited[k].sum()) if visited[k].any() else None
         for k in range(policies.shape[0])
     ]
     return float(agree.sum() / max(1, visited.sum())), per_agent
