@@ -30,8 +30,13 @@ def _num(value: Any) -> str:
     return "n/a" if value is None else f"{value:.3g}"
 
 
+ONE_SEED = "cannot be judged from one seed (no confidence interval)"
+
+
 def _verdict(diff: Mapping[str, Any], better: str, worse: str, same: str) -> str:
     # a difference "counts" only when its 95% interval excludes zero
+    if diff.get("n", 2) < 2:
+        return ONE_SEED
     if diff["high"] < 0:
         return better
     if diff["low"] > 0:
@@ -101,7 +106,7 @@ def _fig3_findings(fig3: Mapping[str, Any]) -> list[str]:
     if len(ex) >= 2:
         growth = fig3["growth"]
         trend = _verdict(
-            {"low": -growth["high"], "high": -growth["low"]},
+            {"low": -growth["high"], "high": -growth["low"], "n": growth.get("n", 2)},
             "rose", "fell", "did not change significantly",
         )  # fmt: skip
         out.append(
@@ -207,20 +212,19 @@ def _answers(results: Mapping[str, Any]) -> list[str]:
     fig3 = results.get("fig3")
     if fig3 and len(fig3["examples"]) >= 2:
         g = fig3["growth"]
-        yes = g["low"] > 0
+        word = _verdict(g, "No, it falls: ", "Yes: ", "Not significantly: ")
         out.append(
             "**Does the learner match the expert as the examples grow?** "
-            + ("Yes: " if yes else "Not significantly: ")
+            + (word if word != ONE_SEED else f"This {ONE_SEED}: ")
             + f"the match goes from {fig3['match_mean'][0]:.2f} to {fig3['match_mean'][-1]:.2f}"
             f" (difference 95% CI {_ci(g['low'], g['high'])})."
         )
     cmp = results.get("comparisons", {}).get("learner_vs_expert")
     if cmp is not None:
-        yes = cmp["high"] < 0
-        worse = cmp["low"] > 0
+        word = _verdict(cmp, "Yes", "No, it does worse", "No significant difference")
         out.append(
             "**Does the learner then beat the expert?** "
-            + ("Yes" if yes else ("No, it does worse" if worse else "No significant difference"))
+            + (word if word != ONE_SEED else f"This {ONE_SEED}")
             + f": learner minus expert vehicles waiting {cmp['difference']:+.2f}"
             f" (95% CI {_ci(cmp['low'], cmp['high'])})."
         )

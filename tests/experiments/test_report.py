@@ -89,3 +89,14 @@ def test_fig2_range_wording():
     assert "does not match" in text
     text = " ".join(findings(_fig2({"l1": 2.0, "l2": 2.0 - 1e-12, "linf": 2.0})))
     assert "same range" in text
+
+
+def test_one_seed_gives_no_verdict():
+    res = _results(-5.0, half_width=0.0)
+    res["comparisons"]["learner_vs_expert"]["n"] = 1
+    res["fig3"]["growth"]["n"] = 1
+    text = " ".join(findings(res))
+    assert "cannot be judged from one seed" in text
+    assert "beats" not in text
+    md = render_markdown(res, [])
+    assert "Yes" not in md.split("## Answers")[1].split("## Findings")[0]
