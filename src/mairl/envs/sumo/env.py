@@ -1,0 +1,401 @@
+"""A PettingZoo ``ParallelEnv`` over any SUMO network: one agent per traffic light.
+
+Actions: agent ``i`` picks one of its light's K green phases (0-based, in program
+order; see :mod:`mairl.envs.sumo.network`). The env inserts the yellow transition
+(``yellow_time`` seconds, during which requests are ignored) and holds a green for
+at least ``min_green`` seconds whatever the agent asks. One ``step`` advances
+``delta_time`` simulated seconds.
+
+Observations (``observation="discrete"``, the default): the state index of
+:mod:`mairl.envs.sumo.codec` -- per green phase, the density of the vehicles on the
+lanes it serves (vehicles / bumper-to-bumper capacity) cut into L/M/H by
+``thresholds`` -- so ``Discrete(3**K)``. ``observation="raw"``: a ``Box`` of
+``3K + 1`` floats (one-hot phase, "min green reached", densities, queues per phase
+divided by capacity).
+
+Infos follow :mod:`mairl.envs.traffic`: per agent ``phase``, ``time_in_phase``
+(seconds of the current green; 0 in yellow), ``phase_counts``, ``phase_pressure``
+(sum over the phase's (in, out) lanes of vehicles in minus vehicles out),
+``phase_density``, ``agent_waiting`` (halted vehicles on its incoming lanes),
+``state``, ``in_transition``; and network totals ``waiting`` (sum of
+``agent_waiting``), ``entered``, ``exited`` (cumulative), ``in_network``, ``time``.
+Reward: ``-agent_waiting``.
+
+``signal_control="program"`` or ``"actuated"`` leaves the lights to SUMO (the net's
+own fixed-time program, or SUMO's actuated control built from it): actions are then
+ignored and may be ``{}``; observations and infos are still reported.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
+import scipy.sparse as sp
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from mairl.envs.sumo import backend as bk
+from mairl.envs.sumo.codec import discretise, encode_levels, n_states
+from mairl.envs.sumo.network import check_routes, read_network, read_sumocfg, select_lights
+from mairl.errors import ValidationError
+
+SIGNAL_CONTROLS = ("agents", "program", "actuated")
+OBSERVATIONS = ("discrete", "raw")
+ACTUATED_PROGRAM = "mairl-actuated"
+
+
+def _positive_int(name: str, value: object, minimum: int = 1) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        raise ValidationError(f"{name} must be an integer >= {minimum}; got {value!r}")
+    return int(value)
+
+
+class SumoTrafficEnv(ParallelEnv):
+    """See the module docstring. Give ``net_file`` + ``route_files`` or a ``sumocfg``."""
+
+    metadata: ClassVar[dict[str, Any]] = {
+        "name": "mairl_sumo_v0",
+        "render_modes": [],
+        "is_parallelizable": True,
+    }
+
+    def __init__(
+        self,
+        net_file: str | Path | None = None,
+        route_files: Sequence[str | Path] = (),
+        *,
+        sumocfg: str | Path | None = None,
+        additional_files: Sequence[str | Path] = (),
+        begin: float | None = None,
+        horizon: int | None = None,
+        delta_time: int = 5,
+        yellow_time: int = 3,
+        min_green: int = 10,
+        thresholds: tuple[float, float] = (0.1, 0.3),
+        observation: str = "discrete",
+        signal_control: str = "agents",
+        backend: str = "libsumo",
+        tls_ids: Sequence[str] | None = None,
+        tripinfo_file: str | Path | None = None,
+        sumo_options: Sequence[str] = (),
+        seed: int | None = None,
+    ) -> None:
+        routes, adds = [Path(r) for r in route_files], [Path(a) for a in additional_files]
+        cfg_begin, cfg_end = 0.0, None
+        if sumocfg is not None:
+            cfg = read_sumocfg(sumocfg)
+            net_file = net_file or cfg.net_file
+            routes = routes or list(cfg.route_files)
+            adds = adds or list(cfg.additional_files)
+            cfg_begin, cfg_end = cfg.begin, cfg.end
+        if net_file is None:
+            raise ValidationError("give a net_file (with route_files) or a sumocfg")
+        self.network = read_network(net_file)
+        check_routes(self.network, routes)
+        for extra in adds:
+            if not extra.is_file():
+                raise ValidationError(f"additional file not found: {str(extra)!r}")
+        if signal_control not in SIGNAL_CONTROLS:
+            raise ValidationError(
+                f"signal_control must be one of {SIGNAL_CONTROLS}; got {signal_control!r}"
+            )
+        if observation not in OBSERVATIONS:
+            raise ValidationError(f"observation must be one of {OBSERVATIONS}; got {observation!r}")
+        if backend not in bk.BACKENDS:
+            raise ValidationError(f"backend must be one of {bk.BACKENDS}; got {backend!r}")
+        self.route_files, self.additional_files = routes, adds
+        self.begin = float(cfg_begin if begin is None else begin)
+        default_horizon = int(cfg_end - self.begin) if cfg_end is not None else 3600
+        self.horizon = _positive_int("horizon", default_horizon if horizon is None else horizon)
+        self.delta_time = _positive_int("delta_time", delta_time)
+        self.yellow_time = _positive_int("yellow_time", yellow_time, 0)
+        self.min_green = _positive_int("min_green", min_green, 0)
+        discretise(np.zeros(1), thresholds)  # validates the thresholds
+        self.thresholds = (float(thresholds[0]), float(thresholds[1]))
+        self.observation_mode, self.signal_control, self.backend = (
+            observation,
+            signal_control,
+            backend,
+        )
+        self.tripinfo_file = None if tripinfo_file is None else Path(tripinfo_file)
+        self.sumo_options = [str(o) for o in sumo_options]
+        self.possible_agents = select_lights(self.network, tls_ids)
+        self.agents: list[str] = []
+        self.lights = {a: self.network.lights[a] for a in self.possible_agents}
+        self._build_index()
+        self._obs_spaces = {a: self._make_obs_space(a) for a in self.possible_agents}
+        self._act_spaces = {
+            a: spaces.Discrete(self.lights[a].n_phases) for a in self.possible_agents
+        }
+        self._rng = np.random.default_rng(seed)
+        self._sim: Any = None
+        self._tmp: tempfile.TemporaryDirectory[str] | None = None
+        self.render_mode = None
+
+    # ---- spaces -------------------------------------------------------------
+    def observation_space(self, agent: str) -> spaces.Space:
+        return self._obs_spaces[agent]
+
+    def action_space(self, agent: str) -> spaces.Space:
+        return self._act_spaces[agent]
+
+    def n_phases(self, agent: str) -> int:
+        return self.lights[agent].n_phases
+
+    def _make_obs_space(self, agent: str) -> spaces.Space:
+        k = self.lights[agent].n_phases
+        if self.observation_mode == "discrete":
+            return spaces.Discrete(n_states(k))
+        return spaces.Box(0.0, np.inf, shape=(3 * k + 1,), dtype=np.float32)
+
+    def _build_index(self) -> None:
+        # One sparse matrix maps lane vehicle counts to every (agent, phase) density,
+        # count and pressure at once; ``_offsets`` splits the rows by agent.
+        lanes: dict[str, int] = {}
+        for light in self.lights.values():
+            for lane in (*light.in_lanes, *light.out_lanes):
+                lanes.setdefault(lane, len(lanes))
+        self._lanes = list(lanes)
+        cap = np.array([self.network.lane_capacity(lane) for lane in self._lanes])
+        rows_in, cols_in, rows_p, cols_p, vals_p, cap_rows = [], [], [], [], [], []
+        offsets, row = [0], 0
+        for light in self.lights.values():
+            for k in range(light.n_phases):
+                ins = [lanes[lane] for lane in light.phase_in_lanes[k]]
+                rows_in += [row] * len(ins)
+                cols_in += ins
+                cap_rows.append(max(1.0, cap[ins].sum()))
+                for a, b in light.phase_links[k]:
+                    rows_p += [row, row]
+                    cols_p += [lanes[a], lanes[b]]
+                    vals_p += [1.0, -1.0]
+                row += 1
+            offsets.append(row)
+        shape = (row, len(self._lanes))
+        self._serve = sp.csr_matrix((np.ones(len(rows_in)), (rows_in, cols_in)), shape=shape)
+        self._press = sp.csr_matrix((vals_p, (rows_p, cols_p)), shape=shape)
+        self._phase_cap = np.asarray(cap_rows)
+        self._offsets = offsets
+        agent_in = [[lanes[lane] for lane in light.in_lanes] for light in self.lights.values()]
+        self._agent_in = agent_in
+
+    # ---- the simulation -------------------------------------------------------
+    def _sumo_args(self, seed: int) -> list[str]:
+        args = ["-n", str(self.network.path), "--begin", str(self.begin), "--seed", str(seed)]
+        if self.route_files:
+            args += ["-r", ",".join(str(r) for r in self.route_files)]
+        adds = [str(a) for a in self.additional_files]
+        if self.signal_control == "actuated":
+            adds.append(self._write_actuated())
+        if adds:
+            args += ["-a", ",".join(adds)]
+        args += ["--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true"]
+        if self.tripinfo_file is not None:
+            args += ["--tripinfo-output", str(self.tripinfo_file)]
+            args += ["--tripinfo-output.write-unfinished", "true"]
+            args += ["--tripinfo-output.write-undeparted", "true"]
+        return args + self.sumo_options
+
+    def _write_actuated(self) -> str:
+        """An additional file giving each agent light an actuated copy of its green phases."""
+        if self._tmp is None:
+            self._tmp = tempfile.TemporaryDirectory(prefix="mairl-sumo-")
+        lines = ["<additional>"]
+        for light in self.lights.values():
+            lines.append(
+                f'  <tlLogic id="{light.id}" programID="{ACTUATED_PROGRAM}" type="actuated">'
+            )
+            k = light.n_phases
+            for i, state in enumerate(light.green_states):
+                lines.append(
+                    f'    <phase duration="{max(self.min_green, 5) + 10}" minDur="'
+                    f'{max(self.min_green, 1)}" maxDur="60" state="{state}"/>'
+                )
+                yellow = light.yellow_state(i, (i + 1) % k)
+                if self.yellow_time > 0 and yellow != state:
+                    lines.append(f'    <phase duration="{self.yellow_time}" state="{yellow}"/>')
+            lines.append("  </tlLogic>")
+        lines.append("</additional>")
+        path = Path(self._tmp.name) / "actuated.add.xml"
+        path.write_text("\n".join(lines) + "\n")
+        return str(path)
+
+    def _start(self, seed: int) -> None:
+        self._stop()
+        self._sim = bk.start(self._sumo_args(seed), backend=self.backend, owner=self)
+        tc = bk.traci_constants()
+        variables = [tc.LAST_STEP_VEHICLE_NUMBER, tc.LAST_STEP_VEHICLE_HALTING_NUMBER]
+        for lane in self._lanes:
+            self._sim.lane.subscribe(lane, variables)
+        self._var_count, self._var_halt = variables
+        for light in self.lights.values():
+            if self.signal_control == "agents":
+                self._sim.trafficlight.setRedYellowGreenState(light.id, light.green_states[0])
+            elif self.signal_control == "actuated":
+                self._sim.trafficlight.setProgram(light.id, ACTUATED_PROGRAM)
+
+    def _stop(self) -> None:
+        if self._sim is not None:
+            sim, self._sim = self._sim, None
+            bk.close(sim, backend=self.backend, owner=self)
+
+    def close(self) -> None:
+        """End the simulation (SUMO then writes the trip-info file)."""
+        self._stop()
+        self.agents = []
+
+    def __del__(self) -> None:
+        try:
+            self._stop()
+        except Exception:  # interpreter shutdown
+            pass
+
+    # ---- the ParallelEnv API ----------------------------------------------------
+    def reset(
+        self, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, Any], dict[str, dict[str, Any]]]:
+        if seed is not None:
+            self._rng = np.random.default_rng(seed)
+        self.sumo_seed = int(self._rng.integers(2**31 - 1))
+        self._start(self.sumo_seed)
+        self.agents = list(self.possible_agents)
+        n = len(self.possible_agents)
+        self._phase = np.zeros(n, dtype=np.int64)
+        self._target = np.zeros(n, dtype=np.int64)
+        self._yellow_left = np.zeros(n, dtype=np.int64)
+        self._green_since = np.full(n, self._time(), dtype=np.float64)
+        self._entered = self._exited = 0
+        self._phase_from_program()
+        return self._observe()
+
+    def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
+        if self._sim is None or not self.agents:
+            raise ValidationError("step() called before reset() or after the episode ended")
+        if self.signal_control == "agents":
+            self._apply(actions)
+        for _ in range(self.delta_time):
+            self._sim.simulationStep()
+            self._entered += self._sim.simulation.getDepartedNumber()
+            self._exited += self._sim.simulation.getArrivedNumber()
+            if self.signal_control == "agents":
+                self._advance_yellow()
+        if self.signal_control != "agents":
+            self._phase_from_program()
+        obs, infos = self._observe()
+        rewards = {a: -float(infos[a]["agent_waiting"]) for a in self.agents}
+        done = self._time() >= self.begin + self.horizon - 1e-9
+        terminations = {a: False for a in self.agents}
+        truncations = {a: done for a in self.agents}
+        if done:
+            self.agents = []
+        return obs, rewards, terminations, truncations, infos
+
+    def _time(self) -> float:
+        return float(self._sim.simulation.getTime())
+
+    def _apply(self, actions: dict[str, Any]) -> None:
+        now = self._time()
+        for i, agent in enumerate(self.possible_agents):
+            if agent not in actions:
+                raise ValidationError(f"actions lack agent {agent!r}; got keys {sorted(actions)}")
+            action = actions[agent]
+            if not self._act_spaces[agent].contains(np.int64(action)):
+                raise ValidationError(
+                    f"action of {agent!r} must be a phase in 0..{self.lights[agent].n_phases - 1}; "
+                    f"got {action!r}"
+                )
+            action = int(action)
+            in_yellow = self._yellow_left[i] > 0
+            if in_yellow or action == self._phase[i] or now - self._green_since[i] < self.min_green:
+                continue  # min green or a transition already under way: keep the current signal
+            light = self.lights[agent]
+            self._target[i] = action
+            if self.yellow_time == 0:
+                self._set_green(i, action)
+            else:
+                self._yellow_left[i] = self.yellow_time
+                state = light.yellow_state(int(self._phase[i]), action)
+                self._sim.trafficlight.setRedYellowGreenState(agent, state)
+
+    def _advance_yellow(self) -> None:
+        switching = np.flatnonzero(self._yellow_left > 0)
+        for i in switching:
+            self._yellow_left[i] -= 1
+            if self._yellow_left[i] == 0:
+                self._set_green(int(i), int(self._target[i]))
+
+    def _set_green(self, i: int, phase: int) -> None:
+        agent = self.possible_agents[i]
+        self._sim.trafficlight.setRedYellowGreenState(agent, self.lights[agent].green_states[phase])
+        self._phase[i] = phase
+        self._green_since[i] = self._time()
+
+    def _phase_from_program(self) -> None:
+        # Under SUMO's own control, report the green phase shown (the last one during yellow).
+        if self.signal_control == "agents":
+            return
+        now = self._time()
+        for i, agent in enumerate(self.possible_agents):
+            state = self._sim.trafficlight.getRedYellowGreenState(agent)
+            greens = self.lights[agent].green_states
+            if state in greens:
+                k = greens.index(state)
+                if k != self._phase[i] or self._yellow_left[i]:
+                    self._green_since[i] = now
+                self._phase[i], self._yellow_left[i] = k, 0
+            else:
+                self._yellow_left[i] = 1
+
+    def _observe(self) -> tuple[dict[str, Any], dict[str, dict[str, Any]]]:
+        results = self._sim.lane.getAllSubscriptionResults()
+        counts = np.array([results[lane][self._var_count] for lane in self._lanes], dtype=float)
+        halts = np.array([results[lane][self._var_halt] for lane in self._lanes], dtype=float)
+        served = self._serve @ counts
+        density = served / self._phase_cap
+        queue = (self._serve @ halts) / self._phase_cap
+        pressure = self._press @ counts
+        levels = discretise(density, self.thresholds)
+        now = self._time()
+        obs: dict[str, Any] = {}
+        infos: dict[str, dict[str, Any]] = {}
+        waiting_total = 0.0
+        for i, agent in enumerate(self.possible_agents):
+            lo, hi = self._offsets[i], self._offsets[i + 1]
+            k = hi - lo
+            state = int(encode_levels(levels[lo:hi], k))
+            waiting = float(halts[self._agent_in[i]].sum())
+            waiting_total += waiting
+            in_transition = bool(self._yellow_left[i] > 0)
+            green_time = 0 if in_transition else round(now - self._green_since[i])
+            if self.observation_mode == "discrete":
+                obs[agent] = state
+            else:
+                onehot = np.zeros(k)
+                onehot[self._phase[i]] = 1.0
+                ready = float(green_time >= self.min_green and not in_transition)
+                vec = np.concatenate([onehot, [ready], density[lo:hi], queue[lo:hi]])
+                obs[agent] = vec.astype(np.float32)
+            infos[agent] = {
+                "phase": int(self._phase[i]),
+                "time_in_phase": green_time,
+                "in_transition": in_transition,
+                "phase_counts": served[lo:hi].astype(np.int64),
+                "phase_pressure": pressure[lo:hi].copy(),
+                "phase_density": density[lo:hi].copy(),
+                "agent_waiting": waiting,
+                "state": state,
+            }
+        totals = {
+            "waiting": waiting_total,
+            "entered": int(self._entered),
+            "exited": int(self._exited),
+            "in_network": int(self._sim.vehicle.getIDCount()),
+            "time": now,
+        }
+        for agent in self.possible_agents:
+            infos[agent].update(totals)
+        return obs, infos
