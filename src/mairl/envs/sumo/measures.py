@@ -1,0 +1,117 @@
+"""Traffic measures as the field reports them, from SUMO's trip-info output.
+
+Average delay per vehicle = mean over *every* vehicle that was due to depart of
+``timeLoss + departDelay``: ``timeLoss`` is the time lost driving below the
+desired speed (SUMO's own measure), ``departDelay`` the time spent waiting to be
+inserted. The env runs SUMO with ``--tripinfo-output.write-unfinished`` and
+``--tripinfo-output.write-undeparted``, so vehicles still driving at the end, and
+vehicles that never got into the network (their whole wait is ``departDelay``),
+are counted too; leaving them out would reward a controller for blocking entries.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from mairl.errors import ValidationError
+
+
+@dataclass(frozen=True)
+class TripTable:
+    """One row per vehicle, arrays of shape (n,): seconds, and flags."""
+
+    ids: tuple[str, ...]
+    depart: np.ndarray  # -1 for vehicles never inserted
+    depart_delay: np.ndarray
+    duration: np.ndarray
+    time_loss: np.ndarray
+    waiting_time: np.ndarray
+    arrived: np.ndarray  # bool: reached the destination before the end
+    departed: np.ndarray  # bool: got into the network
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+
+def read_tripinfo(path: str | Path) -> TripTable:
+    """Parse a ``--tripinfo-output`` file (with or without unfinished/undeparted rows)."""
+    file = Path(path)
+    if not file.is_file():
+        raise ValidationError(f"trip-info file not found: {str(file)!r}")
+    try:
+        root = ET.parse(file).getroot()
+    except ET.ParseError as exc:
+        raise ValidationError(f"trip-info file {str(file)!r} is not well-formed XML: {exc}") from exc
+    rows = list(root.iter("tripinfo"))
+
+    def col(name: str) -> np.ndarray:
+        return np.array([float(r.get(name, "0")) for r in rows], dtype=np.float64)
+
+    depart, arrival = col("depart"), col("arrival")
+    return TripTable(
+        ids=tuple(r.get("id", "") for r in rows),
+        depart=depart,
+        depart_delay=col("departDelay"),
+        duration=col("duration"),
+        time_loss=col("timeLoss"),
+        waiting_time=col("waitingTime"),
+        arrived=arrival >= 0,
+        departed=depart >= 0,
+    )
+
+
+def trip_measures(trips: TripTable) -> dict[str, float]:
+    """Per-vehicle averages (seconds) and counts of one run.
+
+    ``delay``: mean ``timeLoss + departDelay`` over all vehicles (see module doc);
+    ``trip_time``: mean duration of completed trips; ``waiting_time``: mean time
+    spent halted, over vehicles that departed; ``depart_delay``: mean insertion wait;
+    ``throughput``: completed trips; ``vehicles``: all rows; ``undeparted``.
+    """
+    n = len(trips)
+    delay = trips.time_loss + trips.depart_delay
+
+    def mean(values: np.ndarray) -> float:
+        return float(values.mean()) if values.size else float("nan")
+
+    return {
+        "delay": mean(delay),
+        "trip_time": mean(trips.duration[trips.arrived]),
+        "waiting_time": mean(trips.waiting_time[trips.departed]),
+        "depart_delay": mean(trips.depart_delay),
+        "throughput": float(trips.arrived.sum()),
+        "vehicles": float(n),
+        "undeparted": float((~trips.departed).sum()),
+    }
+
+
+def step_measures(infos_per_step: Sequence[Mapping[str, Mapping[str, object]]]) -> dict[str, float]:
+    """Time averages from the env's infos: ``queue`` (vehicles halted at the lights, the
+    paper's "waiting at the intersections") and ``in_network``, over the steps given."""
+    if not infos_per_step:
+        raise ValidationError("step_measures needs at least one step of infos")
+    queue, inside = [], []
+    for infos in infos_per_step:
+        first = next(iter(infos.values()))
+        queue.append(float(first["waiting"]))  # type: ignore[arg-type]
+        inside.append(float(first["in_network"]))  # type: ignore[arg-type]
+    return {"queue": float(np.mean(queue)), "in_network": float(np.mean(inside))}
+
+
+def mean_ci(values: Sequence[float], *, level: float = 0.95) -> tuple[float, float, float]:
+    """Mean and a Student-t confidence interval ``(mean, low, high)`` over independent runs."""
+    from scipy import stats
+
+    arr = np.asarray(values, dtype=np.float64)
+    if arr.ndim != 1 or arr.size == 0:
+        raise ValidationError(f"values must be a non-empty 1-D sequence; got shape {arr.shape}")
+    m = float(arr.mean())
+    if arr.size < 2:
+        return m, float("nan"), float("nan")
+    half = float(stats.t.ppf(0.5 + level / 2, arr.size - 1) * arr.std(ddof=1) / np.sqrt(arr.size))
+    return m, m - half, m + half
