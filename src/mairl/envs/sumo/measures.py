@@ -46,7 +46,9 @@ def read_tripinfo(path: str | Path) -> TripTable:
     try:
         root = ET.parse(file).getroot()
     except ET.ParseError as exc:
-        raise ValidationError(f"trip-info file {str(file)!r} is not well-formed XML: {exc}") from exc
+        raise ValidationError(
+            f"trip-info file {str(file)!r} is not well-formed XML: {exc}"
+        ) from exc
     rows = list(root.iter("tripinfo"))
 
     def col(name: str) -> np.ndarray:

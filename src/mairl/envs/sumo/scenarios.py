@@ -134,23 +134,42 @@ def grid2x2(
             raise ValidationError(f"{key} must be a positive number; got {value!r}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValidationError(f"seed must be a non-negative integer; got {seed!r}")
-    params = {"v": 1, "seed": int(seed), "horizon": int(horizon), "length": float(link_length),
-              "base": float(base_rate), "ramp": float(ramp_rate)}
+    params = {
+        "v": 1,
+        "seed": int(seed),
+        "horizon": int(horizon),
+        "length": float(link_length),
+        "base": float(base_rate),
+        "ramp": float(ramp_rate),
+    }
     key = hashlib.sha256(json.dumps(params, sort_keys=True).encode()).hexdigest()[:12]
     folder = cache_root(cache_dir) / f"grid2x2-{key}"
     net, routes = folder / "grid2x2.net.xml", folder / "grid2x2.rou.xml"
     if not (net.is_file() and routes.is_file()):
         _generate_grid2x2(folder, params)
     return Scenario(
-        "grid2x2", net, (routes,), 0.0, int(horizon), HIGHWAY_LIGHTS,
+        "grid2x2",
+        net,
+        (routes,),
+        0.0,
+        int(horizon),
+        HIGHWAY_LIGHTS,
         meta={"params": params, "paper_names": dict(PAPER_NAMES)},
     )
 
 
 def _fringe() -> tuple[list[tuple[str, str]], list[tuple[str, str]]]:
     """(edge, fringe node) pairs entering and leaving the 2 x 2 grid."""
-    attach = {"left0": "A0", "left1": "A1", "right0": "B0", "right1": "B1",
-              "bottom0": "A0", "bottom1": "B0", "top0": "A1", "top1": "B1"}
+    attach = {
+        "left0": "A0",
+        "left1": "A1",
+        "right0": "B0",
+        "right1": "B1",
+        "bottom0": "A0",
+        "bottom1": "B0",
+        "top0": "A1",
+        "top1": "B1",
+    }
     entries = [(f"{f}{j}", f) for f, j in attach.items()]
     exits = [(f"{j}{f}", f) for f, j in attach.items()]
     return entries, exits
@@ -185,17 +204,57 @@ def _generate_grid2x2(folder: Path, params: dict[str, Any]) -> None:
     work = Path(tempfile.mkdtemp(prefix=folder.name + ".", dir=folder.parent))
     try:
         net = work / "grid2x2.net.xml"
-        _run([sumo_tool("netgenerate"), "--grid", "--grid.x-number", "2", "--grid.y-number", "2",
-              "--grid.length", str(params["length"]), "--grid.attach-length", str(params["length"]),
-              "-L", "2", "--turn-lanes", "1", "--turn-lanes.length", "60", "--no-turnarounds",
-              "--default-junction-type", "priority", "--tls.set", "A0,A1,B0,B1",
-              "--tls.default-type", "static", "--seed", str(params["seed"]),
-              "--no-warnings", "-o", str(net)], "netgenerate")
+        _run(
+            [
+                sumo_tool("netgenerate"),
+                "--grid",
+                "--grid.x-number",
+                "2",
+                "--grid.y-number",
+                "2",
+                "--grid.length",
+                str(params["length"]),
+                "--grid.attach-length",
+                str(params["length"]),
+                "-L",
+                "2",
+                "--turn-lanes",
+                "1",
+                "--turn-lanes.length",
+                "60",
+                "--no-turnarounds",
+                "--default-junction-type",
+                "priority",
+                "--tls.set",
+                "A0,A1,B0,B1",
+                "--tls.default-type",
+                "static",
+                "--seed",
+                str(params["seed"]),
+                "--no-warnings",
+                "-o",
+                str(net),
+            ],
+            "netgenerate",
+        )
         flows = work / "grid2x2.flows.xml"
         flows.write_text(flows_xml(params))
-        _run([sumo_tool("duarouter"), "-n", str(net), "-r", str(flows), "--seed",
-              str(params["seed"]), "--no-step-log", "--no-warnings",
-              "-o", str(work / "grid2x2.rou.xml")], "duarouter")
+        _run(
+            [
+                sumo_tool("duarouter"),
+                "-n",
+                str(net),
+                "-r",
+                str(flows),
+                "--seed",
+                str(params["seed"]),
+                "--no-step-log",
+                "--no-warnings",
+                "-o",
+                str(work / "grid2x2.rou.xml"),
+            ],
+            "duarouter",
+        )
         (work / "params.json").write_text(json.dumps(params, indent=2))
         (work / "grid2x2.rou.alt.xml").unlink(missing_ok=True)
         try:

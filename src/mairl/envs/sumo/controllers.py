@@ -1,0 +1,247 @@
+"""Controllers for SUMO lights with any number of green phases per light.
+
+All implement :class:`mairl.experts.base.Controller` (``reset(*, seed)``,
+``act(observations, infos)``) with 0-based phases. ``n_actions`` maps agent -> K
+(``{a: env.n_phases(a) for a in env.possible_agents}``).
+
+- :class:`DecisionListExpert`: a decision list per light (:mod:`.decision_lists`).
+- :class:`MaxPressure`: argmax of ``infos[agent]["phase_pressure"]`` (Varaiya 2013).
+- :class:`NoisyController`: with probability epsilon a uniform random phase
+  (records which steps were random, so IRL can tell expert from exploration).
+- :class:`RandomPhases`: uniform random phases.
+- :class:`SumoProgram`: leave the lights to SUMO (``"program"`` fixed-time or
+  ``"actuated"``); the env must be created with the same ``signal_control``.
+- :class:`HLearningController`: one H-learner per light on a given state reward
+  (the IRL theta); the factored central controller of :mod:`mairl.rl`, which
+  splits into per-agent argmaxes, written per agent because K differs by light.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from mairl.envs.sumo.codec import n_states
+from mairl.envs.sumo.decision_lists import PhaseDecisionList, parse_phase_list, priority_list_text
+from mairl.errors import ValidationError
+
+
+def _n_actions(n_actions: Mapping[str, int]) -> dict[str, int]:
+    if not isinstance(n_actions, Mapping) or not n_actions:
+        raise ValidationError(f"n_actions must map agent -> number of phases; got {n_actions!r}")
+    out = {}
+    for agent, k in n_actions.items():
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or k < 1:
+            raise ValidationError(f"n_actions[{agent!r}] must be a positive integer; got {k!r}")
+        out[agent] = int(k)
+    return out
+
+
+class DecisionListExpert:
+    """Each light follows its decision list; ``lists`` agent -> text or parsed list.
+
+    Agents missing from ``lists`` get :func:`priority_list_text` over their phases in
+    program order.
+    """
+
+    def __init__(
+        self,
+        n_actions: Mapping[str, int],
+        lists: Mapping[str, str | PhaseDecisionList] | None = None,
+    ) -> None:
+        self.n_actions = _n_actions(n_actions)
+        lists = lists or {}
+        unknown = sorted(set(lists) - set(self.n_actions))
+        if unknown:
+            raise ValidationError(f"decision lists given for unknown agents {unknown}")
+        self.lists: dict[str, PhaseDecisionList] = {}
+        for agent, k in self.n_actions.items():
+            rule = lists.get(agent, priority_list_text(list(range(k))))
+            if isinstance(rule, str):
+                rule = parse_phase_list(rule, k)
+            if not isinstance(rule, PhaseDecisionList) or rule.n_phases != k:
+                raise ValidationError(
+                    f"decision list of {agent!r} must be for {k} phases; got {rule!r}"
+                )
+            self.lists[agent] = rule
+
+    def policy_tables(self) -> dict[str, np.ndarray]:
+        """Agent -> 0-based phase per state, shape ``(3^K,)``: the expert policy for IRL."""
+        return {agent: rule.table.copy() for agent, rule in self.lists.items()}
+
+    def reset(self, *, seed: int | None = None) -> None:
+        """Stateless."""
+
+    def act(
+        self, observations: Mapping[str, Any], infos: Mapping[str, Any] | None = None
+    ) -> dict[str, int]:
+        return {agent: self.lists[agent].action(int(obs)) for agent, obs in observations.items()}
+
+
+class MaxPressure:
+    """Pick the phase of largest pressure; ties keep the current phase, else the lowest index."""
+
+    def reset(self, *, seed: int | None = None) -> None:
+        """Stateless."""
+
+    def act(
+        self, observations: Mapping[str, Any], infos: Mapping[str, Any] | None = None
+    ) -> dict[str, int]:
+        if not infos:
+            raise ValidationError("max-pressure needs the env's infos (phase_pressure, phase)")
+        actions = {}
+        for agent in observations:
+            pressure = np.asarray(infos[agent]["phase_pressure"], dtype=np.float64)
+            best = np.flatnonzero(pressure == pressure.max())
+            current = int(infos[agent]["phase"])
+            actions[agent] = current if current in best else int(best[0])
+        return actions
+
+
+class RandomPhases:
+    """Uniformly random phase per light from a seeded generator."""
+
+    def __init__(self, n_actions: Mapping[str, int], *, seed: int | None = None) -> None:
+        self.n_actions = _n_actions(n_actions)
+        self.rng = np.random.default_rng(seed)
+
+    def reset(self, *, seed: int | None = None) -> None:
+        if seed is not None:
+            self.rng = np.random.default_rng(seed)
+
+    def act(
+        self, observations: Mapping[str, Any], infos: Mapping[str, Any] | None = None
+    ) -> dict[str, int]:
+        return {a: int(self.rng.integers(self.n_actions[a])) for a in observations}
+
+
+class NoisyController:
+    """Wrap ``controller``: each light, each step, takes a uniform random phase with
+    probability ``epsilon``; ``last_random`` tells which did."""
+
+    def __init__(
+        self,
+        controller: Any,
+        n_actions: Mapping[str, int],
+        epsilon: float,
+        *,
+        seed: int | None = None,
+    ) -> None:
+        if not 0.0 <= float(epsilon) <= 1.0:
+            raise ValidationError(f"epsilon must be in [0, 1]; got {epsilon!r}")
+        self.controller, self.epsilon = controller, float(epsilon)
+        self.n_actions = _n_actions(n_actions)
+        self.rng = np.random.default_rng(seed)
+        self.last_random: dict[str, bool] = {}
+
+    def reset(self, *, seed: int | None = None) -> None:
+        if seed is not None:
+            self.rng = np.random.default_rng(seed)
+        self.controller.reset(seed=seed)
+        self.last_random = {}
+
+    def act(
+        self, observations: Mapping[str, Any], infos: Mapping[str, Any] | None = None
+    ) -> dict[str, int]:
+        chosen = self.controller.act(observations, infos)
+        out = {}
+        for agent in observations:
+            # Both draws every step, so the noise does not depend on the expert's choices.
+            explore = self.rng.random() < self.epsilon
+            random_action = int(self.rng.integers(self.n_actions[agent]))
+            self.last_random[agent] = bool(explore)
+            out[agent] = random_action if explore else int(chosen[agent])
+        return out
+
+
+class SumoProgram:
+    """SUMO runs the lights: ``kind="program"`` (the net's fixed-time plan) or ``"actuated"``."""
+
+    def __init__(self, kind: str = "program") -> None:
+        if kind not in ("program", "actuated"):
+            raise ValidationError(f"kind must be 'program' or 'actuated'; got {kind!r}")
+        self.signal_control = kind
+
+    def reset(self, *, seed: int | None = None) -> None:
+        """Stateless."""
+
+    def act(
+        self, observations: Mapping[str, Any], infos: Mapping[str, Any] | None = None
+    ) -> dict[str, int]:
+        return {}
+
+
+class HLearningController:
+    """One :class:`mairl.rl.HLearner` per light, rewarded by ``theta[agent][s]`` (3^K,).
+
+    ``observe`` learns the light's model and bias from each transition; ``greedy``
+    switches selection off (evaluation). ``learner_kwargs`` go to every learner
+    (``selection``, ``temperature``, ``epsilon``, ``gain_step`` ...).
+    """
+
+    def __init__(
+        self,
+        n_actions: Mapping[str, int],
+        theta: Mapping[str, object],
+        *,
+        seed: int | None = None,
+        **learner_kwargs: Any,
+    ) -> None:
+        from mairl.rl.hlearning import HLearner
+
+        self.n_actions = _n_actions(n_actions)
+        missing = sorted(set(self.n_actions) - set(theta))
+        if missing:
+            raise ValidationError(f"theta lacks agents {missing}")
+        root = np.random.default_rng(seed)
+        self.learners = {}
+        for agent, k in self.n_actions.items():
+            reward = np.asarray(theta[agent], dtype=np.float64)
+            if reward.shape != (n_states(k),):
+                raise ValidationError(
+                    f"theta[{agent!r}] must have shape ({n_states(k)},); got {reward.shape}"
+                )
+            self.learners[agent] = HLearner(
+                n_states(k),
+                k,
+                reward=reward,
+                seed=np.random.default_rng(root.integers(2**63)),
+                **learner_kwargs,
+            )
+        self.greedy = False
+
+    def reset(self, *, seed: int | None = None) -> None:
+        if seed is not None:
+            for i, learner in enumerate(self.learners.values()):
+                learner.rng = np.random.default_rng([seed, i])
+
+    def act(
+        self, observations: Mapping[str, Any], infos: Mapping[str, Any] | None = None
+    ) -> dict[str, int]:
+        if self.greedy:
+            return {
+                a: int(np.argmax(self.learners[a].action_values(int(o))))
+                for a, o in observations.items()
+            }
+        return {a: self.learners[a].act(int(o)) for a, o in observations.items()}
+
+    def observe(
+        self,
+        observations: Mapping[str, Any],
+        actions: Mapping[str, int],
+        next_observations: Mapping[str, Any],
+    ) -> None:
+        for agent, learner in self.learners.items():
+            if agent in next_observations:
+                learner.update(
+                    int(observations[agent]),
+                    int(actions[agent]),
+                    None,
+                    int(next_observations[agent]),
+                )
+
+    def greedy_policies(self) -> dict[str, np.ndarray]:
+        """Agent -> greedy phase per state ``(3^K,)``."""
+        return {a: learner.greedy_policy() for a, learner in self.learners.items()}

@@ -1,0 +1,308 @@
+"""The IRL pipeline on SUMO scenarios, as pure functions the CLI calls.
+
+``demonstrate -> irl -> train -> evaluate``:
+
+- :func:`demonstrate` runs the expert (decision lists) with epsilon exploration
+  and records every light's ``(s, a, s')`` tuples, flagging the random steps.
+- :func:`irl` estimates each light's transition model from all tuples, the
+  expert policy from the expert's own steps only, and solves eq. 18 per light
+  (:func:`mairl.irl.solve_per_agent`).
+- :func:`train` runs per-light H-learning on the learned rewards in SUMO.
+- :func:`evaluate` runs named controllers over seeds and returns a table of
+  means with confidence intervals (delay from SUMO's trip info, queues, ...).
+"""
+
+from __future__ import annotations
+
+import tempfile
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mairl.envs.sumo.codec import n_states
+from mairl.envs.sumo.controllers import (
+    DecisionListExpert,
+    HLearningController,
+    MaxPressure,
+    NoisyController,
+    RandomPhases,
+    SumoProgram,
+)
+from mairl.envs.sumo.env import SumoTrafficEnv
+from mairl.envs.sumo.measures import mean_ci, read_tripinfo, step_measures, trip_measures
+from mairl.envs.sumo.scenarios import Scenario, get_scenario
+from mairl.errors import ValidationError
+
+MEASURES = ("delay", "trip_time", "waiting_time", "queue", "throughput", "undeparted")
+
+
+def make_env(scenario: str | Scenario, *, seed: int = 0, **env_kwargs: Any) -> SumoTrafficEnv:
+    """A :class:`SumoTrafficEnv` for a scenario name (or object); ``env_kwargs`` override."""
+    sc = get_scenario(scenario, seed=seed) if isinstance(scenario, str) else scenario
+    return SumoTrafficEnv(**{**sc.env_kwargs(), **env_kwargs})
+
+
+def n_actions_of(env: SumoTrafficEnv) -> dict[str, int]:
+    return {a: env.n_phases(a) for a in env.possible_agents}
+
+
+@dataclass
+class Demonstrations:
+    """Per light: ``states``, ``actions``, ``next_states`` (T,) int and ``random`` (T,) bool
+    (the step's action was exploration, not the expert's); ``n_actions`` K per light."""
+
+    scenario: str
+    n_actions: dict[str, int]
+    states: dict[str, np.ndarray]
+    actions: dict[str, np.ndarray]
+    next_states: dict[str, np.ndarray]
+    random: dict[str, np.ndarray]
+    expert_tables: dict[str, np.ndarray] = field(default_factory=dict)
+
+    def save(self, path: str | Path) -> None:
+        arrays: dict[str, np.ndarray] = {}
+        for agent in self.n_actions:
+            for key in ("states", "actions", "next_states", "random"):
+                arrays[f"{key}/{agent}"] = getattr(self, key)[agent]
+        arrays["meta"] = np.array(repr({"scenario": self.scenario, "n_actions": self.n_actions}))
+        np.savez_compressed(path, **arrays)
+
+    @classmethod
+    def load(cls, path: str | Path) -> Demonstrations:
+        import ast
+
+        with np.load(path) as data:
+            meta = ast.literal_eval(str(data["meta"]))
+            parts = {
+                k: {a: data[f"{k}/{a}"] for a in meta["n_actions"]}
+                for k in ("states", "actions", "next_states", "random")
+            }
+        return cls(meta["scenario"], meta["n_actions"], **parts)
+
+
+def _as_controller(spec: Any, env: SumoTrafficEnv, seed: int) -> Any:
+    """A controller from a name, a factory ``env -> controller`` or a controller."""
+    k = n_actions_of(env)
+    if isinstance(spec, str):
+        named: dict[str, Callable[[], Any]] = {
+            "expert": lambda: DecisionListExpert(k),
+            "max-pressure": MaxPressure,
+            "fixed-time": lambda: SumoProgram("program"),
+            "actuated": lambda: SumoProgram("actuated"),
+            "random": lambda: RandomPhases(k, seed=seed),
+        }
+        if spec not in named:
+            raise ValidationError(f"unknown controller {spec!r}; known: {sorted(named)}")
+        return named[spec]()
+    if callable(spec) and not hasattr(spec, "act"):
+        return spec(env)
+    if not hasattr(spec, "act"):
+        raise TypeError(f"controller must be a name, a factory or have act(); got {spec!r}")
+    return spec
+
+
+def run_episode(
+    env: SumoTrafficEnv,
+    controller: Any,
+    *,
+    seed: int,
+    learn: bool = False,
+    on_step: Callable[[dict, dict, dict], None] | None = None,
+) -> list[dict[str, dict[str, Any]]]:
+    """One episode; returns the infos of every step. ``learn`` calls ``controller.observe``;
+    ``on_step(obs, actions, next_obs)`` sees each transition."""
+    obs, infos = env.reset(seed=seed)
+    controller.reset(seed=seed)
+    history = []
+    while env.agents:
+        actions = controller.act(obs, infos)
+        nxt, _, _, _, infos = env.step(actions)
+        if learn:
+            controller.observe(obs, actions, nxt)
+        if on_step is not None:
+            on_step(obs, actions, nxt)
+        history.append(infos)
+        obs = nxt
+    return history
+
+
+def demonstrate(
+    scenario: str | Scenario,
+    *,
+    expert: Mapping[str, str] | None = None,
+    epsilon: float = 0.2,
+    episodes: int = 1,
+    seed: int = 0,
+    **env_kwargs: Any,
+) -> Demonstrations:
+    """Record the expert (``expert``: agent -> decision-list text; default priority lists)
+    with probability-``epsilon`` random phases, over ``episodes`` runs from ``seed``."""
+    env = make_env(scenario, seed=seed, **env_kwargs)
+    k = n_actions_of(env)
+    expert_ctl = DecisionListExpert(k, expert or {})
+    noisy = NoisyController(expert_ctl, k, epsilon, seed=seed)
+    rec: dict[str, dict[str, list]] = {a: {"s": [], "a": [], "s2": [], "r": []} for a in k}
+
+    def record(obs: dict, actions: dict, nxt: dict) -> None:
+        for agent in k:
+            if agent in nxt:
+                r = rec[agent]
+                r["s"].append(obs[agent])
+                r["a"].append(actions[agent])
+                r["s2"].append(nxt[agent])
+                r["r"].append(noisy.last_random[agent])
+
+    try:
+        for ep in range(episodes):
+            run_episode(env, noisy, seed=seed + ep, on_step=record)
+    finally:
+        env.close()
+    name = scenario if isinstance(scenario, str) else scenario.name
+    arr = {key: {a: np.asarray(rec[a][key], dtype=np.int64) for a in k} for key in ("s", "a", "s2")}
+    return Demonstrations(
+        name,
+        k,
+        arr["s"],
+        arr["a"],
+        arr["s2"],
+        {a: np.asarray(rec[a]["r"], dtype=bool) for a in k},
+        expert_ctl.policy_tables(),
+    )
+
+
+@dataclass(frozen=True)
+class LearnedRewards:
+    """Per light: ``theta`` (3^K,), the estimated expert ``policy`` (3^K,) (-1 unvisited),
+    and the IRL results."""
+
+    theta: dict[str, np.ndarray]
+    policy: dict[str, np.ndarray]
+    results: dict[str, Any]
+
+
+def irl(
+    demos: Demonstrations,
+    *,
+    regularizer: str = "l1",
+    lam: float = 0.1,
+    theta_max: float = 1.0,
+    eps: float = 0.01,
+    unseen: str = "pool",
+    executor: str = "serial",
+) -> LearnedRewards:
+    """Eq. 18 per light from demonstrations (see module doc)."""
+    from mairl.irl import solve_per_agent
+    from mairl.mdp import estimate_transitions, expert_policy
+
+    problems, policies = {}, {}
+    for agent, k in demos.n_actions.items():
+        n = n_states(k)
+        s, a, s2 = demos.states[agent], demos.actions[agent], demos.next_states[agent]
+        if s.size == 0:
+            raise ValidationError(f"no demonstrations for light {agent!r}")
+        est = estimate_transitions(s, a, s2, n_states=n, n_actions=k, unseen=unseen, sparse=True)
+        own = ~demos.random[agent]
+        policy = expert_policy(s[own], a[own], n_states=n, n_actions=k)
+        problems[agent], policies[agent] = (est.P, policy), policy
+    results = solve_per_agent(
+        problems, executor=executor, regularizer=regularizer, lam=lam, theta_max=theta_max, eps=eps
+    )
+    theta = {agent: np.asarray(res.theta) for agent, res in results.items()}
+    return LearnedRewards(theta, policies, dict(results))
+
+
+def train(
+    scenario: str | Scenario,
+    rewards: LearnedRewards | Mapping[str, np.ndarray],
+    *,
+    episodes: int = 2,
+    seed: int = 0,
+    demos: Demonstrations | None = None,
+    temperature: float = 0.05,
+    **env_kwargs: Any,
+) -> HLearningController:
+    """Per-light H-learning on the learned rewards; ``demos`` warm-start the models."""
+    theta = rewards.theta if isinstance(rewards, LearnedRewards) else dict(rewards)
+    env = make_env(scenario, seed=seed, **env_kwargs)
+    learner = HLearningController(
+        n_actions_of(env), theta, seed=seed, selection="boltzmann", temperature=temperature
+    )
+    if demos is not None:
+        for agent, hl in learner.learners.items():
+            hl.update_batch(
+                demos.states[agent], demos.actions[agent], None, demos.next_states[agent]
+            )
+    try:
+        for ep in range(episodes):
+            run_episode(env, learner, seed=seed + 1000 + ep, learn=True)
+    finally:
+        env.close()
+    learner.greedy = True
+    return learner
+
+
+@dataclass(frozen=True)
+class EvaluationTable:
+    """``rows[name][measure] = (mean, ci_low, ci_high)``; ``runs[name]`` per-seed measures."""
+
+    scenario: str
+    seeds: tuple[int, ...]
+    rows: dict[str, dict[str, tuple[float, float, float]]]
+    runs: dict[str, list[dict[str, float]]]
+
+    def format(
+        self, measures: Sequence[str] = ("delay", "trip_time", "queue", "throughput")
+    ) -> str:
+        head = f"{'controller':<14}" + "".join(f"{m:>26}" for m in measures)
+        lines = [f"{self.scenario}, {len(self.seeds)} seeds, mean [95% CI]", head]
+        for name, row in self.rows.items():
+            cells = "".join(
+                f"{row[m][0]:>9.2f} [{row[m][1]:>6.1f},{row[m][2]:>6.1f}]" for m in measures
+            )
+            lines.append(f"{name:<14}{cells}")
+        return "\n".join(lines)
+
+
+def evaluate_run(env: SumoTrafficEnv, controller: Any, *, seed: int) -> dict[str, float]:
+    """One run's measures: SUMO trip info (delay, ...) plus the env's queue averages."""
+    history = run_episode(env, controller, seed=seed)
+    env.close()
+    out = trip_measures(read_tripinfo(env.tripinfo_file))  # type: ignore[arg-type]
+    out.update(step_measures(history))
+    return out
+
+
+def evaluate(
+    scenario: str | Scenario,
+    controllers: Mapping[str, Any],
+    seeds: Sequence[int],
+    *,
+    scenario_seed: int = 0,
+    **env_kwargs: Any,
+) -> EvaluationTable:
+    """Run every controller (name, factory ``env -> controller``, or object) on every seed.
+
+    Names: ``expert``, ``max-pressure``, ``fixed-time`` (the net's program),
+    ``actuated`` (SUMO's), ``random``. A learner from :func:`train` is passed as an object.
+    """
+    if not seeds:
+        raise ValidationError("evaluate needs at least one seed")
+    sc = get_scenario(scenario, seed=scenario_seed) if isinstance(scenario, str) else scenario
+    rows, runs = {}, {}
+    with tempfile.TemporaryDirectory(prefix="mairl-eval-") as tmp:
+        for name, spec in controllers.items():
+            runs[name] = []
+            for seed in seeds:
+                probe = make_env(sc, **env_kwargs)
+                ctl = _as_controller(spec, probe, seed)
+                mode = getattr(ctl, "signal_control", "agents")
+                probe.close()
+                env = make_env(
+                    sc, signal_control=mode, tripinfo_file=Path(tmp) / "trips.xml", **env_kwargs
+                )
+                runs[name].append(evaluate_run(env, ctl, seed=seed))
+            rows[name] = {m: mean_ci([r[m] for r in runs[name]]) for m in MEASURES}
+    return EvaluationTable(sc.name, tuple(seeds), rows, runs)
