@@ -2,8 +2,9 @@
 
 Actions: agent ``i`` picks one of its light's K green phases (0-based, in program
 order; see :mod:`mairl.envs.sumo.network`). The env inserts the yellow transition
-(``yellow_time`` seconds, during which requests are ignored) and holds a green for
-at least ``min_green`` seconds whatever the agent asks. One ``step`` advances
+(``yellow_time`` seconds, during which requests are ignored; skipped when no link
+loses its green) and holds a green for at least ``min_green`` seconds (and at least
+one) whatever the agent asks. One ``step`` advances
 ``delta_time`` simulated seconds.
 
 Observations (``observation="discrete"``, the default): the state index of
@@ -310,15 +311,16 @@ class SumoTrafficEnv(ParallelEnv):
                 )
             action = int(action)
             in_yellow = self._yellow_left[i] > 0
-            if in_yellow or action == self._phase[i] or now - self._green_since[i] < self.min_green:
+            held = now - self._green_since[i]
+            if in_yellow or action == self._phase[i] or held < max(self.min_green, 1):
                 continue  # min green or a transition already under way: keep the current signal
             light = self.lights[agent]
             self._target[i] = action
-            if self.yellow_time == 0:
-                self._set_green(i, action)
+            state = light.yellow_state(int(self._phase[i]), action)
+            if self.yellow_time == 0 or state == light.green_states[self._phase[i]]:
+                self._set_green(i, action)  # no link loses its green: no yellow needed
             else:
                 self._yellow_left[i] = self.yellow_time
-                state = light.yellow_state(int(self._phase[i]), action)
                 self._sim.trafficlight.setRedYellowGreenState(agent, state)
 
     def _advance_yellow(self) -> None:
