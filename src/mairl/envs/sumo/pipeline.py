@@ -306,3 +306,14 @@ def evaluate(
                 runs[name].append(evaluate_run(env, ctl, seed=seed))
             rows[name] = {m: mean_ci([r[m] for r in runs[name]]) for m in MEASURES}
     return EvaluationTable(sc.name, tuple(seeds), rows, runs)
+
+
+def policy_match(learner: HLearningController, rewards: LearnedRewards) -> dict[str, float]:
+    """Per light, the fraction of visited states where the learner's greedy phase is the
+    expert's (DESIGN.md section 5)."""
+    greedy = learner.greedy_policies()
+    out = {}
+    for agent, policy in rewards.policy.items():
+        visited = policy >= 0
+        out[agent] = float(np.mean(greedy[agent][visited] == policy[visited]))
+    return out
