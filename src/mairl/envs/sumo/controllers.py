@@ -177,7 +177,8 @@ class HLearningController:
     """One :class:`mairl.rl.HLearner` per light, rewarded by ``theta[agent][s]`` (3^K,).
 
     ``observe`` learns the light's model and bias from each transition; ``greedy``
-    switches selection off (evaluation). ``learner_kwargs`` go to every learner
+    switches selection off (evaluation): the best phase, keeping the current green
+    when it ties with the best (within ``tie_tol``). ``learner_kwargs`` go to every learner
     (``selection``, ``temperature``, ``epsilon``, ``gain_step`` ...).
     """
 
@@ -211,6 +212,7 @@ class HLearningController:
                 **learner_kwargs,
             )
         self.greedy = False
+        self.tie_tol = 1e-9
 
     def reset(self, *, seed: int | None = None) -> None:
         if seed is not None:
@@ -220,12 +222,16 @@ class HLearningController:
     def act(
         self, observations: Mapping[str, Any], infos: Mapping[str, Any] | None = None
     ) -> dict[str, int]:
-        if self.greedy:
-            return {
-                a: int(np.argmax(self.learners[a].action_values(int(o))))
-                for a, o in observations.items()
-            }
-        return {a: self.learners[a].act(int(o)) for a, o in observations.items()}
+        if not self.greedy:
+            return {a: self.learners[a].act(int(o)) for a, o in observations.items()}
+        actions = {}
+        for agent, obs in observations.items():
+            q = self.learners[agent].action_values(int(obs))
+            best = np.flatnonzero(q >= q.max() - self.tie_tol * (1.0 + abs(q.max())))
+            current = infos[agent].get("phase") if infos and agent in infos else None
+            # On a tie keep the current green: a switch costs yellow time for nothing.
+            actions[agent] = int(current) if current in best else int(best[0])
+        return actions
 
     def observe(
         self,

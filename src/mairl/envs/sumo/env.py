@@ -40,7 +40,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from mairl.envs.sumo import backend as bk
-from mairl.envs.sumo.codec import discretise, encode_levels, n_states
+from mairl.envs.sumo.codec import discretise, n_states
 from mairl.envs.sumo.network import check_routes, read_network, read_sumocfg, select_lights
 from mairl.errors import ValidationError
 
@@ -127,6 +127,7 @@ class SumoTrafficEnv(ParallelEnv):
         self.possible_agents = select_lights(self.network, tls_ids)
         self.agents: list[str] = []
         self.lights = {a: self.network.lights[a] for a in self.possible_agents}
+        self._raw = observation == "raw"
         self._build_index()
         self._obs_spaces = {a: self._make_obs_space(a) for a in self.possible_agents}
         self._act_spaces = {
@@ -154,35 +155,51 @@ class SumoTrafficEnv(ParallelEnv):
         return spaces.Box(0.0, np.inf, shape=(3 * k + 1,), dtype=np.float32)
 
     def _build_index(self) -> None:
-        # One sparse matrix maps lane vehicle counts to every (agent, phase) density,
-        # count and pressure at once; ``_offsets`` splits the rows by agent.
+        # Sparse matrices map lane vehicle counts to every (agent, phase) density, count
+        # and pressure at once; ``_offsets`` splits the rows by agent. Incoming lanes come
+        # first in ``_lanes`` so that halted vehicles are read for those only.
         lanes: dict[str, int] = {}
         for light in self.lights.values():
-            for lane in (*light.in_lanes, *light.out_lanes):
+            for lane in light.in_lanes:
+                lanes.setdefault(lane, len(lanes))
+        self._n_in = len(lanes)
+        for light in self.lights.values():
+            for lane in light.out_lanes:
                 lanes.setdefault(lane, len(lanes))
         self._lanes = list(lanes)
         cap = np.array([self.network.lane_capacity(lane) for lane in self._lanes])
         rows_in, cols_in, rows_p, cols_p, vals_p, cap_rows = [], [], [], [], [], []
+        rows_d, cols_d, vals_d = [], [], []
         offsets, row = [0], 0
-        for light in self.lights.values():
-            for k in range(light.n_phases):
-                ins = [lanes[lane] for lane in light.phase_in_lanes[k]]
+        for i, light in enumerate(self.lights.values()):
+            k = light.n_phases
+            for j in range(k):
+                ins = [lanes[lane] for lane in light.phase_in_lanes[j]]
                 rows_in += [row] * len(ins)
                 cols_in += ins
                 cap_rows.append(max(1.0, cap[ins].sum()))
-                for a, b in light.phase_links[k]:
+                for a, b in light.phase_links[j]:
                     rows_p += [row, row]
                     cols_p += [lanes[a], lanes[b]]
                     vals_p += [1.0, -1.0]
+                rows_d.append(i)
+                cols_d.append(row)
+                vals_d.append(3 ** (k - 1 - j))  # the codec's base-3 digit weight
                 row += 1
             offsets.append(row)
         shape = (row, len(self._lanes))
         self._serve = sp.csr_matrix((np.ones(len(rows_in)), (rows_in, cols_in)), shape=shape)
         self._press = sp.csr_matrix((vals_p, (rows_p, cols_p)), shape=shape)
+        self._digits = sp.csr_matrix((vals_d, (rows_d, cols_d)), shape=(len(self.lights), row))
         self._phase_cap = np.asarray(cap_rows)
         self._offsets = offsets
-        agent_in = [[lanes[lane] for lane in light.in_lanes] for light in self.lights.values()]
-        self._agent_in = agent_in
+        in_rows = [
+            (i, lanes[lane]) for i, lt in enumerate(self.lights.values()) for lane in lt.in_lanes
+        ]
+        r, c = zip(*in_rows, strict=True) if in_rows else ((), ())
+        self._agent_in = sp.csr_matrix(
+            (np.ones(len(r)), (r, c)), shape=(len(self.lights), self._n_in)
+        )
 
     # ---- the simulation -------------------------------------------------------
     def _sumo_args(self, seed: int) -> list[str]:
@@ -228,11 +245,13 @@ class SumoTrafficEnv(ParallelEnv):
     def _start(self, seed: int) -> None:
         self._stop()
         self._sim = bk.start(self._sumo_args(seed), backend=self.backend, owner=self)
-        tc = bk.traci_constants()
-        variables = [tc.LAST_STEP_VEHICLE_NUMBER, tc.LAST_STEP_VEHICLE_HALTING_NUMBER]
-        for lane in self._lanes:
-            self._sim.lane.subscribe(lane, variables)
-        self._var_count, self._var_halt = variables
+        if self.backend == "traci":
+            # One round trip per step instead of two per lane per decision.
+            tc = bk.traci_constants()
+            variables = [tc.LAST_STEP_VEHICLE_NUMBER, tc.LAST_STEP_VEHICLE_HALTING_NUMBER]
+            for j, lane in enumerate(self._lanes):
+                self._sim.lane.subscribe(lane, variables if j < self._n_in else variables[:1])
+            self._var_count, self._var_halt = variables
         for light in self.lights.values():
             if self.signal_control == "agents":
                 self._sim.trafficlight.setRedYellowGreenState(light.id, light.green_states[0])
@@ -304,7 +323,10 @@ class SumoTrafficEnv(ParallelEnv):
             if agent not in actions:
                 raise ValidationError(f"actions lack agent {agent!r}; got keys {sorted(actions)}")
             action = actions[agent]
-            if not self._act_spaces[agent].contains(np.int64(action)):
+            n = self.lights[agent].n_phases
+            if isinstance(action, (bool, np.bool_)) or not (
+                isinstance(action, (int, np.integer)) and 0 <= action < n
+            ):
                 raise ValidationError(
                     f"action of {agent!r} must be a phase in 0..{self.lights[agent].n_phases - 1}; "
                     f"got {action!r}"
@@ -324,8 +346,9 @@ class SumoTrafficEnv(ParallelEnv):
                 self._sim.trafficlight.setRedYellowGreenState(agent, state)
 
     def _advance_yellow(self) -> None:
-        switching = np.flatnonzero(self._yellow_left > 0)
-        for i in switching:
+        if not self._yellow_left.any():
+            return
+        for i in np.flatnonzero(self._yellow_left > 0):
             self._yellow_left[i] -= 1
             if self._yellow_left[i] == 0:
                 self._set_green(int(i), int(self._target[i]))
@@ -352,31 +375,46 @@ class SumoTrafficEnv(ParallelEnv):
             else:
                 self._yellow_left[i] = 1
 
+    def _lane_counts(self) -> tuple[np.ndarray, np.ndarray]:
+        """Vehicles on every watched lane ``(n_lanes,)``; halted ones on the incoming lanes."""
+        if self.backend == "traci":
+            res = self._sim.lane.getAllSubscriptionResults()
+            counts = [res[lane][self._var_count] for lane in self._lanes]
+            halts = [res[lane][self._var_halt] for lane in self._lanes[: self._n_in]]
+        else:  # in-process calls are cheap: ask only when a decision needs them
+            lane = self._sim.lane
+            counts = [lane.getLastStepVehicleNumber(x) for x in self._lanes]
+            halts = [lane.getLastStepHaltingNumber(x) for x in self._lanes[: self._n_in]]
+        return np.asarray(counts, dtype=np.float64), np.asarray(halts, dtype=np.float64)
+
     def _observe(self) -> tuple[dict[str, Any], dict[str, dict[str, Any]]]:
-        results = self._sim.lane.getAllSubscriptionResults()
-        counts = np.array([results[lane][self._var_count] for lane in self._lanes], dtype=float)
-        halts = np.array([results[lane][self._var_halt] for lane in self._lanes], dtype=float)
+        counts, halts = self._lane_counts()
         served = self._serve @ counts
         density = served / self._phase_cap
-        queue = (self._serve @ halts) / self._phase_cap
         pressure = self._press @ counts
         levels = discretise(density, self.thresholds)
+        states = (self._digits @ levels).astype(np.int64)
+        waiting = self._agent_in @ halts
+        served_int = served.astype(np.int64)
+        queue = (self._serve[:, : self._n_in] @ halts) / self._phase_cap if self._raw else None
         now = self._time()
         obs: dict[str, Any] = {}
         infos: dict[str, dict[str, Any]] = {}
-        waiting_total = 0.0
+        totals = {
+            "waiting": float(waiting.sum()),
+            "entered": int(self._entered),
+            "exited": int(self._exited),
+            "in_network": int(self._sim.vehicle.getIDCount()),
+            "time": now,
+        }
         for i, agent in enumerate(self.possible_agents):
             lo, hi = self._offsets[i], self._offsets[i + 1]
-            k = hi - lo
-            state = int(encode_levels(levels[lo:hi], k))
-            waiting = float(halts[self._agent_in[i]].sum())
-            waiting_total += waiting
             in_transition = bool(self._yellow_left[i] > 0)
             green_time = 0 if in_transition else round(now - self._green_since[i])
-            if self.observation_mode == "discrete":
-                obs[agent] = state
+            if queue is None:
+                obs[agent] = int(states[i])
             else:
-                onehot = np.zeros(k)
+                onehot = np.zeros(hi - lo)
                 onehot[self._phase[i]] = 1.0
                 ready = float(green_time >= self.min_green and not in_transition)
                 vec = np.concatenate([onehot, [ready], density[lo:hi], queue[lo:hi]])
@@ -385,19 +423,11 @@ class SumoTrafficEnv(ParallelEnv):
                 "phase": int(self._phase[i]),
                 "time_in_phase": green_time,
                 "in_transition": in_transition,
-                "phase_counts": served[lo:hi].astype(np.int64),
-                "phase_pressure": pressure[lo:hi].copy(),
-                "phase_density": density[lo:hi].copy(),
-                "agent_waiting": waiting,
-                "state": state,
+                "phase_counts": served_int[lo:hi],
+                "phase_pressure": pressure[lo:hi],
+                "phase_density": density[lo:hi],
+                "agent_waiting": float(waiting[i]),
+                "state": int(states[i]),
+                **totals,
             }
-        totals = {
-            "waiting": waiting_total,
-            "entered": int(self._entered),
-            "exited": int(self._exited),
-            "in_network": int(self._sim.vehicle.getIDCount()),
-            "time": now,
-        }
-        for agent in self.possible_agents:
-            infos[agent].update(totals)
         return obs, infos
