@@ -38,6 +38,7 @@ def test_demonstrations_record_expert_and_exploration(demos, tmp_path):
 
 def test_irl_rationalises_the_expert(demos):
     rewards = pl.irl(demos, regularizer="l1", lam=0.1)
+    raw = pl.irl(demos, regularizer="l1", lam=0.1, unvisited="keep")
     for agent, k in demos.n_actions.items():
         theta, policy = rewards.theta[agent], rewards.policy[agent]
         assert theta.shape == (3**k,) and np.all(np.abs(theta) <= 1.0 + 1e-9)
@@ -47,12 +48,15 @@ def test_irl_rationalises_the_expert(demos):
         margins = rewards.results[agent].margins[visited]
         assert np.all(margins >= -1e-7)  # the expert's action is never worse
         assert rewards.results[agent].status == "optimal"
+        # unvisited states are filled with the worst visited value; visited ones untouched
+        assert np.array_equal(theta[visited], raw.theta[agent][visited])
+        assert np.all(theta[~visited] == theta[visited].min())
 
 
 def test_whole_pipeline(grid2x2, demos):
     rewards = pl.irl(demos)
     learner = pl.train(grid2x2, rewards, episodes=1, demos=demos, horizon=300, seed=1)
-    assert learner.greedy
+    assert not learner.greedy
     match = pl.policy_match(learner, rewards)
     assert set(match) == set(demos.n_actions) and all(0.0 <= m <= 1.0 for m in match.values())
     table = pl.evaluate(

@@ -191,9 +191,18 @@ def irl(
     theta_max: float = 1.0,
     eps: float = 0.01,
     unseen: str = "pool",
+    unvisited: str = "min",
     executor: str = "serial",
 ) -> LearnedRewards:
-    """Eq. 18 per light from demonstrations (see module doc)."""
+    """Eq. 18 per light from demonstrations (see module doc).
+
+    ``unseen``: the rule for (s, a) pairs never tried (:func:`mairl.mdp.estimate_transitions`).
+    ``unvisited="min"``: states the expert never visited get the smallest theta of the
+    visited ones (``"keep"``: the solver's value, usually 0); ``results[agent].theta``
+    keeps the solver's own values.
+    """
+    if unvisited not in ("min", "keep"):
+        raise ValidationError(f"unvisited must be 'min' or 'keep'; got {unvisited!r}")
     from mairl.irl import solve_per_agent
     from mairl.mdp import estimate_transitions, expert_policy
 
@@ -210,7 +219,15 @@ def irl(
     results = solve_per_agent(
         problems, executor=executor, regularizer=regularizer, lam=lam, theta_max=theta_max, eps=eps
     )
-    theta = {agent: np.asarray(res.theta) for agent, res in results.items()}
+    theta = {}
+    for agent, res in results.items():
+        th = np.array(res.theta, dtype=np.float64)
+        visited = policies[agent] >= 0
+        if unvisited == "min" and visited.any() and not visited.all():
+            # theta there is unconstrained (0 under L1), which would lure a learner into
+            # states the expert never let happen (typically gridlock): call them worst.
+            th[~visited] = th[visited].min()
+        theta[agent] = th
     return LearnedRewards(theta, policies, dict(results))
 
 
@@ -222,9 +239,13 @@ def train(
     seed: int = 0,
     demos: Demonstrations | None = None,
     temperature: float = 0.05,
+    greedy: bool = False,
     **env_kwargs: Any,
 ) -> HLearningController:
-    """Per-light H-learning on the learned rewards; ``demos`` warm-start the models."""
+    """Per-light H-learning on the learned rewards with Boltzmann selection at
+    ``temperature``; ``demos`` warm-start the models. The returned learner is frozen
+    (no more learning) and keeps Boltzmann selection, as the paper's learner acts,
+    unless ``greedy`` (then a greedy learner that may lock a phase when values tie)."""
     theta = rewards.theta if isinstance(rewards, LearnedRewards) else dict(rewards)
     env = make_env(scenario, seed=seed, **env_kwargs)
     learner = HLearningController(
@@ -240,7 +261,7 @@ def train(
             run_episode(env, learner, seed=seed + 1000 + ep, learn=True)
     finally:
         env.close()
-    learner.greedy = True
+    learner.greedy = greedy
     return learner
 
 
