@@ -18,9 +18,9 @@ def demos(grid2x2):
     return pl.demonstrate(grid2x2, epsilon=0.3, episodes=2, horizon=600, seed=0)
 
 
-def test_demonstrations_record_expert_and_exploration(demos, tmp_path):
+def test_demonstrations_record_expert_and_exploration(demos, grid2x2, tmp_path):
     assert set(demos.n_actions) == {"A0", "A1", "B0", "B1"}
-    expert = DecisionListExpert(demos.n_actions)
+    expert = DecisionListExpert(demos.n_actions, grid2x2.experts)
     for agent in demos.n_actions:
         s, a, rnd = demos.states[agent], demos.actions[agent], demos.random[agent]
         assert s.shape == a.shape == demos.next_states[agent].shape == (240,)
@@ -29,6 +29,7 @@ def test_demonstrations_record_expert_and_exploration(demos, tmp_path):
         table = expert.policy_tables()[agent]
         assert np.array_equal(a[~rnd], table[s[~rnd]])
         assert np.array_equal(s[1:120], demos.next_states[agent][:119])  # one trajectory
+    assert not np.array_equal(expert.lists["A1"].table, expert.lists["A0"].table)
     path = tmp_path / "demos.npz"
     demos.save(path)
     back = pl.Demonstrations.load(path)

@@ -41,7 +41,7 @@ MEASURES = ("delay", "trip_time", "waiting_time", "queue", "throughput", "undepa
 
 def make_env(scenario: str | Scenario, *, seed: int = 0, **env_kwargs: Any) -> SumoTrafficEnv:
     """A :class:`SumoTrafficEnv` for a scenario name (or object); ``env_kwargs`` override."""
-    sc = get_scenario(scenario, seed=seed) if isinstance(scenario, str) else scenario
+    sc = _scenario(scenario, seed)
     return SumoTrafficEnv(**{**sc.env_kwargs(), **env_kwargs})
 
 
@@ -83,12 +83,17 @@ class Demonstrations:
         return cls(meta["scenario"], meta["n_actions"], **parts)
 
 
-def _as_controller(spec: Any, env: SumoTrafficEnv, seed: int) -> Any:
+def _scenario(scenario: str | Scenario, seed: int = 0) -> Scenario:
+    return get_scenario(scenario, seed=seed) if isinstance(scenario, str) else scenario
+
+
+def _as_controller(spec: Any, env: SumoTrafficEnv, seed: int, experts: Mapping[str, str]) -> Any:
     """A controller from a name, a factory ``env -> controller`` or a controller."""
     k = n_actions_of(env)
     if isinstance(spec, str):
+        mine = {a: t for a, t in experts.items() if a in k}
         named: dict[str, Callable[[], Any]] = {
-            "expert": lambda: DecisionListExpert(k),
+            "expert": lambda: DecisionListExpert(k, mine),
             "max-pressure": MaxPressure,
             "fixed-time": lambda: SumoProgram("program"),
             "actuated": lambda: SumoProgram("actuated"),
@@ -138,11 +143,14 @@ def demonstrate(
     seed: int = 0,
     **env_kwargs: Any,
 ) -> Demonstrations:
-    """Record the expert (``expert``: agent -> decision-list text; default priority lists)
+    """Record the expert (``expert``: agent -> decision-list text, overriding the
+    scenario's ``experts``; other lights use priority lists)
     with probability-``epsilon`` random phases, over ``episodes`` runs from ``seed``."""
-    env = make_env(scenario, seed=seed, **env_kwargs)
+    sc = _scenario(scenario, seed)
+    env = make_env(sc, **env_kwargs)
     k = n_actions_of(env)
-    expert_ctl = DecisionListExpert(k, expert or {})
+    texts = {a: t for a, t in sc.experts.items() if a in k}
+    expert_ctl = DecisionListExpert(k, {**texts, **(expert or {})})
     noisy = NoisyController(expert_ctl, k, epsilon, seed=seed)
     rec: dict[str, dict[str, list]] = {a: {"s": [], "a": [], "s2": [], "r": []} for a in k}
 
@@ -160,7 +168,7 @@ def demonstrate(
             run_episode(env, noisy, seed=seed + ep, on_step=record)
     finally:
         env.close()
-    name = scenario if isinstance(scenario, str) else scenario.name
+    name = sc.name
     arr = {key: {a: np.asarray(rec[a][key], dtype=np.int64) for a in k} for key in ("s", "a", "s2")}
     return Demonstrations(
         name,
@@ -306,19 +314,20 @@ def evaluate(
 ) -> EvaluationTable:
     """Run every controller (name, factory ``env -> controller``, or object) on every seed.
 
-    Names: ``expert``, ``max-pressure``, ``fixed-time`` (the net's program),
-    ``actuated`` (SUMO's), ``random``. A learner from :func:`train` is passed as an object.
+    Names: ``expert`` (the scenario's decision lists), ``max-pressure``, ``fixed-time``
+    (the net's program), ``actuated`` (SUMO's), ``random``. A learner from :func:`train`
+    is passed as an object.
     """
     if not seeds:
         raise ValidationError("evaluate needs at least one seed")
-    sc = get_scenario(scenario, seed=scenario_seed) if isinstance(scenario, str) else scenario
+    sc = _scenario(scenario, scenario_seed)
     rows, runs = {}, {}
     with tempfile.TemporaryDirectory(prefix="mairl-eval-") as tmp:
         for name, spec in controllers.items():
             runs[name] = []
             for seed in seeds:
                 probe = make_env(sc, **env_kwargs)
-                ctl = _as_controller(spec, probe, seed)
+                ctl = _as_controller(spec, probe, seed, sc.experts)
                 mode = getattr(ctl, "signal_control", "agents")
                 probe.close()
                 env = make_env(

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from mairl.envs.sumo.backend import INSTALL_HINT, SumoError, SumoNotInstalledError, sumo_tool
+from mairl.envs.sumo.decision_lists import priority_list_text
 from mairl.errors import ValidationError
 
 RESCO_NAMES = (
@@ -45,11 +46,20 @@ GENERATED_NAMES = ("grid2x2",)
 # junctions by column letter and row number from the bottom.
 PAPER_NAMES = {"S1": "A1", "S2": "B1", "S3": "A0", "S4": "B0"}
 HIGHWAY_LIGHTS = ("A1", "B0")
+# Phases of the generated lights, in program order: 1 north-south through, 2 its
+# protected lefts, 3 east-west through, 4 its protected lefts. The experts serve the
+# most crowded phase, through traffic first; the highway lights put north-south first.
+HIGHWAY_EXPERT = priority_list_text([0, 2, 1, 3])
+SURFACE_EXPERT = priority_list_text([2, 0, 3, 1])
 
 
 @dataclass(frozen=True)
 class Scenario:
-    """Files and defaults of one scenario; ``env_kwargs()`` feeds :class:`SumoTrafficEnv`."""
+    """Files and defaults of one scenario; ``env_kwargs()`` feeds :class:`SumoTrafficEnv`.
+
+    ``experts``: light -> decision-list text of the scenario's expert (lights not
+    listed use :func:`~mairl.envs.sumo.decision_lists.priority_list_text` in program order).
+    """
 
     name: str
     net_file: Path
@@ -58,6 +68,7 @@ class Scenario:
     horizon: int = 3600
     highway_lights: tuple[str, ...] = ()
     meta: dict[str, Any] = field(default_factory=dict)
+    experts: dict[str, str] = field(default_factory=dict)
 
     def env_kwargs(self) -> dict[str, Any]:
         return {
@@ -155,6 +166,10 @@ def grid2x2(
         int(horizon),
         HIGHWAY_LIGHTS,
         meta={"params": params, "paper_names": dict(PAPER_NAMES)},
+        experts={
+            a: HIGHWAY_EXPERT if a in HIGHWAY_LIGHTS else SURFACE_EXPERT
+            for a in ("A0", "A1", "B0", "B1")
+        },
     )
 
 
