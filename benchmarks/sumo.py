@@ -7,11 +7,11 @@ Run from the repository root::
 
 Prints two tables and writes ``benchmarks/results/sumo.json`` (atomically).
 
-Overhead (RESCO grid4x4): the same simulated hour three ways, lights switched
-by the same fixed action sequence every ``delta_time`` seconds:
+Overhead (RESCO grid4x4): the same simulated hour three ways, the env's agents
+asking for a fixed phase sequence every ``delta_time`` seconds:
 
-- ``sumo-only``: raw libsumo stepping, the signal states set directly (the
-  simulator's cost for the same traffic);
+- ``sumo-only``: raw libsumo stepping that replays, second by second, exactly the
+  signal states the env set (same seed, so the same traffic): the simulator's cost;
 - ``raw-control``: the same plus reading the lane counts the env reads;
 - ``env``: :class:`mairl.envs.sumo.SumoTrafficEnv` (yellow, min green, codec, infos).
 
@@ -41,6 +41,29 @@ def _timed(fn, repeats: int) -> float:
     return float(best)
 
 
+class _Recorder:
+    """Stands in for the env's simulation handle and logs every signal state it sets,
+    with the simulated second, so that raw loops can replay exactly the same control."""
+
+    def __init__(self, sim):
+        self._sim, self.second, self.sets = sim, 0, []
+        self.trafficlight = self
+
+    def __getattr__(self, name):
+        return getattr(self._sim, name)
+
+    def setRedYellowGreenState(self, tl, state):
+        self.sets.append((self.second, tl, state))
+        self._sim.trafficlight.setRedYellowGreenState(tl, state)
+
+    def getRedYellowGreenState(self, tl):
+        return self._sim.trafficlight.getRedYellowGreenState(tl)
+
+    def simulationStep(self, *args):
+        self.second += 1
+        return self._sim.simulationStep(*args)
+
+
 def overhead(horizon: int, repeats: int, delta_time: int = 5) -> dict[str, float]:
     from mairl.envs.sumo import SumoTrafficEnv
     from mairl.envs.sumo.backend import import_backend, sumo_tool
@@ -50,65 +73,78 @@ def overhead(horizon: int, repeats: int, delta_time: int = 5) -> dict[str, float
     env = SumoTrafficEnv(**{**sc.env_kwargs(), "horizon": horizon}, delta_time=delta_time)
     agents, lights = env.possible_agents, env.lights
     ls = import_backend("libsumo")
-    args = [
-        sumo_tool("sumo"),
-        "-n",
-        str(sc.net_file),
-        "-r",
-        ",".join(map(str, sc.route_files)),
-        "--seed",
-        "1",
-        "--no-step-log",
-        "true",
-        "--no-warnings",
-        "true",
-        "--duration-log.disable",
-        "true",
-    ]
     steps = horizon // delta_time
+    arrived: dict[str, int] = {}
 
     def plan(t: int, agent: str) -> int:
         return (t // 4) % lights[agent].n_phases
 
-    def sumo_only() -> None:
-        # the same signal plan as the env runs, set straight through libsumo
-        ls.start(args)
-        for t in range(steps):
-            for a in agents:
-                ls.trafficlight.setRedYellowGreenState(a, lights[a].green_states[plan(t, a)])
-            for _ in range(delta_time):
-                ls.simulationStep()
-        ls.close()
-
-    def raw_control() -> None:
-        # ... and reading the lane counts the env reads at every decision
-        ls.start(args)
-        lanes = sorted({ln for lt in lights.values() for ln in (*lt.in_lanes, *lt.out_lanes)})
-        for t in range(steps):
-            for a in agents:
-                ls.trafficlight.setRedYellowGreenState(a, lights[a].green_states[plan(t, a)])
-            for _ in range(delta_time):
-                ls.simulationStep()
-            _ = [ls.lane.getLastStepVehicleNumber(ln) for ln in lanes]
-            _ = [ls.lane.getLastStepHaltingNumber(ln) for ln in lanes]
-        ls.close()
-
-    def env_run() -> None:
+    def env_run(record: bool = False) -> list:
         env.reset(seed=1)
+        if record:
+            env._sim = _Recorder(env._sim)
         t = 0
         while env.agents:
             env.step({a: plan(t, a) for a in agents})
             t += 1
+        sets = env._sim.sets if record else []
+        arrived["env"] = env._exited
         env.close()
+        return sets
 
+    # The exact per-second signal states the env set (yellows and min green included).
+    schedule: dict[int, list] = {}
+    for second, tl, state in env_run(record=True):
+        schedule.setdefault(second, []).append((tl, state))
+    args = [sumo_tool("sumo"), *env._sumo_args(env.sumo_seed)]
+
+    def replay(read_lanes: bool) -> None:
+        ls.start(args)
+        done = 0
+        lanes = env._lanes
+        n_in = env._n_in
+        for second in range(horizon):
+            for tl, state in schedule.get(second, ()):
+                ls.trafficlight.setRedYellowGreenState(tl, state)
+            ls.simulationStep()
+            done += ls.simulation.getArrivedNumber()
+            if read_lanes and (second + 1) % delta_time == 0:
+                _ = [ls.lane.getLastStepVehicleNumber(x) for x in lanes]
+                _ = [ls.lane.getLastStepHaltingNumber(x) for x in lanes[:n_in]]
+        arrived["replay"] = done
+        ls.close()
+
+    # Time inside SUMO's step during the env run: with other jobs sharing the cores,
+    # the split of one run is steadier than comparing separate runs.
+    in_sumo = [0.0]
+    step = ls.simulationStep
+
+    def timed_step(*a):
+        t0 = time.perf_counter()
+        step(*a)
+        in_sumo[0] += time.perf_counter() - t0
+
+    splits = []
+    for _ in range(repeats):
+        in_sumo[0] = 0.0
+        ls.simulationStep = timed_step
+        try:
+            total = _timed(env_run, 1)
+        finally:
+            ls.simulationStep = step
+        splits.append((total - in_sumo[0]) / in_sumo[0])
     out = {
-        "sumo-only": _timed(sumo_only, repeats),
-        "raw-control": _timed(raw_control, repeats),
+        "sumo-only": _timed(lambda: replay(False), repeats),
+        "raw-control": _timed(lambda: replay(True), repeats),
         "env": _timed(env_run, repeats),
+        "env_python_over_sumo_step_pct": 100 * float(min(splits)),
     }
     out["overhead_vs_sumo_only_pct"] = 100 * (out["env"] / out["sumo-only"] - 1)
     out["overhead_vs_raw_control_pct"] = 100 * (out["env"] / out["raw-control"] - 1)
     out["horizon_s"], out["decisions"] = float(horizon), float(steps)
+    # The replays must have simulated the same traffic as the env.
+    out["same_traffic"] = float(arrived["env"] == arrived["replay"])
+    out["arrived"] = float(arrived["env"])
     return out
 
 
@@ -151,21 +187,29 @@ def delays(
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="short horizons, 2 seeds")
+    parser.add_argument("--parts", default="overhead,delay", help="overhead and/or delay")
     opts = parser.parse_args(argv)
-    quick = opts.quick
-    results: dict = {"quick": quick}
-    ov = overhead(horizon=600 if quick else 3600, repeats=1 if quick else 3)
-    results["overhead_grid4x4"] = ov
-    print(f"{'grid4x4, 1 simulated run':<28}{'seconds':>10}")
-    for key in ("sumo-only", "raw-control", "env"):
-        print(f"{key:<28}{ov[key]:>10.3f}")
-    print(
-        f"env overhead vs sumo-only: {ov['overhead_vs_sumo_only_pct']:.1f} %, "
-        f"vs raw-control: {ov['overhead_vs_raw_control_pct']:.1f} %",
-        flush=True,
+    quick, parts = opts.quick, set(opts.parts.split(","))
+    out = Path(__file__).parent / "results" / "sumo.json"
+    results: dict = (
+        json.loads(out.read_text()) if out.is_file() and parts != {"overhead", "delay"} else {}
     )
+    results["quick"] = quick
+    if "overhead" in parts:
+        ov = overhead(horizon=600 if quick else 3600, repeats=1 if quick else 3)
+        results["overhead_grid4x4"] = ov
+        print(f"{'grid4x4, 1 simulated run':<28}{'seconds':>10}")
+        for key in ("sumo-only", "raw-control", "env"):
+            print(f"{key:<28}{ov[key]:>10.3f}")
+        print(
+            f"env overhead vs sumo-only: {ov['overhead_vs_sumo_only_pct']:.1f} %, "
+            f"vs raw-control: {ov['overhead_vs_raw_control_pct']:.1f} %; within one env run, "
+            f"time outside SUMO's step / inside: {ov['env_python_over_sumo_step_pct']:.1f} %",
+            flush=True,
+        )
     seeds = [1, 2] if quick else [1, 2, 3, 4, 5]
-    for name, horizon in (("grid2x2", 1800), ("grid4x4", 1800), ("cologne8", 1800)):
+    scenarios = (("grid2x2", 1800), ("grid4x4", 1800), ("cologne8", 1800))
+    for name, horizon in scenarios if "delay" in parts else ():
         h = 300 if quick else horizon
         results[name] = delays(
             name,
@@ -174,7 +218,6 @@ def main(argv: list[str] | None = None) -> int:
             demo_episodes=2 if quick else 8,
             train_episodes=1 if quick else 4,
         )
-    out = Path(__file__).parent / "results" / "sumo.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=out.parent, suffix=".json.tmp")
     with os.fdopen(fd, "w") as fh:

@@ -230,7 +230,8 @@ class HLearningController:
             best = np.flatnonzero(q >= q.max() - self.tie_tol * (1.0 + abs(q.max())))
             current = infos[agent].get("phase") if infos and agent in infos else None
             # On a tie keep the current green: a switch costs yellow time for nothing.
-            actions[agent] = int(current) if current in best else int(best[0])
+            keep = current is not None and int(current) in best
+            actions[agent] = int(current) if keep else int(best[0])  # type: ignore[arg-type]
         return actions
 
     def observe(

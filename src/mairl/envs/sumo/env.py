@@ -128,6 +128,8 @@ class SumoTrafficEnv(ParallelEnv):
         self.agents: list[str] = []
         self.lights = {a: self.network.lights[a] for a in self.possible_agents}
         self._raw = observation == "raw"
+        self._n_phases = [self.lights[a].n_phases for a in self.possible_agents]
+        self._yellow_cache: dict[tuple[int, int, int], str] = {}
         self._build_index()
         self._obs_spaces = {a: self._make_obs_space(a) for a in self.possible_agents}
         self._act_spaces = {
@@ -283,11 +285,13 @@ class SumoTrafficEnv(ParallelEnv):
         self.sumo_seed = int(self._rng.integers(2**31 - 1))
         self._start(self.sumo_seed)
         self.agents = list(self.possible_agents)
+        # Per-light signal bookkeeping in plain lists: scalar access is on the hot path.
         n = len(self.possible_agents)
-        self._phase = np.zeros(n, dtype=np.int64)
-        self._target = np.zeros(n, dtype=np.int64)
-        self._yellow_left = np.zeros(n, dtype=np.int64)
-        self._green_since = np.full(n, self._time(), dtype=np.float64)
+        self._phase = [0] * n
+        self._target = [0] * n
+        self._yellow_left = [0] * n  # seconds of yellow still to show
+        self._switching: set[int] = set()  # lights now in yellow
+        self._green_since = [self._time()] * n
         self._entered = self._exited = 0
         self._phase_from_program()
         return self._observe()
@@ -297,11 +301,12 @@ class SumoTrafficEnv(ParallelEnv):
             raise ValidationError("step() called before reset() or after the episode ended")
         if self.signal_control == "agents":
             self._apply(actions)
+        sim, agents_control = self._sim, self.signal_control == "agents"
         for _ in range(self.delta_time):
-            self._sim.simulationStep()
-            self._entered += self._sim.simulation.getDepartedNumber()
-            self._exited += self._sim.simulation.getArrivedNumber()
-            if self.signal_control == "agents":
+            sim.simulationStep()
+            self._entered += sim.simulation.getDepartedNumber()
+            self._exited += sim.simulation.getArrivedNumber()
+            if agents_control and self._switching:
                 self._advance_yellow()
         if self.signal_control != "agents":
             self._phase_from_program()
@@ -319,39 +324,42 @@ class SumoTrafficEnv(ParallelEnv):
 
     def _apply(self, actions: dict[str, Any]) -> None:
         now = self._time()
+        min_green = max(self.min_green, 1)
         for i, agent in enumerate(self.possible_agents):
             if agent not in actions:
                 raise ValidationError(f"actions lack agent {agent!r}; got keys {sorted(actions)}")
             action = actions[agent]
-            n = self.lights[agent].n_phases
+            n = self._n_phases[i]
             if isinstance(action, (bool, np.bool_)) or not (
                 isinstance(action, (int, np.integer)) and 0 <= action < n
             ):
                 raise ValidationError(
-                    f"action of {agent!r} must be a phase in 0..{self.lights[agent].n_phases - 1}; "
-                    f"got {action!r}"
+                    f"action of {agent!r} must be a phase in 0..{n - 1}; got {action!r}"
                 )
             action = int(action)
-            in_yellow = self._yellow_left[i] > 0
-            held = now - self._green_since[i]
-            if in_yellow or action == self._phase[i] or held < max(self.min_green, 1):
+            current = self._phase[i]
+            if i in self._switching or action == current or now - self._green_since[i] < min_green:
                 continue  # min green or a transition already under way: keep the current signal
-            light = self.lights[agent]
             self._target[i] = action
-            state = light.yellow_state(int(self._phase[i]), action)
-            if self.yellow_time == 0 or state == light.green_states[self._phase[i]]:
+            key = (i, current, action)
+            state = self._yellow_cache.get(key)
+            if state is None:
+                state = self._yellow_cache[key] = self.lights[agent].yellow_state(current, action)
+            if self.yellow_time == 0 or state == self.lights[agent].green_states[current]:
                 self._set_green(i, action)  # no link loses its green: no yellow needed
             else:
                 self._yellow_left[i] = self.yellow_time
+                self._switching.add(i)
                 self._sim.trafficlight.setRedYellowGreenState(agent, state)
 
     def _advance_yellow(self) -> None:
-        if not self._yellow_left.any():
+        if not self._switching:
             return
-        for i in np.flatnonzero(self._yellow_left > 0):
+        for i in list(self._switching):
             self._yellow_left[i] -= 1
             if self._yellow_left[i] == 0:
-                self._set_green(int(i), int(self._target[i]))
+                self._switching.discard(i)
+                self._set_green(i, self._target[i])
 
     def _set_green(self, i: int, phase: int) -> None:
         agent = self.possible_agents[i]

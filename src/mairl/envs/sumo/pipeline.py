@@ -15,7 +15,7 @@
 from __future__ import annotations
 
 import tempfile
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Hashable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -68,7 +68,7 @@ class Demonstrations:
             for key in ("states", "actions", "next_states", "random"):
                 arrays[f"{key}/{agent}"] = getattr(self, key)[agent]
         arrays["meta"] = np.array(repr({"scenario": self.scenario, "n_actions": self.n_actions}))
-        np.savez_compressed(path, **arrays)
+        np.savez_compressed(path, **arrays)  # type: ignore[arg-type]
 
     @classmethod
     def load(cls, path: str | Path) -> Demonstrations:
@@ -214,7 +214,8 @@ def irl(
     from mairl.irl import solve_per_agent
     from mairl.mdp import estimate_transitions, expert_policy
 
-    problems, policies = {}, {}
+    problems: dict[Hashable, tuple[object, object]] = {}
+    policies: dict[str, np.ndarray] = {}
     for agent, k in demos.n_actions.items():
         n = n_states(k)
         s, a, s2 = demos.states[agent], demos.actions[agent], demos.next_states[agent]
@@ -227,8 +228,9 @@ def irl(
     results = solve_per_agent(
         problems, executor=executor, regularizer=regularizer, lam=lam, theta_max=theta_max, eps=eps
     )
-    theta = {}
-    for agent, res in results.items():
+    theta: dict[str, np.ndarray] = {}
+    for key, res in results.items():
+        agent = str(key)
         th = np.array(res.theta, dtype=np.float64)
         visited = policies[agent] >= 0
         if unvisited == "min" and visited.any() and not visited.all():
@@ -236,7 +238,7 @@ def irl(
             # states the expert never let happen (typically gridlock): call them worst.
             th[~visited] = th[visited].min()
         theta[agent] = th
-    return LearnedRewards(theta, policies, dict(results))
+    return LearnedRewards(theta, policies, {str(a): r for a, r in results.items()})
 
 
 def train(
@@ -321,7 +323,8 @@ def evaluate(
     if not seeds:
         raise ValidationError("evaluate needs at least one seed")
     sc = _scenario(scenario, scenario_seed)
-    rows, runs = {}, {}
+    rows: dict[str, dict[str, tuple[float, float, float]]] = {}
+    runs: dict[str, list[dict[str, float]]] = {}
     with tempfile.TemporaryDirectory(prefix="mairl-eval-") as tmp:
         for name, spec in controllers.items():
             runs[name] = []
