@@ -202,3 +202,39 @@ def test_bad_actions_are_rejected(make_env):
         env.step({a: 4 for a in env.possible_agents})
     with pytest.raises(ValidationError, match="lack agent"):
         env.step({"A0": 0})
+
+
+def test_actuated_control_runs_sumo_actuated_program(make_env):
+    env = make_env(signal_control="actuated", delta_time=1, horizon=400)
+    env.reset(seed=2)
+    assert env._sim.trafficlight.getProgram("A1") == "mairl-actuated"
+    greens, run, last = [], 0, None
+    while env.agents:
+        _, _, _, _, infos = env.step({})
+        phase = None if infos["A1"]["in_transition"] else infos["A1"]["phase"]
+        if phase == last:
+            run += 1
+        else:
+            if last is not None:
+                greens.append(run)
+            last, run = phase, 1
+    assert len(set(greens)) > 2, "actuated greens should vary with traffic"
+    assert min(greens) >= env.min_green
+
+
+def test_sumocfg_begin_and_horizon():
+    from mairl.envs.sumo import SumoTrafficEnv
+    from mairl.envs.sumo.scenarios import resco_folder
+
+    env = SumoTrafficEnv(sumocfg=resco_folder() / "cologne8" / "cologne8.sumocfg", horizon=20)
+    try:
+        _, infos = env.reset(seed=0)
+        first = next(iter(infos.values()))
+        assert first["time"] == 25200.0
+        steps = 0
+        while env.agents:
+            env.step({a: 0 for a in env.possible_agents})
+            steps += 1
+        assert steps == 4
+    finally:
+        env.close()
