@@ -16,13 +16,14 @@ that makes the greedy learner try it.
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
 
 from mairl.errors import ValidationError
-from mairl.rl import kernels
-from mairl.rl.selection import make_selection
+from mairl.rl import kernels as _kernels
+from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import (
     TABLE_KEYS,
     empty_tables,
@@ -33,6 +34,8 @@ from mairl.rl.tables import (
 )
 
 STATE_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
+
+kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 
 
 def check_weights(weights: object, n_rewards: int, *, positive: bool = False) -> np.ndarray:
@@ -47,7 +50,12 @@ def check_weights(weights: object, n_rewards: int, *, positive: bool = False) ->
 
 
 def check_index(value: object, size: int, name: str) -> int:
-    i = int(value)  # type: ignore[call-overload]
+    try:
+        i = int(value)  # type: ignore[call-overload]
+    except (TypeError, ValueError):
+        raise ValidationError(
+            f"{name} must be an integer in 0..{size - 1}; got {value!r}"
+        ) from None
     if i != value or not 0 <= i < size:
         raise ValidationError(f"{name} must be an integer in 0..{size - 1}; got {value!r}")
     return i
@@ -95,10 +103,10 @@ class VectorHLearner:
         self.n_states, self.n_actions = int(n_states), int(n_actions)
         self.n_rewards = int(n_rewards)
         self.selection = make_selection(selection, temperature=temperature, epsilon=epsilon)
-        self.rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+        self.rng = learner_rng(seed)
         n, a, m = self.n_states, self.n_actions, self.n_rewards
         if transitions is None:
-            cap = capacity if capacity is not None else min(n, 32)
+            cap = capacity if capacity is not None else min(n, 16)
             self._t = empty_tables(n, a, max(1, min(int(cap), n)))
         else:
             self._t = tables_from_transitions(transitions, n_states=n, n_actions=a)
@@ -115,39 +123,29 @@ class VectorHLearner:
         self._flags = np.array([transitions is None, reward is None], dtype=np.bool_)
         self._ev = np.empty(m)
         self._q = np.empty(a)
+        self._q2 = np.empty(2 * a)  # scratch of the scalar kernels
         self.steps = 0
+        self._refresh_views()
 
     # ---- the online interface -------------------------------------------------
     def action_values(self, state: int) -> np.ndarray:
         """``(A,)`` weighted right-hand sides ``w . (r^a(s) + sum p h)``."""
         s = check_index(state, self.n_states, "state")
         q = np.empty(self.n_actions)
-        t = self._t
-        kernels.q_values(
-            s, t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew, self._h, self._w, self._ev, q
-        )
+        kernels.q_values(s, *self._model(), self._h, self._w, self._ev, q)
         return q
 
     def act(self, state: int) -> int:
         """Choose an action in ``state`` (draws one uniform from the learner's RNG)."""
         s = check_index(state, self.n_states, "state")
-        param = self.selection.param(self.steps)
-        t = self._t
+        sel, u = self.selection, self.rng.random()
+        param = sel.param(self.steps)
+        if self._scalar():
+            v = self._views
+            return int(kernels.h1_act(s, sel.code, param, u, *v[:5], v[6], self._q2))
         return int(
             kernels.h_act(
-                s,
-                self.selection.code,
-                param,
-                self.rng.random(),
-                t["succ"],
-                t["cnt"],
-                t["nsucc"],
-                t["total"],
-                self._rew,
-                self._h,
-                self._w,
-                self._ev,
-                self._q,
+                s, sel.code, param, u, *self._model(), self._h, self._w, self._ev, self._q
             )
         )
 
@@ -157,28 +155,29 @@ class VectorHLearner:
         a = check_index(action, self.n_actions, "action")
         s2 = check_index(next_state, self.n_states, "next_state")
         r = self._reward_vector(reward)
+        has_r = reward is not None
         while True:
-            t = self._t
-            status = kernels.h_update(
-                s,
-                a,
-                r,
-                s2,
-                reward is not None,
-                t["succ"],
-                t["cnt"],
-                t["nsucc"],
-                t["total"],
-                self._rew,
-                self._visits,
-                self._h,
-                self._rho,
-                self._w,
-                self._scal,
-                self._flags,
-                self._ev,
-                self._q,
-            )
+            if self._scalar():
+                status = kernels.h1_update(
+                    0, s, a, float(r[0]), s2, has_r, *self._views, self._q2, False
+                )
+            else:
+                status = kernels.h_update(
+                    s,
+                    a,
+                    r,
+                    s2,
+                    has_r,
+                    *self._model(),
+                    self._visits,
+                    self._h,
+                    self._rho,
+                    self._w,
+                    self._scal,
+                    self._flags,
+                    self._ev,
+                    self._q,
+                )
             if status == kernels.OK:
                 break
             self._grow()
@@ -203,29 +202,30 @@ class VectorHLearner:
             if r.shape[1] != self.n_rewards or not np.all(np.isfinite(r)):
                 raise ValidationError(
                     f"rewards must be finite with shape ({s.shape[0]}, {self.n_rewards}); "
-                    f"got shape {np.shape(rewards)}"
+                    f"got shape {np.asarray(rewards).shape}"
                 )
+        has_r = rewards is not None
         done = 0
         while done < s.shape[0]:
-            t = self._t
-            done += kernels.h_update_batch(
-                s[done:],
-                a[done:],
-                r[done:],
-                s2[done:],
-                rewards is not None,
-                t["succ"],
-                t["cnt"],
-                t["nsucc"],
-                t["total"],
-                self._rew,
-                self._visits,
-                self._h,
-                self._rho,
-                self._w,
-                self._scal,
-                self._flags,
-            )
+            if self._scalar():
+                done += kernels.h1_update_batch(
+                    s[done:], a[done:], r[done:, 0].copy(), s2[done:], has_r, *self._views
+                )
+            else:
+                done += kernels.h_update_batch(
+                    s[done:],
+                    a[done:],
+                    r[done:],
+                    s2[done:],
+                    has_r,
+                    *self._model(),
+                    self._visits,
+                    self._h,
+                    self._rho,
+                    self._w,
+                    self._scal,
+                    self._flags,
+                )
             if done < s.shape[0]:
                 self._grow()
         self.steps += s.shape[0]
@@ -305,6 +305,7 @@ class VectorHLearner:
         self._flags = np.array(arrays["flags"], dtype=np.bool_)
         self.steps = int(meta["steps"])
         self.rng.bit_generator.state = meta["rng"]
+        self._refresh_views()
 
     # ---- helpers ----------------------------------------------------------------
     def _reward_vector(self, reward: object) -> np.ndarray:
@@ -316,7 +317,7 @@ class VectorHLearner:
         if r.shape != (self.n_rewards,) or not np.all(np.isfinite(r)):
             raise ValidationError(
                 f"reward must be finite with shape ({self.n_rewards},); "
-                f"got {np.asarray(reward).tolist()} of shape {np.shape(reward)}"
+                f"got {np.asarray(reward).tolist()} of shape {np.asarray(reward).shape}"
             )
         return r
 
@@ -336,6 +337,31 @@ class VectorHLearner:
     def _grow(self) -> None:
         cap = self._t["succ"].shape[2]
         self._t = grow(self._t, min(2 * cap, self.n_states))
+        self._refresh_views()
+
+    def _model(self) -> tuple[np.ndarray, ...]:
+        t = self._t
+        return t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew
+
+    def _scalar(self) -> bool:
+        """One reward with unit weight: use the scalar kernels (same arithmetic)."""
+        return self.n_rewards == 1 and self._w[0] == 1.0
+
+    def _refresh_views(self) -> None:
+        # The scalar kernels take arrays with a leading agent axis of length 1.
+        t = self._t
+        self._views = (
+            t["succ"][None],
+            t["cnt"][None],
+            t["nsucc"][None],
+            t["total"][None],
+            self._rew[None],
+            self._visits[None],
+            self._h[None],
+            self._rho,
+            self._scal[None],
+            self._flags,
+        )
 
 
 class HLearner(VectorHLearner):
@@ -354,7 +380,23 @@ class HLearner(VectorHLearner):
 
     def update(self, state: int, action: int, reward: object, next_state: int) -> None:
         """Learn from one transition; ``reward`` is a float (or None when given)."""
-        super().update(state, action, None if reward is None else [reward], next_state)
+        s = check_index(state, self.n_states, "state")
+        a = check_index(action, self.n_actions, "action")
+        s2 = check_index(next_state, self.n_states, "next_state")
+        if reward is None:
+            if not self.fixed_reward:
+                raise ValidationError("reward=None needs a learner built with a given reward")
+            r = 0.0
+        elif self.fixed_reward:
+            r = 0.0  # the given reward is used
+        else:
+            r = float(reward)  # type: ignore[arg-type]
+            if not math.isfinite(r):
+                raise ValidationError(f"reward must be finite; got {reward!r}")
+        has_r = reward is not None
+        while kernels.h1_update(0, s, a, r, s2, has_r, *self._views, self._q2, False):
+            self._grow()
+        self.steps += 1
 
     @property
     def gain(self) -> float:  # type: ignore[override]

@@ -10,16 +10,19 @@ from __future__ import annotations
 
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 
 from mairl.errors import ValidationError
 from mairl.mdp.model import shape_of, validate_transitions
-from mairl.rl import kernels
+from mairl.rl import kernels as _kernels
 from mairl.rl.hlearning import VectorHLearner
 from mairl.rl.tables import tables_from_transitions, validate_rewards
 
+kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 
-class TabularEnv:
+
+class TabularEnv(gym.Env):
     """Simulator of a tabular MDP with the Gymnasium ``reset`` / ``step`` API.
 
     ``start`` is the initial state (an int) or a distribution ``(N,)``; default
@@ -37,8 +40,7 @@ class TabularEnv:
         max_steps: int | None = None,
         seed: int | None = None,
     ) -> None:
-        import gymnasium as gym
-
+        super().__init__()
         self.P = validate_transitions(P)
         self.n_actions, self.n_states = shape_of(self.P)
         self.n_rewards = int(n_rewards)
@@ -48,7 +50,7 @@ class TabularEnv:
         self._cum = np.cumsum(tab["cnt"], axis=2)
         if start is None:
             self._start = np.full(self.n_states, 1.0 / self.n_states)
-        elif np.ndim(start) == 0:
+        elif np.ndim(start) == 0:  # type: ignore[arg-type]
             self._start = np.zeros(self.n_states)
             self._start[int(start)] = 1.0  # type: ignore[call-overload]
         else:
@@ -67,6 +69,7 @@ class TabularEnv:
     def reset(
         self, *, seed: int | None = None, options: dict | None = None
     ) -> tuple[int, dict[str, Any]]:
+        super().reset(seed=seed)
         if seed is not None:
             self.rng = np.random.default_rng(seed)
         self.state = int(np.searchsorted(np.cumsum(self._start), self.rng.random(), side="right"))
@@ -124,6 +127,7 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
         "actions": np.empty(steps, np.int64),
         "rewards": np.empty(steps),
     }
+    env_rew1 = np.ascontiguousarray(env_rew[:, :, 0])
     done = 0
     while done < steps:
         count = steps - done
@@ -131,8 +135,7 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
         # Draw from copies, then advance the real generators by what was used.
         u_act = _peek(learner.rng, count)
         u_env = _peek(env.rng, count)
-        t = learner._t
-        ran, state = kernels.h_run_tabular(
+        env_part = (
             env.state,
             u_act,
             u_env,
@@ -141,22 +144,28 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
             env._succ,
             env._cum,
             env._nsucc,
-            env_rew,
-            t["succ"],
-            t["cnt"],
-            t["nsucc"],
-            t["total"],
-            learner._rew,
-            learner._visits,
-            learner._h,
-            learner._rho,
-            learner._w,
-            learner._scal,
-            learner._flags,
-            out["states"][done:],
-            out["actions"][done:],
-            out["rewards"][done:],
         )
+        outs = (out["states"][done:], out["actions"][done:], out["rewards"][done:])
+        if learner._scalar():
+            ran, state = kernels.h1_run_tabular(*env_part, env_rew1, *learner._views, *outs)
+        else:
+            t = learner._t
+            ran, state = kernels.h_run_tabular(
+                *env_part,
+                env_rew,
+                t["succ"],
+                t["cnt"],
+                t["nsucc"],
+                t["total"],
+                learner._rew,
+                learner._visits,
+                learner._h,
+                learner._rho,
+                learner._w,
+                learner._scal,
+                learner._flags,
+                *outs,
+            )
         learner.rng.random(ran)
         env.rng.random(ran)
         learner.steps += ran
