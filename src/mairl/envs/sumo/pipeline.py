@@ -39,9 +39,12 @@ from mairl.errors import ValidationError
 MEASURES = ("delay", "trip_time", "waiting_time", "queue", "throughput", "undeparted")
 
 
-def make_env(scenario: str | Scenario, *, seed: int = 0, **env_kwargs: Any) -> SumoTrafficEnv:
-    """A :class:`SumoTrafficEnv` for a scenario name (or object); ``env_kwargs`` override."""
-    sc = _scenario(scenario, seed)
+def make_env(
+    scenario: str | Scenario, *, scenario_seed: int = 0, **env_kwargs: Any
+) -> SumoTrafficEnv:
+    """A :class:`SumoTrafficEnv` for a scenario name (generated with ``scenario_seed``) or
+    object; ``env_kwargs`` override the scenario's defaults."""
+    sc = _scenario(scenario, scenario_seed)
     return SumoTrafficEnv(**{**sc.env_kwargs(), **env_kwargs})
 
 
@@ -141,12 +144,15 @@ def demonstrate(
     epsilon: float = 0.2,
     episodes: int = 1,
     seed: int = 0,
+    scenario_seed: int = 0,
     **env_kwargs: Any,
 ) -> Demonstrations:
     """Record the expert (``expert``: agent -> decision-list text, overriding the
     scenario's ``experts``; other lights use priority lists)
-    with probability-``epsilon`` random phases, over ``episodes`` runs from ``seed``."""
-    sc = _scenario(scenario, seed)
+    with probability-``epsilon`` random phases, over ``episodes`` runs from ``seed``.
+    A scenario given by name is built with ``scenario_seed`` (not ``seed``), as in
+    :func:`train` and :func:`evaluate`, so that all three see the same network and demand."""
+    sc = _scenario(scenario, scenario_seed)
     env = make_env(sc, **env_kwargs)
     k = n_actions_of(env)
     texts = {a: t for a, t in sc.experts.items() if a in k}
@@ -247,6 +253,7 @@ def train(
     *,
     episodes: int = 2,
     seed: int = 0,
+    scenario_seed: int = 0,
     demos: Demonstrations | None = None,
     temperature: float = 0.05,
     greedy: bool = False,
@@ -257,7 +264,7 @@ def train(
     (no more learning) and keeps Boltzmann selection, as the paper's learner acts,
     unless ``greedy`` (then a greedy learner that may lock a phase when values tie)."""
     theta = rewards.theta if isinstance(rewards, LearnedRewards) else dict(rewards)
-    env = make_env(scenario, seed=seed, **env_kwargs)
+    env = make_env(scenario, scenario_seed=scenario_seed, **env_kwargs)
     learner = HLearningController(
         n_actions_of(env), theta, seed=seed, selection="boltzmann", temperature=temperature
     )
