@@ -30,11 +30,15 @@ def test_demonstrations_record_expert_and_exploration(demos, grid2x2, tmp_path):
         assert np.array_equal(a[~rnd], table[s[~rnd]])
         assert np.array_equal(s[1:120], demos.next_states[agent][:119])  # one trajectory
     assert not np.array_equal(expert.lists["A1"].table, expert.lists["A0"].table)
+    # the first decision of an episode is blocked by min green; some later ones are free
+    free = demos.free["A0"]
+    assert not free[0] and 0.1 < free.mean() < 0.9
     path = tmp_path / "demos.npz"
     demos.save(path)
     back = pl.Demonstrations.load(path)
     assert back.n_actions == demos.n_actions
     assert all(np.array_equal(back.states[a], demos.states[a]) for a in demos.n_actions)
+    assert all(np.array_equal(back.free[a], demos.free[a]) for a in demos.n_actions)
 
 
 def test_irl_rationalises_the_expert(demos):
@@ -52,6 +56,15 @@ def test_irl_rationalises_the_expert(demos):
         # unvisited states are filled with the worst visited value; visited ones untouched
         assert np.array_equal(theta[visited], raw.theta[agent][visited])
         assert np.all(theta[~visited] == theta[visited].min())
+
+
+def test_irl_on_free_decisions_only(demos):
+    rewards = pl.irl(demos, only_free=True)
+    for agent in demos.n_actions:
+        free = demos.free[agent]
+        visited = np.zeros_like(rewards.policy[agent], dtype=bool)
+        visited[demos.states[agent][free & ~demos.random[agent]]] = True
+        assert np.array_equal(rewards.policy[agent] >= 0, visited)
 
 
 def test_whole_pipeline(grid2x2, demos):

@@ -212,6 +212,7 @@ class HLearningController:
                 **learner_kwargs,
             )
         self.greedy = False
+        self.only_free = False
         self.tie_tol = 1e-9
 
     def reset(self, *, seed: int | None = None) -> None:
@@ -239,8 +240,13 @@ class HLearningController:
         observations: Mapping[str, Any],
         actions: Mapping[str, int],
         next_observations: Mapping[str, Any],
+        free: Mapping[str, bool] | None = None,
     ) -> None:
+        """Learn from one joint step; with ``only_free`` set, skip the lights that could
+        not switch (``free[agent]`` false), whose action had no effect."""
         for agent, learner in self.learners.items():
+            if self.only_free and free is not None and not free.get(agent, True):
+                continue
             if agent in next_observations:
                 learner.update(
                     int(observations[agent]),

@@ -54,8 +54,10 @@ def n_actions_of(env: SumoTrafficEnv) -> dict[str, int]:
 
 @dataclass
 class Demonstrations:
-    """Per light: ``states``, ``actions``, ``next_states`` (T,) int and ``random`` (T,) bool
-    (the step's action was exploration, not the expert's); ``n_actions`` K per light."""
+    """Per light: ``states``, ``actions``, ``next_states`` (T,) int, ``random`` (T,) bool
+    (the step's action was exploration, not the expert's) and ``free`` (T,) bool (the light
+    could switch at that decision: no yellow under way, min green served; elsewhere the
+    action had no effect); ``n_actions`` K per light."""
 
     scenario: str
     n_actions: dict[str, int]
@@ -63,12 +65,13 @@ class Demonstrations:
     actions: dict[str, np.ndarray]
     next_states: dict[str, np.ndarray]
     random: dict[str, np.ndarray]
+    free: dict[str, np.ndarray]
     expert_tables: dict[str, np.ndarray] = field(default_factory=dict)
 
     def save(self, path: str | Path) -> None:
         arrays: dict[str, np.ndarray] = {}
         for agent in self.n_actions:
-            for key in ("states", "actions", "next_states", "random"):
+            for key in ("states", "actions", "next_states", "random", "free"):
                 arrays[f"{key}/{agent}"] = getattr(self, key)[agent]
         arrays["meta"] = np.array(repr({"scenario": self.scenario, "n_actions": self.n_actions}))
         np.savez_compressed(path, **arrays)  # type: ignore[arg-type]
@@ -81,7 +84,7 @@ class Demonstrations:
             meta = ast.literal_eval(str(data["meta"]))
             parts = {
                 k: {a: data[f"{k}/{a}"] for a in meta["n_actions"]}
-                for k in ("states", "actions", "next_states", "random")
+                for k in ("states", "actions", "next_states", "random", "free")
             }
         return cls(meta["scenario"], meta["n_actions"], **parts)
 
@@ -118,20 +121,26 @@ def run_episode(
     *,
     seed: int,
     learn: bool = False,
-    on_step: Callable[[dict, dict, dict], None] | None = None,
+    on_step: Callable[[dict, dict, dict, dict], None] | None = None,
 ) -> list[dict[str, dict[str, Any]]]:
-    """One episode; returns the infos of every step. ``learn`` calls ``controller.observe``;
-    ``on_step(obs, actions, next_obs)`` sees each transition."""
+    """One episode; returns the infos of every step. ``learn`` calls
+    ``controller.observe(obs, actions, next_obs, free)``; ``on_step(obs, actions, next_obs,
+    free)`` sees each transition. ``free[agent]``: the light could switch at that decision
+    (no yellow under way, min green served), so its action had an effect."""
     obs, infos = env.reset(seed=seed)
     controller.reset(seed=seed)
     history = []
+    min_green = max(env.min_green, 1)
     while env.agents:
+        free = {
+            a: not infos[a]["in_transition"] and infos[a]["time_in_phase"] >= min_green for a in obs
+        }
         actions = controller.act(obs, infos)
         nxt, _, _, _, infos = env.step(actions)
         if learn:
-            controller.observe(obs, actions, nxt)
+            controller.observe(obs, actions, nxt, free)
         if on_step is not None:
-            on_step(obs, actions, nxt)
+            on_step(obs, actions, nxt, free)
         history.append(infos)
         obs = nxt
     return history
@@ -158,9 +167,9 @@ def demonstrate(
     texts = {a: t for a, t in sc.experts.items() if a in k}
     expert_ctl = DecisionListExpert(k, {**texts, **(expert or {})})
     noisy = NoisyController(expert_ctl, k, epsilon, seed=seed)
-    rec: dict[str, dict[str, list]] = {a: {"s": [], "a": [], "s2": [], "r": []} for a in k}
+    rec: dict[str, dict[str, list]] = {a: {"s": [], "a": [], "s2": [], "r": [], "f": []} for a in k}
 
-    def record(obs: dict, actions: dict, nxt: dict) -> None:
+    def record(obs: dict, actions: dict, nxt: dict, free: dict) -> None:
         for agent in k:
             if agent in nxt:
                 r = rec[agent]
@@ -168,6 +177,7 @@ def demonstrate(
                 r["a"].append(actions[agent])
                 r["s2"].append(nxt[agent])
                 r["r"].append(noisy.last_random[agent])
+                r["f"].append(free[agent])
 
     try:
         for ep in range(episodes):
@@ -183,6 +193,7 @@ def demonstrate(
         arr["a"],
         arr["s2"],
         {a: np.asarray(rec[a]["r"], dtype=bool) for a in k},
+        {a: np.asarray(rec[a]["f"], dtype=bool) for a in k},
         expert_ctl.policy_tables(),
     )
 
@@ -206,6 +217,7 @@ def irl(
     eps: float = 0.01,
     unseen: str = "pool",
     unvisited: str = "min",
+    only_free: bool = False,
     executor: str = "serial",
 ) -> LearnedRewards:
     """Eq. 18 per light from demonstrations (see module doc).
@@ -213,7 +225,8 @@ def irl(
     ``unseen``: the rule for (s, a) pairs never tried (:func:`mairl.mdp.estimate_transitions`).
     ``unvisited="min"``: states the expert never visited get the smallest theta of the
     visited ones (``"keep"``: the solver's value, usually 0); ``results[agent].theta``
-    keeps the solver's own values.
+    keeps the solver's own values. ``only_free``: use only the decisions where the light
+    could switch (``demos.free``), the ones whose action mattered.
     """
     if unvisited not in ("min", "keep"):
         raise ValidationError(f"unvisited must be 'min' or 'keep'; got {unvisited!r}")
@@ -225,10 +238,14 @@ def irl(
     for agent, k in demos.n_actions.items():
         n = n_states(k)
         s, a, s2 = demos.states[agent], demos.actions[agent], demos.next_states[agent]
+        rnd = demos.random[agent]
+        if only_free:
+            keep = demos.free[agent]
+            s, a, s2, rnd = s[keep], a[keep], s2[keep], rnd[keep]
         if s.size == 0:
             raise ValidationError(f"no demonstrations for light {agent!r}")
         est = estimate_transitions(s, a, s2, n_states=n, n_actions=k, unseen=unseen, sparse=True)
-        own = ~demos.random[agent]
+        own = ~rnd
         policy = expert_policy(s[own], a[own], n_states=n, n_actions=k)
         problems[agent], policies[agent] = (est.P, policy), policy
     results = solve_per_agent(
@@ -257,21 +274,28 @@ def train(
     demos: Demonstrations | None = None,
     temperature: float = 0.05,
     greedy: bool = False,
+    only_free: bool = False,
     **env_kwargs: Any,
 ) -> HLearningController:
     """Per-light H-learning on the learned rewards with Boltzmann selection at
     ``temperature``; ``demos`` warm-start the models. The returned learner is frozen
     (no more learning) and keeps Boltzmann selection, as the paper's learner acts,
-    unless ``greedy`` (then a greedy learner that may lock a phase when values tie)."""
+    unless ``greedy`` (then a greedy learner that may lock a phase when values tie).
+    ``only_free``: learn only from decisions where the light could switch."""
     theta = rewards.theta if isinstance(rewards, LearnedRewards) else dict(rewards)
     env = make_env(scenario, scenario_seed=scenario_seed, **env_kwargs)
     learner = HLearningController(
         n_actions_of(env), theta, seed=seed, selection="boltzmann", temperature=temperature
     )
+    learner.only_free = only_free
     if demos is not None:
         for agent, hl in learner.learners.items():
+            keep = demos.free[agent] if only_free else slice(None)
             hl.update_batch(
-                demos.states[agent], demos.actions[agent], None, demos.next_states[agent]
+                demos.states[agent][keep],
+                demos.actions[agent][keep],
+                None,
+                demos.next_states[agent][keep],
             )
     try:
         for ep in range(episodes):
