@@ -1,0 +1,441 @@
+"""A PettingZoo ``ParallelEnv`` over any SUMO network: one agent per traffic light.
+
+Actions: agent ``i`` picks one of its light's K green phases (0-based, in program
+order; see :mod:`mairl.envs.sumo.network`). The env inserts the yellow transition
+(``yellow_time`` seconds, during which requests are ignored; skipped when no link
+loses its green) and holds a green for at least ``min_green`` seconds (and at least
+one) whatever the agent asks. One ``step`` advances
+``delta_time`` simulated seconds.
+
+Observations (``observation="discrete"``, the default): the state index of
+:mod:`mairl.envs.sumo.codec` -- per green phase, the density of the vehicles on the
+lanes it serves (vehicles / bumper-to-bumper capacity) cut into L/M/H by
+``thresholds`` -- so ``Discrete(3**K)``. ``observation="raw"``: a ``Box`` of
+``3K + 1`` floats (one-hot phase, "min green reached", densities, queues per phase
+divided by capacity).
+
+Infos follow :mod:`mairl.envs.traffic`: per agent ``phase``, ``time_in_phase``
+(seconds of the current green; 0 in yellow), ``phase_counts``, ``phase_pressure``
+(sum over the phase's (in, out) lanes of vehicles in minus vehicles out),
+``phase_density``, ``agent_waiting`` (halted vehicles on its incoming lanes),
+``state``, ``in_transition``; and network totals ``waiting`` (sum of
+``agent_waiting``), ``entered``, ``exited`` (cumulative), ``in_network``, ``time``.
+Reward: ``-agent_waiting``.
+
+``signal_control="program"`` or ``"actuated"`` leaves the lights to SUMO (the net's
+own fixed-time program, or SUMO's actuated control built from it): actions are then
+ignored and may be ``{}``; observations and infos are still reported.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
+import scipy.sparse as sp
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from mairl.envs.sumo import backend as bk
+from mairl.envs.sumo.codec import discretise, n_states
+from mairl.envs.sumo.network import check_routes, read_network, read_sumocfg, select_lights
+from mairl.errors import ValidationError
+
+SIGNAL_CONTROLS = ("agents", "program", "actuated")
+OBSERVATIONS = ("discrete", "raw")
+ACTUATED_PROGRAM = "mairl-actuated"
+
+
+def _positive_int(name: str, value: object, minimum: int = 1) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        raise ValidationError(f"{name} must be an integer >= {minimum}; got {value!r}")
+    return int(value)
+
+
+class SumoTrafficEnv(ParallelEnv):
+    """See the module docstring. Give ``net_file`` + ``route_files`` or a ``sumocfg``."""
+
+    metadata: ClassVar[dict[str, Any]] = {
+        "name": "mairl_sumo_v0",
+        "render_modes": [],
+        "is_parallelizable": True,
+    }
+
+    def __init__(
+        self,
+        net_file: str | Path | None = None,
+        route_files: Sequence[str | Path] = (),
+        *,
+        sumocfg: str | Path | None = None,
+        additional_files: Sequence[str | Path] = (),
+        begin: float | None = None,
+        horizon: int | None = None,
+        delta_time: int = 5,
+        yellow_time: int = 3,
+        min_green: int = 10,
+        thresholds: tuple[float, float] = (0.1, 0.3),
+        observation: str = "discrete",
+        signal_control: str = "agents",
+        backend: str = "libsumo",
+        tls_ids: Sequence[str] | None = None,
+        tripinfo_file: str | Path | None = None,
+        sumo_options: Sequence[str] = (),
+        seed: int | None = None,
+    ) -> None:
+        routes, adds = [Path(r) for r in route_files], [Path(a) for a in additional_files]
+        cfg_begin, cfg_end = 0.0, None
+        if sumocfg is not None:
+            cfg = read_sumocfg(sumocfg)
+            net_file = net_file or cfg.net_file
+            routes = routes or list(cfg.route_files)
+            adds = adds or list(cfg.additional_files)
+            cfg_begin, cfg_end = cfg.begin, cfg.end
+        if net_file is None:
+            raise ValidationError("give a net_file (with route_files) or a sumocfg")
+        self.network = read_network(net_file)
+        check_routes(self.network, routes)
+        for extra in adds:
+            if not extra.is_file():
+                raise ValidationError(f"additional file not found: {str(extra)!r}")
+        if signal_control not in SIGNAL_CONTROLS:
+            raise ValidationError(
+                f"signal_control must be one of {SIGNAL_CONTROLS}; got {signal_control!r}"
+            )
+        if observation not in OBSERVATIONS:
+            raise ValidationError(f"observation must be one of {OBSERVATIONS}; got {observation!r}")
+        if backend not in bk.BACKENDS:
+            raise ValidationError(f"backend must be one of {bk.BACKENDS}; got {backend!r}")
+        self.route_files, self.additional_files = routes, adds
+        self.begin = float(cfg_begin if begin is None else begin)
+        default_horizon = int(cfg_end - self.begin) if cfg_end is not None else 3600
+        self.horizon = _positive_int("horizon", default_horizon if horizon is None else horizon)
+        self.delta_time = _positive_int("delta_time", delta_time)
+        self.yellow_time = _positive_int("yellow_time", yellow_time, 0)
+        self.min_green = _positive_int("min_green", min_green, 0)
+        discretise(np.zeros(1), thresholds)  # validates the thresholds
+        self.thresholds = (float(thresholds[0]), float(thresholds[1]))
+        self.observation_mode, self.signal_control, self.backend = (
+            observation,
+            signal_control,
+            backend,
+        )
+        self.tripinfo_file = None if tripinfo_file is None else Path(tripinfo_file)
+        self.sumo_options = [str(o) for o in sumo_options]
+        self.possible_agents = select_lights(self.network, tls_ids)
+        self.agents: list[str] = []
+        self.lights = {a: self.network.lights[a] for a in self.possible_agents}
+        self._raw = observation == "raw"
+        self._n_phases = [self.lights[a].n_phases for a in self.possible_agents]
+        self._yellow_cache: dict[tuple[int, int, int], str] = {}
+        self._build_index()
+        self._obs_spaces = {a: self._make_obs_space(a) for a in self.possible_agents}
+        self._act_spaces = {
+            a: spaces.Discrete(self.lights[a].n_phases) for a in self.possible_agents
+        }
+        self._rng = np.random.default_rng(seed)
+        self._sim: Any = None
+        self._tmp: tempfile.TemporaryDirectory[str] | None = None
+        self.render_mode = None
+
+    # ---- spaces -------------------------------------------------------------
+    def observation_space(self, agent: str) -> spaces.Space:
+        return self._obs_spaces[agent]
+
+    def action_space(self, agent: str) -> spaces.Space:
+        return self._act_spaces[agent]
+
+    def n_phases(self, agent: str) -> int:
+        return self.lights[agent].n_phases
+
+    def _make_obs_space(self, agent: str) -> spaces.Space:
+        k = self.lights[agent].n_phases
+        if self.observation_mode == "discrete":
+            return spaces.Discrete(n_states(k))
+        return spaces.Box(0.0, np.inf, shape=(3 * k + 1,), dtype=np.float32)
+
+    def _build_index(self) -> None:
+        # Sparse matrices map lane vehicle counts to every (agent, phase) density, count
+        # and pressure at once; ``_offsets`` splits the rows by agent. Incoming lanes come
+        # first in ``_lanes`` so that halted vehicles are read for those only.
+        lanes: dict[str, int] = {}
+        for light in self.lights.values():
+            for lane in light.in_lanes:
+                lanes.setdefault(lane, len(lanes))
+        self._n_in = len(lanes)
+        for light in self.lights.values():
+            for lane in light.out_lanes:
+                lanes.setdefault(lane, len(lanes))
+        self._lanes = list(lanes)
+        cap = np.array([self.network.lane_capacity(lane) for lane in self._lanes])
+        rows_in, cols_in, rows_p, cols_p, vals_p, cap_rows = [], [], [], [], [], []
+        rows_d, cols_d, vals_d = [], [], []
+        offsets, row = [0], 0
+        for i, light in enumerate(self.lights.values()):
+            k = light.n_phases
+            for j in range(k):
+                ins = [lanes[lane] for lane in light.phase_in_lanes[j]]
+                rows_in += [row] * len(ins)
+                cols_in += ins
+                cap_rows.append(max(1.0, cap[ins].sum()))
+                for a, b in light.phase_links[j]:
+                    rows_p += [row, row]
+                    cols_p += [lanes[a], lanes[b]]
+                    vals_p += [1.0, -1.0]
+                rows_d.append(i)
+                cols_d.append(row)
+                vals_d.append(3 ** (k - 1 - j))  # the codec's base-3 digit weight
+                row += 1
+            offsets.append(row)
+        shape = (row, len(self._lanes))
+        self._serve = sp.csr_matrix((np.ones(len(rows_in)), (rows_in, cols_in)), shape=shape)
+        self._press = sp.csr_matrix((vals_p, (rows_p, cols_p)), shape=shape)
+        self._digits = sp.csr_matrix((vals_d, (rows_d, cols_d)), shape=(len(self.lights), row))
+        self._phase_cap = np.asarray(cap_rows)
+        self._offsets = offsets
+        in_rows = [
+            (i, lanes[lane]) for i, lt in enumerate(self.lights.values()) for lane in lt.in_lanes
+        ]
+        r, c = zip(*in_rows, strict=True) if in_rows else ((), ())
+        self._agent_in = sp.csr_matrix(
+            (np.ones(len(r)), (r, c)), shape=(len(self.lights), self._n_in)
+        )
+
+    # ---- the simulation -------------------------------------------------------
+    def _sumo_args(self, seed: int) -> list[str]:
+        args = ["-n", str(self.network.path), "--begin", str(self.begin), "--seed", str(seed)]
+        if self.route_files:
+            args += ["-r", ",".join(str(r) for r in self.route_files)]
+        adds = [str(a) for a in self.additional_files]
+        if self.signal_control == "actuated":
+            adds.append(self._write_actuated())
+        if adds:
+            args += ["-a", ",".join(adds)]
+        args += ["--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true"]
+        if self.tripinfo_file is not None:
+            args += ["--tripinfo-output", str(self.tripinfo_file)]
+            args += ["--tripinfo-output.write-unfinished", "true"]
+            args += ["--tripinfo-output.write-undeparted", "true"]
+        return args + self.sumo_options
+
+    def _write_actuated(self) -> str:
+        """An additional file giving each agent light an actuated copy of its green phases."""
+        if self._tmp is None:
+            self._tmp = tempfile.TemporaryDirectory(prefix="mairl-sumo-")
+        lines = ["<additional>"]
+        for light in self.lights.values():
+            lines.append(
+                f'  <tlLogic id="{light.id}" programID="{ACTUATED_PROGRAM}" type="actuated">'
+            )
+            k = light.n_phases
+            for i, state in enumerate(light.green_states):
+                lines.append(
+                    f'    <phase duration="{max(self.min_green, 5) + 10}" minDur="'
+                    f'{max(self.min_green, 1)}" maxDur="60" state="{state}"/>'
+                )
+                yellow = light.yellow_state(i, (i + 1) % k)
+                if self.yellow_time > 0 and yellow != state:
+                    lines.append(f'    <phase duration="{self.yellow_time}" state="{yellow}"/>')
+            lines.append("  </tlLogic>")
+        lines.append("</additional>")
+        path = Path(self._tmp.name) / "actuated.add.xml"
+        path.write_text("\n".join(lines) + "\n")
+        return str(path)
+
+    def _start(self, seed: int) -> None:
+        self._stop()
+        self._sim = bk.start(self._sumo_args(seed), backend=self.backend, owner=self)
+        if self.backend == "traci":
+            # One round trip per step instead of two per lane per decision.
+            tc = bk.traci_constants()
+            variables = [tc.LAST_STEP_VEHICLE_NUMBER, tc.LAST_STEP_VEHICLE_HALTING_NUMBER]
+            for j, lane in enumerate(self._lanes):
+                self._sim.lane.subscribe(lane, variables if j < self._n_in else variables[:1])
+            self._var_count, self._var_halt = variables
+        for light in self.lights.values():
+            if self.signal_control == "agents":
+                self._sim.trafficlight.setRedYellowGreenState(light.id, light.green_states[0])
+            elif self.signal_control == "actuated":
+                self._sim.trafficlight.setProgram(light.id, ACTUATED_PROGRAM)
+
+    def _stop(self) -> None:
+        if self._sim is not None:
+            sim, self._sim = self._sim, None
+            bk.close(sim, backend=self.backend, owner=self)
+
+    def close(self) -> None:
+        """End the simulation (SUMO then writes the trip-info file)."""
+        self._stop()
+        self.agents = []
+
+    def __del__(self) -> None:
+        try:
+            self._stop()
+        except Exception:  # interpreter shutdown
+            pass
+
+    # ---- the ParallelEnv API ----------------------------------------------------
+    def reset(
+        self, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, Any], dict[str, dict[str, Any]]]:
+        if seed is not None:
+            self._rng = np.random.default_rng(seed)
+        self.sumo_seed = int(self._rng.integers(2**31 - 1))
+        self._start(self.sumo_seed)
+        self.agents = list(self.possible_agents)
+        # Per-light signal bookkeeping in plain lists: scalar access is on the hot path.
+        n = len(self.possible_agents)
+        self._phase = [0] * n
+        self._target = [0] * n
+        self._yellow_left = [0] * n  # seconds of yellow still to show
+        self._switching: set[int] = set()  # lights now in yellow
+        self._green_since = [self._time()] * n
+        self._entered = self._exited = 0
+        self._phase_from_program()
+        return self._observe()
+
+    def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
+        if self._sim is None or not self.agents:
+            raise ValidationError("step() called before reset() or after the episode ended")
+        if self.signal_control == "agents":
+            self._apply(actions)
+        sim, agents_control = self._sim, self.signal_control == "agents"
+        for _ in range(self.delta_time):
+            sim.simulationStep()
+            self._entered += sim.simulation.getDepartedNumber()
+            self._exited += sim.simulation.getArrivedNumber()
+            if agents_control and self._switching:
+                self._advance_yellow()
+        if self.signal_control != "agents":
+            self._phase_from_program()
+        obs, infos = self._observe()
+        rewards = {a: -float(infos[a]["agent_waiting"]) for a in self.agents}
+        done = self._time() >= self.begin + self.horizon - 1e-9
+        terminations = {a: False for a in self.agents}
+        truncations = {a: done for a in self.agents}
+        if done:
+            self.agents = []
+        return obs, rewards, terminations, truncations, infos
+
+    def _time(self) -> float:
+        return float(self._sim.simulation.getTime())
+
+    def _apply(self, actions: dict[str, Any]) -> None:
+        now = self._time()
+        min_green = max(self.min_green, 1)
+        for i, agent in enumerate(self.possible_agents):
+            if agent not in actions:
+                raise ValidationError(f"actions lack agent {agent!r}; got keys {sorted(actions)}")
+            action = actions[agent]
+            n = self._n_phases[i]
+            if isinstance(action, (bool, np.bool_)) or not (
+                isinstance(action, (int, np.integer)) and 0 <= action < n
+            ):
+                raise ValidationError(
+                    f"action of {agent!r} must be a phase in 0..{n - 1}; got {action!r}"
+                )
+            action = int(action)
+            current = self._phase[i]
+            if i in self._switching or action == current or now - self._green_since[i] < min_green:
+                continue  # min green or a transition already under way: keep the current signal
+            self._target[i] = action
+            key = (i, current, action)
+            state = self._yellow_cache.get(key)
+            if state is None:
+                state = self._yellow_cache[key] = self.lights[agent].yellow_state(current, action)
+            if self.yellow_time == 0 or state == self.lights[agent].green_states[current]:
+                self._set_green(i, action)  # no link loses its green: no yellow needed
+            else:
+                self._yellow_left[i] = self.yellow_time
+                self._switching.add(i)
+                self._sim.trafficlight.setRedYellowGreenState(agent, state)
+
+    def _advance_yellow(self) -> None:
+        if not self._switching:
+            return
+        for i in list(self._switching):
+            self._yellow_left[i] -= 1
+            if self._yellow_left[i] == 0:
+                self._switching.discard(i)
+                self._set_green(i, self._target[i])
+
+    def _set_green(self, i: int, phase: int) -> None:
+        agent = self.possible_agents[i]
+        self._sim.trafficlight.setRedYellowGreenState(agent, self.lights[agent].green_states[phase])
+        self._phase[i] = phase
+        self._green_since[i] = self._time()
+
+    def _phase_from_program(self) -> None:
+        # Under SUMO's own control, report the green phase shown (the last one during yellow).
+        if self.signal_control == "agents":
+            return
+        now = self._time()
+        for i, agent in enumerate(self.possible_agents):
+            state = self._sim.trafficlight.getRedYellowGreenState(agent)
+            greens = self.lights[agent].green_states
+            if state in greens:
+                k = greens.index(state)
+                if k != self._phase[i] or self._yellow_left[i]:
+                    self._green_since[i] = now
+                self._phase[i], self._yellow_left[i] = k, 0
+            else:
+                self._yellow_left[i] = 1
+
+    def _lane_counts(self) -> tuple[np.ndarray, np.ndarray]:
+        """Vehicles on every watched lane ``(n_lanes,)``; halted ones on the incoming lanes."""
+        if self.backend == "traci":
+            res = self._sim.lane.getAllSubscriptionResults()
+            counts = [res[lane][self._var_count] for lane in self._lanes]
+            halts = [res[lane][self._var_halt] for lane in self._lanes[: self._n_in]]
+        else:  # in-process calls are cheap: ask only when a decision needs them
+            lane = self._sim.lane
+            counts = [lane.getLastStepVehicleNumber(x) for x in self._lanes]
+            halts = [lane.getLastStepHaltingNumber(x) for x in self._lanes[: self._n_in]]
+        return np.asarray(counts, dtype=np.float64), np.asarray(halts, dtype=np.float64)
+
+    def _observe(self) -> tuple[dict[str, Any], dict[str, dict[str, Any]]]:
+        counts, halts = self._lane_counts()
+        served = self._serve @ counts
+        density = served / self._phase_cap
+        pressure = self._press @ counts
+        levels = discretise(density, self.thresholds)
+        states = (self._digits @ levels).astype(np.int64)
+        waiting = self._agent_in @ halts
+        served_int = served.astype(np.int64)
+        queue = (self._serve[:, : self._n_in] @ halts) / self._phase_cap if self._raw else None
+        now = self._time()
+        obs: dict[str, Any] = {}
+        infos: dict[str, dict[str, Any]] = {}
+        totals = {
+            "waiting": float(waiting.sum()),
+            "entered": int(self._entered),
+            "exited": int(self._exited),
+            "in_network": int(self._sim.vehicle.getIDCount()),
+            "time": now,
+        }
+        for i, agent in enumerate(self.possible_agents):
+            lo, hi = self._offsets[i], self._offsets[i + 1]
+            in_transition = bool(self._yellow_left[i] > 0)
+            green_time = 0 if in_transition else round(now - self._green_since[i])
+            if queue is None:
+                obs[agent] = int(states[i])
+            else:
+                onehot = np.zeros(hi - lo)
+                onehot[self._phase[i]] = 1.0
+                ready = float(green_time >= self.min_green and not in_transition)
+                vec = np.concatenate([onehot, [ready], density[lo:hi], queue[lo:hi]])
+                obs[agent] = vec.astype(np.float32)
+            infos[agent] = {
+                "phase": int(self._phase[i]),
+                "time_in_phase": green_time,
+                "in_transition": in_transition,
+                "phase_counts": served_int[lo:hi],
+                "phase_pressure": pressure[lo:hi],
+                "phase_density": density[lo:hi],
+                "agent_waiting": float(waiting[i]),
+                "state": int(states[i]),
+                **totals,
+            }
+        return obs, infos
