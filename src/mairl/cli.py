@@ -32,7 +32,7 @@ from mairl.errors import MairlError, ValidationError
 
 REGULARIZERS = ["l1", "l2", "linf", "l1+linf"]
 CONTROLLER_CHOICES = ["expert", "fixed-time", "max-pressure", "random", "learner"]
-BACKENDS = ["builtin"]  # later: "sumo"
+BACKENDS = ["builtin", "sumo"]  # sumo: simulate and evaluate only (the sumo extra)
 EXECUTORS = ["serial", "process"]  # later: "ray"
 SELECTIONS = ["boltzmann", "greedy", "epsilon"]
 
@@ -77,9 +77,38 @@ def _cmd_example(args: argparse.Namespace) -> int:
     return 0
 
 
+def _builtin_only(args: argparse.Namespace) -> None:
+    if getattr(args, "backend", "builtin") != "builtin":
+        raise ValidationError(
+            f"mairl {args.command} runs on the builtin simulator; --backend {args.backend} is "
+            "available for simulate and evaluate (the SUMO pipeline: mairl.envs.sumo.pipeline)"
+        )
+
+
+def _sumo(args: argparse.Namespace, controllers: list[str]) -> int:
+    from mairl.experiments.sumo_bridge import evaluate_sumo
+
+    result, text = evaluate_sumo(
+        scenario=args.scenario, controllers=controllers,
+        seeds=[args.seed + k for k in range(args.seeds)], steps=args.steps,
+        env_options=_env_options(args),
+    )  # fmt: skip
+    print(text)
+    if args.out:
+        from mairl.data import write_json
+
+        write_json(args.out, result)
+        print(f"measures written to {args.out}")
+    return 0
+
+
 def _cmd_simulate(args: argparse.Namespace) -> int:
     from mairl.experiments.simulate import format_measures, simulate
 
+    if args.backend == "sumo":
+        if args.gif:
+            raise ValidationError("--gif needs the builtin backend")
+        return _sumo(args, [args.controller])
     result = simulate(
         controller=args.controller,
         learner=args.learner,
@@ -105,6 +134,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_demonstrate(args: argparse.Namespace) -> int:
+    _builtin_only(args)
     from mairl.data import write_demonstrations
     from mairl.experiments.demonstrate import record_demonstrations
 
@@ -151,6 +181,7 @@ def _cmd_irl(args: argparse.Namespace) -> int:
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
+    _builtin_only(args)
     from mairl.experiments.training import save_learner, train_learner
 
     if args.rewards is None and not args.true_reward:
@@ -189,6 +220,9 @@ def _cmd_train(args: argparse.Namespace) -> int:
 def _cmd_evaluate(args: argparse.Namespace) -> int:
     from mairl.experiments.evaluation import compare_controllers, format_comparison
 
+    if args.backend == "sumo":
+        return _sumo(args, [c.strip() for c in args.controllers.split(",") if c.strip()])
+
     result = compare_controllers(
         controllers=args.controllers,
         grid=args.grid,
@@ -211,6 +245,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def _cmd_reproduce(args: argparse.Namespace) -> int:
+    _builtin_only(args)
     from mairl.experiments.reproduce import ReproduceConfig, reproduce
 
     overrides = {
@@ -250,6 +285,7 @@ def _add_common(p: argparse.ArgumentParser, *, env: bool = True) -> None:
     if env:
         _opt(p, "--grid", parse_grid, "2x2", "rows x columns of intersections", metavar="RxC")
         _opt(p, "--backend", BACKENDS, "builtin", "traffic simulator")
+        _opt(p, "--scenario", None, "grid2x2", "SUMO scenario (with --backend sumo)")
         p.add_argument(
             "--env", action="append", default=[], metavar="KEY=VALUE",
             help="environment / demand option, e.g. --env arrival_rate=0.08 (repeatable; "

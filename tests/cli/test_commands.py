@@ -205,3 +205,26 @@ def test_irl_on_a_user_log_with_other_sizes(tmp_path, capsys):
     assert rewards.agents == ("robot",) and rewards.theta.shape == (1, 3)
     assert main(["irl", "--demos", str(log), "--n-states", "2", "--out", str(out)]) == 2
     assert "column 'state': 2 is out of range" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("command", ["demonstrate", "train", "reproduce"])
+def test_sumo_backend_is_refused_where_not_supported(command, capsys):
+    assert main([command, "--backend", "sumo", "--true-reward"] if command == "train"
+                else [command, "--backend", "sumo"]) == 2  # fmt: skip
+    assert "runs on the builtin simulator" in capsys.readouterr().err
+
+
+@pytest.mark.sumo
+def test_evaluate_on_sumo(tmp_path, capsys):
+    pytest.importorskip("libsumo")
+    pytest.importorskip("sumolib")
+    out = tmp_path / "sumo.json"
+    assert main(["evaluate", "--backend", "sumo", "--scenario", "grid2x2", "--controllers",
+                 "expert,max-pressure", "--seeds", "2", "--steps", "120",
+                 "--out", str(out)]) == 0  # fmt: skip
+    result = json.loads(out.read_text())
+    assert result["backend"] == "sumo" and result["n_seeds"] == 2
+    for c in result["controllers"].values():
+        lo, hi = c["delay_ci"]
+        assert lo <= c["delay_mean"] <= hi and len(c["delay_per_seed"]) == 2
+    assert main(["evaluate", "--backend", "sumo", "--controllers", "learner=x.npz"]) == 2
