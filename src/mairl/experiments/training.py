@@ -102,11 +102,12 @@ class OnlineLearner:
             raise ValidationError("warm_start needs learned rewards (the logs hold no env reward)")
         cols = []
         keys = None
+        base = int(demos.step.max()) + 1  # one key per (episode, step), the same for all agents
         for agent in self.agents:
             part = demos.select(agent=agent)
             if len(part) == 0:
                 raise ValidationError(f"no demonstrations of agent {agent!r} to warm-start from")
-            key = part.episode * (int(part.step.max()) + 1 + 10**9) + part.step
+            key = part.episode * base + part.step
             cols.append((key, part))
             keys = set(key.tolist()) if keys is None else keys & set(key.tolist())
         common = np.array(sorted(keys or ()), dtype=np.int64)
