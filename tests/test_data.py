@@ -207,6 +207,10 @@ def test_select_first_and_concat():
         full = demos.select(agent=name, source="expert")
         order = np.lexsort((full.step, full.episode))
         np.testing.assert_array_equal(part.step, full.step[order][: len(part)])
+    anyone = demos.first(3)
+    assert all(len(anyone.select(agent=name)) == 3 for name in demos.agents)
+    with pytest.raises(ValidationError, match="source must be one of"):
+        demos.first(3, source="teacher")
     a = demos.select(agent="S1")
     b = demos.select(agent="S2")
     merged = concat([a, b])
