@@ -63,3 +63,20 @@ def test_chunks_cover_every_agent_once_in_order(n_items: int, n_chunks: int) -> 
     assert [x for c in chunks for x in c] == items
     assert len(chunks) <= n_chunks
     assert all(chunks)
+
+
+def test_sparse_models_travel_as_stacked_rows(planted) -> None:
+    from mairl.irl.per_agent import _compact, _StackedRows
+    from mairl.mdp.gridworld import windy_gridworld
+
+    dense = np.stack([m.toarray() for m in windy_gridworld(4, 5).P])
+    packed = _compact(dense)
+    assert isinstance(packed, _StackedRows)
+    np.testing.assert_array_equal(np.stack([m.toarray() for m in packed.expand()]), dense)
+    full = planted(3).P
+    assert _compact(full) is full or isinstance(_compact(full), _StackedRows)
+    problems = {"grid": (dense, windy_gridworld(4, 5).expert), "other": (full, planted(3).expert)}
+    serial = solve_per_agent(problems, lam=0.1)
+    pooled = solve_per_agent(problems, executor="process", n_jobs=2, lam=0.1)
+    for agent in problems:
+        assert pooled[agent].objective == pytest.approx(serial[agent].objective, rel=1e-9)

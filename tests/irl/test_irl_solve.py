@@ -219,3 +219,26 @@ def test_large_sparse_grid_highs_and_clarabel_agree() -> None:
     assert simplex.objective > 1.0
     assert ipm.objective == pytest.approx(simplex.objective, rel=1e-6)
     assert direct.objective == pytest.approx(simplex.objective, rel=1e-6)
+
+
+def test_solving_prints_nothing() -> None:
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import mairl
+
+    src = str(Path(mairl.__file__).resolve().parents[1])
+    code = (
+        "import numpy as np\n"
+        "from mairl.irl import solve\n"
+        "from mairl.mdp import random_mdp\n"
+        "P, _ = random_mdp(5, 2, seed=0)\n"
+        "solve(P, np.zeros(5, dtype=int), lam=0.1)\n"
+        "solve(P, np.zeros(5, dtype=int), lam=0.1, regularizer='l2')\n"
+    )
+    env = {**os.environ, "PYTHONPATH": src}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout == ""

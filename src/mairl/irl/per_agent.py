@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Hashable, Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -43,17 +44,30 @@ def _solve_chunk(
     out: list[tuple[Hashable, IRLResult | None, str | None]] = []
     for agent, P, policy in chunk:
         try:
-            out.append((agent, solve(P, policy, **kwargs), None))
+            model = P.expand() if isinstance(P, _StackedRows) else P
+            out.append((agent, solve(model, policy, **kwargs), None))
         except Exception as exc:  # reported per agent, never lost
             out.append((agent, None, f"{type(exc).__name__}: {exc}"))
     return out
 
 
+@dataclass(frozen=True)
+class _StackedRows:
+    """A dense ``(A, N, N)`` model sent to a worker as one ``(A * N, N)`` CSR matrix."""
+
+    matrix: sp.csr_matrix
+    n_actions: int
+
+    def expand(self) -> list[sp.csr_matrix]:
+        n = self.matrix.shape[1]
+        return [self.matrix[a * n : (a + 1) * n] for a in range(self.n_actions)]
+
+
 def _compact(P: Any) -> Any:
-    """A mostly-zero dense ``(A, N, N)`` array as CSR matrices: a cheaper pickle for a pool."""
-    if isinstance(P, np.ndarray) and P.ndim == 3 and P.size:
+    """A mostly-zero dense ``(A, N, N)`` array as stacked CSR rows: a cheaper pickle."""
+    if isinstance(P, np.ndarray) and P.ndim == 3 and P.size and P.shape[1] == P.shape[2]:
         if np.count_nonzero(P) < 0.3 * P.size:
-            return [sp.csr_matrix(m) for m in P]
+            return _StackedRows(sp.csr_matrix(P.reshape(-1, P.shape[2])), P.shape[0])
     return P
 
 
