@@ -47,13 +47,23 @@ def _verdict(diff: Mapping[str, Any], better: str, worse: str, same: str) -> str
 def _fig2_findings(fig2: Mapping[str, Any]) -> list[str]:
     summary = fig2["summary"]
     regs = [r for r in ("l1", "l2", "linf") if r in summary]
+    failed = [
+        f"{REG_NAMES.get(f['regularizer'], f['regularizer'])} on seed {f['seed']} "
+        f"({', '.join(f'{a}: {m}' for a, m in f['failures'].items())})"
+        for f in fig2.get("failed", [])
+    ]
+    notes = (
+        ["Programs that failed and were left out of Figure 2 (no second solver installed; "
+         "pip install cvxpy clarabel): " + "; ".join(failed) + "."]
+        if failed else []
+    )  # fmt: skip
     if not regs:
-        return []
+        return notes
     parts = ", ".join(
         f"{REG_NAMES[r]} {summary[r]['range_mean']:.3g} (95% CI {_ci(*summary[r]['range_ci'])})"
         for r in regs
     )
-    out = [f"Reward range (max - min over all states, averaged over the agents): {parts}."]
+    out = [*notes, f"Reward range (max - min over all states, averaged over the agents): {parts}."]
     by_range = sorted(regs, key=lambda r: summary[r]["range_mean"])
     values = [summary[r]["range_mean"] for r in regs]
     if max(values) - min(values) <= 1e-6 * max(1.0, abs(max(values))):

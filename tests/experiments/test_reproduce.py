@@ -147,3 +147,24 @@ def test_without_matplotlib_the_report_is_still_written(tmp_path, monkeypatch, c
     assert "report.md" in written and "fig3_match.png" not in written
     assert "mairl[plot]" in capsys.readouterr().err
     assert "![Figure" not in (tmp_path / "report.md").read_text()
+
+
+def test_failed_programs_without_a_second_solver_are_reported(monkeypatch):
+    import mairl.experiments.rewards as rewards_mod
+    import mairl.irl
+
+    real = mairl.irl.solve_per_agent
+
+    def failing(problems, **kwargs):
+        if kwargs.get("regularizer") != "l2":
+            return real(problems, **kwargs)
+        raise mairl.irl.PerAgentSolveError({}, {a: "SolverError: Solve error" for a in problems})
+
+    monkeypatch.setattr(mairl.irl, "solve_per_agent", failing)
+    monkeypatch.setattr(rewards_mod, "_have_cvxpy", lambda: False)
+    results = run(_tiny())
+    fig2 = results["fig2"]
+    assert "l2" not in fig2["regularizers"] and "linf" in fig2["regularizers"]
+    assert [f["regularizer"] for f in fig2["failed"]] == ["l2", "l2"]
+    assert any("left out of Figure 2" in f for f in results["findings"])
+    json.dumps({k: v for k, v in results.items() if not k.startswith("_")}, allow_nan=False)

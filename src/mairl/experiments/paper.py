@@ -204,7 +204,7 @@ def fig2_section(
         r_mean, r_ci = _ci_pair(ranges)
         s_mean, s_ci = _ci_pair(sparsity)
         section["summary"][reg] = {
-            "range_mean": r_mean, "range_ci": r_ci, "sparsity_mean": s_mean,
+            "n_seeds": len(runs), "range_mean": r_mean, "range_ci": r_ci, "sparsity_mean": s_mean,
             "sparsity_ci": s_ci, "range_per_seed": [float(v) for v in ranges],
             "sparsity_per_seed": [float(v) for v in sparsity],
         }  # fmt: skip

@@ -21,7 +21,7 @@ evaluation seed ``seed + 1000 + k``, pre-training seed ``seed + 2000 + k``):
 
     schema, config (every option), seeds {demonstration, evaluation, pretraining},
     versions {package: version}, timing {total_seconds, stages {name: seconds}},
-    fig2 {agent, states, state_labels, state_visits, regularizers, n_seeds,
+    fig2 {agent, states, state_labels, state_visits, regularizers, n_seeds, failed,
           reward_mean|reward_low|reward_high|reward_per_seed {reg: [...]},
           summary {reg: {range_mean, range_ci, sparsity_mean, sparsity_ci, ...}}},
     fig3 {examples, regularizer, n_seeds, match_mean, match_low, match_high,
@@ -170,6 +170,7 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
     from mairl.experiments.rollout import LABELS, make_controller, make_env, progress_bar
     from mairl.experiments.rollout import run_controller as run_one
     from mairl.experiments.training import build_learner
+    from mairl.irl import PerAgentSolveError
     from mairl.report import findings
 
     cfg = config
@@ -206,6 +207,7 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
 
     with timer.stage("fig2_regularizers"):
         by_reg: dict[str, list[Any]] = {}
+        failed: list[dict[str, Any]] = []
         others = [r for r in cfg.regularizers if r != "l1"]
         with progress_bar(len(others) * cfg.seeds, desc="irl (fig 2)", enabled=progress) as bar:
             for reg in cfg.regularizers:
@@ -213,10 +215,19 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
                     by_reg[reg] = l1_full
                     continue
                 by_reg[reg] = []
-                for d in demos:
-                    by_reg[reg].append(learn_rewards(d, regularizer=reg, **irl_kw))
+                for k, d in enumerate(demos):
+                    try:
+                        by_reg[reg].append(learn_rewards(d, regularizer=reg, **irl_kw))
+                    except PerAgentSolveError as exc:
+                        # no second solver available: leave this seed out, and say so
+                        reasons = {str(a): m for a, m in exc.failures.items()}
+                        failed.append(
+                            {"regularizer": reg, "seed": demo_seeds[k], "failures": reasons}
+                        )
                     bar.update(1)
+        by_reg = {reg: runs for reg, runs in by_reg.items() if runs}
         fig2 = fig2_section(by_reg, demos, agent=cfg.fig2_agent, n_states=cfg.fig2_states)
+        fig2["failed"] = failed
 
     agents = list(demos[0].agents)
     with timer.stage("pretrain_true_reward"):
