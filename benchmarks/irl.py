@@ -256,7 +256,7 @@ def main(argv: list[str] | None = None) -> int:
     plan += [("dense-inverse", s) for s in ((16, 32) if args.quick else (16, 32, 45))]
     for method, side in plan:
         if method == "highs-simplex" and side >= 100:
-            row = {"status": "skipped: iterations grow with N (about a minute at N = 4,096)"}
+            row = {"status": "skipped: simplex iterations grow ~3.5 N (20-60 s at N = 4,096)"}
         else:
             row = run_grid_row(side, method, args.timeout)
         row.update(method=method, n_states=side * side)
