@@ -1,0 +1,128 @@
+"""A multi-agent benchmark: a central controller attends to one of ``M`` agents.
+
+Each agent ``i`` has its own local MDP (``N_i`` states, ``A_i`` actions) and its
+own local reward ``r_i``. The joint state is the tuple of local states (mixed
+radix, agent 0 most significant); a joint action is a pair ``(i, a)``: agent
+``i`` takes its local action ``a`` while every other agent ``j`` drifts with its
+*passive* dynamics, the mean of its action matrices. The controller optimises
+``sum_i w_i r_i(s_i)``. Because only one agent is served per step, the weights
+decide whom to serve, so (unlike a product of independent agents, where each
+agent's policy ignores ``w``) the expert's policy carries information on ``w``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import reduce
+
+import numpy as np
+import scipy.sparse as sp
+
+from mairl.benchmarks.mdps import DENSE_LIMIT, BenchmarkMDP, garnet, gridworld
+from mairl.errors import ValidationError
+from mairl.mdp.model import validate_transitions
+
+
+def _local_mats(P) -> list[sp.csr_matrix]:
+    if isinstance(P, np.ndarray):
+        return [sp.csr_matrix(m) for m in P]
+    return [sp.csr_matrix(m) for m in P]
+
+
+def lift_local(values: np.ndarray, agent: int, sizes: Sequence[int]) -> np.ndarray:
+    """Lift a local array ``(N_i, ...)`` of ``agent`` to the joint states ``(prod N, ...)``."""
+    values = np.asarray(values)
+    before = int(np.prod(sizes[:agent], dtype=np.int64))
+    after = int(np.prod(sizes[agent + 1 :], dtype=np.int64))
+    lifted = np.repeat(values, after, axis=0)
+    return np.tile(lifted, (before,) + (1,) * (values.ndim - 1))
+
+
+def attention_mdp(
+    agents: Sequence[BenchmarkMDP],
+    weights: object,
+    *,
+    sparse: bool | None = None,
+) -> BenchmarkMDP:
+    """The joint MDP of ``agents`` under one controller (see the module docstring).
+
+    ``weights``: ``(M,)`` non-negative, summing to one. Returns a
+    :class:`BenchmarkMDP` whose ``reward`` is ``sum_i w_i r_i`` ``(prod N_i,)``
+    and whose metadata holds ``agent_rewards`` ``(M, prod N_i)``, ``weights``,
+    ``sizes``, the joint action list ``actions`` of ``(agent, local action)`` and
+    ``agent_features``, a list of each agent's local features lifted to the
+    joint states.
+    """
+    if len(agents) < 1:
+        raise ValidationError("attention_mdp needs at least one agent")
+    w = np.asarray(weights, dtype=np.float64)
+    if w.shape != (len(agents),) or np.any(w < 0) or abs(w.sum() - 1.0) > 1e-9:
+        raise ValidationError(
+            f"weights must be {len(agents)} non-negative numbers summing to 1; got {w!r} "
+            f"(shape {w.shape})"
+        )
+    sizes = [ag.n_states for ag in agents]
+    local = [_local_mats(ag.P) for ag in agents]
+    passive = [sum(ms[1:], ms[0]) * (1.0 / len(ms)) for ms in local]
+    mats, actions = [], []
+    for i, ms in enumerate(local):
+        for a, m in enumerate(ms):
+            factors = [m if j == i else passive[j] for j in range(len(agents))]
+            mats.append(sp.csr_matrix(reduce(lambda x, y: sp.kron(x, y, format="csr"), factors)))
+            actions.append((i, a))
+    n = int(np.prod(sizes))
+    use_sparse = n > DENSE_LIMIT if sparse is None else sparse
+    P = validate_transitions(mats if use_sparse else np.stack([m.toarray() for m in mats]))
+    agent_rewards = np.stack([lift_local(ag.reward, i, sizes) for i, ag in enumerate(agents)])
+    agent_features = [
+        lift_local(ag.features if ag.features is not None else ag.reward[:, None], i, sizes)
+        for i, ag in enumerate(agents)
+    ]
+    meta = {
+        "family": "attention",
+        "sizes": sizes,
+        "actions": actions,
+        "weights": w.tolist(),
+        "agents": [ag.name for ag in agents],
+        "agent_rewards": agent_rewards,
+        "agent_features": agent_features,
+    }
+    return BenchmarkMDP(f"attention{len(agents)}x{sizes[0]}", P, w @ agent_rewards, None, meta)
+
+
+def multiagent_gridworld(
+    n_agents: int = 2,
+    size: int = 4,
+    *,
+    weights: object | None = None,
+    wind: float = 0.2,
+    seed: int | np.random.Generator | None = None,
+) -> BenchmarkMDP:
+    """``n_agents`` windy ``size x size`` grid worlds under one controller.
+
+    Agent ``i`` is rewarded ``1`` in its own random goal cell. ``weights`` default
+    to a Dirichlet(1) draw from ``seed``.
+    """
+    rng = np.random.default_rng(seed)
+    n = size * size
+    agents = [
+        gridworld(size, wind=wind, goals={int(rng.integers(n)): 1.0}) for _ in range(n_agents)
+    ]
+    w = rng.dirichlet(np.ones(n_agents)) if weights is None else weights
+    return attention_mdp(agents, w)
+
+
+def multiagent_garnet(
+    n_agents: int = 2,
+    n_states: int = 12,
+    n_actions: int = 3,
+    *,
+    weights: object | None = None,
+    branching: int = 2,
+    seed: int | np.random.Generator | None = None,
+) -> BenchmarkMDP:
+    """``n_agents`` Garnets under one controller; weights default to Dirichlet(1)."""
+    rng = np.random.default_rng(seed)
+    agents = [garnet(n_states, n_actions, branching=branching, seed=rng) for _ in range(n_agents)]
+    w = rng.dirichlet(np.ones(n_agents)) if weights is None else weights
+    return attention_mdp(agents, w)
