@@ -14,11 +14,10 @@ import numpy as np
 import scipy.sparse as sp
 
 from mairl.errors import ValidationError
+from mairl.mdp.gridworld import windy_gridworld
 from mairl.mdp.model import Transitions, shape_of, validate_transitions
 
-# Moves of the grid actions 0..3 as (row, col) offsets; action 4 (objectworld) stays.
-MOVES = ((-1, 0), (0, 1), (1, 0), (0, -1))
-ACTION_NAMES = ("up", "right", "down", "left", "stay")
+ACTION_NAMES = ("up", "down", "left", "right", "stay")
 # Above this many states generators return CSR matrices.
 DENSE_LIMIT = 400
 
@@ -71,26 +70,23 @@ def _check_prob(name: str, value: float) -> float:
 def grid_transitions(
     size: int, *, wind: float = 0.3, stay_action: bool = False, sparse: bool | None = None
 ) -> Transitions:
-    """Transitions of a ``size x size`` windy grid.
+    """Transitions of a ``size x size`` windy grid (wraps ``mairl.mdp.gridworld``).
 
     With probability ``1 - wind`` the intended move happens; with probability
     ``wind`` the agent moves in one of the four directions chosen uniformly (Ng
     & Russell 2000). A move into a wall leaves the agent where it is. Actions
-    are up, right, down, left and, when ``stay_action``, stay. Returns
-    ``(A, N, N)`` with ``N = size**2``.
+    are those of ``windy_gridworld`` (0 up, 1 down, 2 left, 3 right) and, when
+    ``stay_action``, 4 stay (intended: no move; the wind still blows). Returns
+    ``A`` matrices of shape ``(N, N)``, ``N = size**2``.
     """
-    size = _check_size("size", size, 1)
+    size = _check_size("size", size, 2)
     wind = _check_prob("wind", wind)
-    n = size * size
-    rows, cols = np.divmod(np.arange(n), size)
-    step = []
-    for dr, dc in MOVES:
-        r2 = np.clip(rows + dr, 0, size - 1)
-        c2 = np.clip(cols + dc, 0, size - 1)
-        step.append(sp.csr_matrix((np.ones(n), (np.arange(n), r2 * size + c2)), shape=(n, n)))
-    drift = (step[0] + step[1] + step[2] + step[3]) * 0.25
-    intended = [*step, sp.identity(n, format="csr")] if stay_action else step
-    return _finish([(1.0 - wind) * m + wind * drift for m in intended], sparse)
+    mats = list(windy_gridworld(size, size, wind=wind).P)
+    if stay_action:
+        # The mean of the four actions is the uniform random move, whatever the wind.
+        uniform = (mats[0] + mats[1] + mats[2] + mats[3]) * 0.25
+        mats.append(sp.csr_matrix((1.0 - wind) * sp.identity(size * size) + wind * uniform))
+    return _finish(mats, sparse)
 
 
 def gridworld(
@@ -126,7 +122,7 @@ def gridworld(
 def objectworld(
     size: int = 10,
     *,
-    n_objects: int = 15,
+    n_objects: int = 8,
     n_colours: int = 2,
     wind: float = 0.3,
     seed: int | np.random.Generator | None = None,
