@@ -13,6 +13,7 @@ agent's policy ignores ``w``) the expert's policy carries information on ``w``.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 from functools import reduce
 
 import numpy as np
@@ -87,7 +88,7 @@ def attention_mdp(
         "agent_rewards": agent_rewards,
         "agent_features": agent_features,
     }
-    return BenchmarkMDP(f"attention{len(agents)}x{sizes[0]}", P, w @ agent_rewards, None, meta)
+    return BenchmarkMDP(f"attention{len(agents)}", P, w @ agent_rewards, None, meta)
 
 
 def multiagent_gridworld(
@@ -109,7 +110,7 @@ def multiagent_gridworld(
         gridworld(size, wind=wind, goals={int(rng.integers(n)): 1.0}) for _ in range(n_agents)
     ]
     w = rng.dirichlet(np.ones(n_agents)) if weights is None else weights
-    return attention_mdp(agents, w)
+    return replace(attention_mdp(agents, w), name=f"attention{n_agents}x{size}")
 
 
 def multiagent_garnet(
@@ -125,4 +126,37 @@ def multiagent_garnet(
     rng = np.random.default_rng(seed)
     agents = [garnet(n_states, n_actions, branching=branching, seed=rng) for _ in range(n_agents)]
     w = rng.dirichlet(np.ones(n_agents)) if weights is None else weights
-    return attention_mdp(agents, w)
+    return replace(attention_mdp(agents, w), name=f"attention{n_agents}garnet{n_states}")
+
+
+def planted_goal_agents(
+    n_agents: int = 2,
+    size: int = 4,
+    *,
+    n_goals: int = 1,
+    wind: float = 0.2,
+    seed: int | np.random.Generator | None = None,
+) -> tuple[BenchmarkMDP, list[np.ndarray], np.ndarray, list[np.ndarray]]:
+    """A weight-recovery problem with planted weights and rewards.
+
+    Agent ``i`` has ``n_goals`` distinct random candidate goal cells; its reward
+    is ``alpha_i`` (Dirichlet(1), planted) on them and its features are their
+    indicators. Weights are Dirichlet(1). Returns ``(joint MDP, features (one
+    (N, n_goals) array per agent, lifted), weights (M,), alphas)``.
+    """
+    rng = np.random.default_rng(seed)
+    n = size * size
+    agents, alphas, goal_cells = [], [], []
+    for _ in range(n_agents):
+        cells = rng.choice(n, size=n_goals, replace=False)
+        alpha = rng.dirichlet(np.ones(n_goals)) if n_goals > 1 else np.ones(1)
+        agents.append(
+            gridworld(size, wind=wind, goals=dict(zip(cells.tolist(), alpha.tolist(), strict=True)))
+        )
+        alphas.append(alpha)
+        goal_cells.append(cells)
+    w = rng.dirichlet(np.ones(n_agents))
+    joint = attention_mdp(agents, w)
+    sizes = joint.metadata["sizes"]
+    feats = [lift_local(np.eye(n)[:, cells], i, sizes) for i, cells in enumerate(goal_cells)]
+    return joint, feats, w, alphas

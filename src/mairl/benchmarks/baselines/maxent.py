@@ -25,7 +25,6 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.optimize import minimize
-from scipy.special import logsumexp
 
 from mairl.errors import ValidationError
 from mairl.mdp.model import (
@@ -52,6 +51,12 @@ class MaxEntResult:
     solve_time: float
 
 
+def _logsumexp_rows(q: np.ndarray) -> np.ndarray:
+    """``log sum_a exp q[s, a]`` per row, stable (scipy's version is slow on small arrays)."""
+    top = q.max(axis=1)
+    return top + np.log(np.exp(q - top[:, None]).sum(axis=1))
+
+
 def soft_value_iteration(
     P: Transitions,
     reward: np.ndarray,
@@ -70,13 +75,13 @@ def soft_value_iteration(
     v = np.zeros(n) if v0 is None else np.array(v0, dtype=np.float64)
     for _ in range(max_iter):
         q = reward[:, None] + gamma * expected_next(P, v)
-        v_new = logsumexp(q, axis=1)
+        v_new = _logsumexp_rows(q)
         if np.max(np.abs(v_new - v)) < tol:
             v = v_new
             break
         v = v_new
     q = reward[:, None] + gamma * expected_next(P, v)
-    return logsumexp(q, axis=1), q
+    return _logsumexp_rows(q), q
 
 
 def _counts(states, actions, n: int, n_actions: int) -> np.ndarray:

@@ -1,0 +1,350 @@
+"""The IRL benchmark: every method on every benchmark MDP at several numbers of
+demonstrations and seeds (``mairl bench irl``).
+
+For one cell (MDP, seed, number of demonstrations) the expert is the exact
+average-reward optimal policy of the true reward (policy iteration). We sample
+``n`` expert tuples (trajectories of 50 steps) and ``n`` uniformly random-action
+tuples; every method sees the model estimated from all of them and the
+expert's demonstrated policy (``-1`` where unvisited) or its ``(s, a)`` pairs:
+
+- ``avg_lp``: :func:`mairl.irl.solve` (eq. 18, L1, ``eps``);
+- ``disc_lp``: Ng & Russell's LP, the same program with ``eps = 1 - gamma``;
+- ``maxent``: maximum causal entropy IRL on state rewards (discount ``gamma``);
+- ``bc``: behaviour cloning (unseen states: the most common action).
+
+Measured on the true MDP: the policy match with the expert on the visited
+states, the gain gap ``rho* - rho(pi_hat)`` of the policy optimal for the
+learned reward (for ``bc``, of its own policy), the reward correlation with
+the true reward (NaN for ``bc`` or a constant reward) and the method's time.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from mairl.benchmarks.baselines import behaviour_cloning, discounted_lp_irl, maxent_irl
+from mairl.benchmarks.demos import DemoData, make_demo_data
+from mairl.benchmarks.mdps import BenchmarkMDP, garnet, gridworld, objectworld
+from mairl.benchmarks.multiagent import multiagent_gridworld, planted_goal_agents
+from mairl.errors import ValidationError
+
+METHODS = ("avg_lp", "disc_lp", "maxent", "bc")
+
+MDP_FACTORIES: dict[str, Callable[[int], BenchmarkMDP]] = {
+    "gridworld5": lambda seed: gridworld(5, wind=0.3),
+    "gridworld10": lambda seed: gridworld(10, wind=0.3),
+    "gridworld20": lambda seed: gridworld(20, wind=0.3),
+    "objectworld10": lambda seed: objectworld(10, seed=seed),
+    "garnet50": lambda seed: garnet(50, 4, branching=3, seed=seed),
+    "garnet20": lambda seed: garnet(20, 3, branching=3, seed=seed),
+    "attention2x4": lambda seed: multiagent_gridworld(2, 4, seed=seed),
+    "attention2x3": lambda seed: multiagent_gridworld(2, 3, seed=seed),
+}
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    """What to run. ``lam`` is used by both LPs; ``gamma`` by ``disc_lp`` and ``maxent``."""
+
+    mdps: tuple[str, ...]
+    demos: tuple[int, ...]
+    seeds: int = 3
+    methods: tuple[str, ...] = METHODS
+    lam: float = 0.1
+    eps: float = 0.01
+    gamma: float = 0.9
+    maxent_l2: float = 1e-3
+    weight_seeds: int = 5
+    weight_grid: int = 4
+    weight_goals: tuple[int, ...] = (1, 2)
+    weight_demos: int = 20_000
+    extra: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for name in self.mdps:
+            if name not in MDP_FACTORIES:
+                raise ValidationError(f"unknown MDP {name!r}; known: {', '.join(MDP_FACTORIES)}")
+        for m in self.methods:
+            if m not in METHODS:
+                raise ValidationError(f"unknown method {m!r}; known: {', '.join(METHODS)}")
+        if self.seeds < 1 or any(n < 1 for n in self.demos) or not self.demos:
+            raise ValidationError(
+                f"need seeds >= 1 and demos >= 1; got seeds={self.seeds}, demos={self.demos}"
+            )
+
+
+def quick_config(seeds: int = 2) -> BenchConfig:
+    """A run of a few seconds: small MDPs, two demonstration counts."""
+    return BenchConfig(
+        mdps=("gridworld5", "garnet20", "attention2x3"),
+        demos=(200, 2000),
+        seeds=seeds,
+        weight_seeds=2,
+        weight_grid=3,
+        weight_goals=(1,),
+        weight_demos=5000,
+    )
+
+
+def full_config(seeds: int = 5) -> BenchConfig:
+    """The run reported in the notes."""
+    return BenchConfig(
+        mdps=(
+            "gridworld5",
+            "gridworld10",
+            "gridworld20",
+            "objectworld10",
+            "garnet50",
+            "attention2x4",
+        ),
+        demos=(100, 300, 1000, 3000, 10000),
+        seeds=seeds,
+    )
+
+
+def _learn(
+    method: str, data: DemoData, cfg: BenchConfig
+) -> tuple[np.ndarray | None, np.ndarray | None, float]:
+    """``(learned reward or None, own policy or None, seconds)``."""
+    from mairl.irl import solve
+
+    P, pi = data.model.P, data.policy
+    n_actions, n = len(P), P[0].shape[0]
+    start = time.perf_counter()
+    if method == "avg_lp":
+        reward, policy = solve(P, pi, regularizer="l1", lam=cfg.lam, eps=cfg.eps).theta, None
+    elif method == "disc_lp":
+        reward, policy = discounted_lp_irl(P, pi, gamma=cfg.gamma, lam=cfg.lam).reward, None
+    elif method == "maxent":
+        res = maxent_irl(
+            P, data.expert.states, data.expert.actions, gamma=cfg.gamma, l2=cfg.maxent_l2
+        )
+        reward, policy = res.reward, None
+    else:
+        reward = None
+        policy = behaviour_cloning(
+            data.expert.states, data.expert.actions, n_states=n, n_actions=n_actions
+        )
+    return reward, policy, time.perf_counter() - start
+
+
+def run_cell(
+    mdp: BenchmarkMDP, expert: np.ndarray, n_demos: int, seed: int, cfg: BenchConfig
+) -> list[dict]:
+    """All methods on one sampled demonstration set; one record per method."""
+    from mairl.mdp import relative_value_iteration
+    from mairl.metrics import gain_gap, policy_match, reward_correlation
+
+    data = make_demo_data(mdp.P, expert, n_demos, seed=seed)
+    visited = data.policy >= 0
+    rows = []
+    for method in cfg.methods:
+        reward, policy, seconds = _learn(method, data, cfg)
+        if policy is None:
+            policy = relative_value_iteration(mdp.P, reward).policy
+            corr = reward_correlation(reward, mdp.reward)
+        else:
+            corr = float("nan")
+        rows.append(
+            {
+                "mdp": mdp.name,
+                "method": method,
+                "n_demos": int(n_demos),
+                "seed": int(seed),
+                "coverage": float(visited.mean()),
+                "policy_match": policy_match(policy, expert, mask=visited),
+                "gain_gap": gain_gap(mdp.P, mdp.reward, policy),
+                "reward_corr": corr,
+                "seconds": seconds,
+            }
+        )
+    return rows
+
+
+def _stats(values: Sequence[float]) -> tuple[float, float]:
+    arr = np.array([v for v in values if not math.isnan(v)])
+    if arr.size == 0:
+        return float("nan"), float("nan")
+    return float(arr.mean()), float(arr.std(ddof=1)) if arr.size > 1 else 0.0
+
+
+def summarise(rows: list[dict]) -> list[dict]:
+    """Mean and sample standard deviation over seeds per (mdp, method, n_demos)."""
+    keys = sorted(
+        {(r["mdp"], r["method"], r["n_demos"]) for r in rows},
+        key=lambda k: (k[0], k[2], METHODS.index(k[1])),
+    )
+    out = []
+    for mdp, method, n in keys:
+        group = [r for r in rows if (r["mdp"], r["method"], r["n_demos"]) == (mdp, method, n)]
+        entry = {"mdp": mdp, "method": method, "n_demos": n, "runs": len(group)}
+        for metric in ("coverage", "policy_match", "gain_gap", "reward_corr", "seconds"):
+            entry[metric], entry[metric + "_std"] = _stats([r[metric] for r in group])
+        out.append(entry)
+    return out
+
+
+def run_weights(cfg: BenchConfig) -> list[dict]:
+    """Weight recovery on planted problems, from the exact model and policy and
+    from demonstrations (estimated model, demonstrated policy)."""
+    from mairl.benchmarks.weights import recover_weights
+    from mairl.mdp import gain_of, policy_iteration
+
+    rows = []
+    for n_goals in cfg.weight_goals:
+        for seed in range(cfg.weight_seeds):
+            mdp, feats, w, _ = planted_goal_agents(
+                2, cfg.weight_grid, n_goals=n_goals, seed=1000 + seed
+            )
+            expert = policy_iteration(mdp.P, mdp.reward).policy
+            data = make_demo_data(mdp.P, expert, cfg.weight_demos, seed=seed)
+            for source, P, pi in (("exact", mdp.P, expert), ("demos", data.model.P, data.policy)):
+                rec = recover_weights(P, pi, feats, n_starts=3, seed=seed)
+                lifted = recover_weights(P, pi, feats, method="lifted")
+                best = policy_iteration(mdp.P, rec.reward).gain
+                rows.append(
+                    {
+                        "n_goals": n_goals,
+                        "seed": seed,
+                        "source": source,
+                        "planted": w.tolist(),
+                        "recovered": rec.weights.tolist(),
+                        "l1_error": float(np.abs(rec.weights - w).sum()),
+                        "expert_gain_gap": float(best - gain_of(mdp.P, expert, rec.reward)),
+                        "objective": rec.objective,
+                        "lifted_objective": lifted.objective,
+                        "seconds": rec.solve_time,
+                    }
+                )
+    return rows
+
+
+def run_benchmark(cfg: BenchConfig, *, progress: Callable[[str], None] | None = None) -> dict:
+    """Run ``cfg``; returns ``{"config", "rows", "summary", "weights"}`` (JSON-ready)."""
+    from mairl.mdp import policy_iteration
+
+    rows: list[dict] = []
+    started = time.perf_counter()
+    for name in cfg.mdps:
+        for seed in range(cfg.seeds):
+            mdp = MDP_FACTORIES[name](seed)
+            expert = policy_iteration(mdp.P, mdp.reward).policy
+            for n in cfg.demos:
+                rows.extend(run_cell(mdp, expert, n, seed, cfg))
+        if progress is not None:
+            progress(f"{name}: done after {time.perf_counter() - started:.1f} s")
+    weights = run_weights(cfg) if cfg.weight_seeds > 0 else []
+    return {
+        "config": asdict(cfg),
+        "rows": rows,
+        "summary": summarise(rows),
+        "weights": weights,
+        "total_seconds": time.perf_counter() - started,
+    }
+
+
+def _fmt(mean: float, std: float, digits: int = 3) -> str:
+    if math.isnan(mean):
+        return "n/a"
+    return f"{mean:.{digits}f} ± {std:.{digits}f}"
+
+
+def format_table(results: dict) -> str:
+    """The summary (and the weight recovery) as markdown tables."""
+    lines = [
+        "| MDP | method | demos | coverage | policy match | gain gap | reward corr | time (ms) |",
+        "|---|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for e in results["summary"]:
+        lines.append(
+            f"| {e['mdp']} | {e['method']} | {e['n_demos']} | {e['coverage']:.2f} | "
+            f"{_fmt(e['policy_match'], e['policy_match_std'], 2)} | "
+            f"{_fmt(e['gain_gap'], e['gain_gap_std'], 4)} | "
+            f"{_fmt(e['reward_corr'], e['reward_corr_std'], 2)} | "
+            f"{_fmt(1e3 * e['seconds'], 1e3 * e['seconds_std'], 1)} |"
+        )
+    if results.get("weights"):
+        lines += [
+            "",
+            "| goals per agent | source | seed | planted w | recovered w | L1 error | "
+            "expert gain gap | alternating / lifted objective |",
+            "|---:|---|---:|---|---|---:|---:|---:|",
+        ]
+        for r in results["weights"]:
+            lines.append(
+                f"| {r['n_goals']} | {r['source']} | {r['seed']} | "
+                f"{np.round(r['planted'], 3).tolist()} | {np.round(r['recovered'], 3).tolist()} | "
+                f"{r['l1_error']:.3f} | {r['expert_gain_gap']:.2e} | "
+                f"{r['objective']:.4f} / {r['lifted_objective']:.4f} |"
+            )
+    return "\n".join(lines)
+
+
+def _clean(obj: object) -> object:
+    """NaN and infinities become ``None`` (strict JSON)."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_clean(v) for v in obj]
+    return obj
+
+
+def write_json(results: dict, path: str | os.PathLike) -> None:
+    """Write ``results`` atomically (temporary file in the same folder, then rename)."""
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as fh:
+            json.dump(_clean(results), fh, indent=1, allow_nan=False)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def plot_gain_gap(results: dict, path: str | os.PathLike) -> None:
+    """Gain gap versus demonstrations (mean ± one std band over seeds), one panel per MDP."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise ImportError("plotting needs matplotlib: pip install 'mairl[plot]'") from exc
+    summary = results["summary"]
+    mdps = list(dict.fromkeys(e["mdp"] for e in summary))
+    cols = min(3, len(mdps))
+    rows = math.ceil(len(mdps) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    for ax, mdp in zip(axes.ravel(), mdps, strict=False):
+        for method in METHODS:
+            pts = [e for e in summary if e["mdp"] == mdp and e["method"] == method]
+            if not pts:
+                continue
+            x = np.array([e["n_demos"] for e in pts])
+            y = np.array([e["gain_gap"] for e in pts])
+            s = np.array([e["gain_gap_std"] for e in pts])
+            ax.plot(x, y, marker="o", label=method)
+            ax.fill_between(x, np.maximum(y - s, 0.0), y + s, alpha=0.2)
+        ax.set_xscale("log")
+        ax.set_title(mdp)
+        ax.set_xlabel("expert tuples")
+        ax.set_ylabel("gain gap")
+    for ax in axes.ravel()[len(mdps) :]:
+        ax.set_visible(False)
+    axes.ravel()[0].legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
