@@ -3,8 +3,9 @@
 Each agent ``i`` has its own local MDP (``N_i`` states, ``A_i`` actions) and its
 own local reward ``r_i``. The joint state is the tuple of local states (mixed
 radix, agent 0 most significant); a joint action is a pair ``(i, a)``: agent
-``i`` takes its local action ``a`` while every other agent ``j`` drifts with its
-*passive* dynamics, the mean of its action matrices. The controller optimises
+``i`` takes its local action ``a`` while every other agent ``j`` follows its
+*passive* dynamics: it stays put, except that with probability ``drift`` it
+makes the move of a uniformly random local action. The controller optimises
 ``sum_i w_i r_i(s_i)``. Because only one agent is served per step, the weights
 decide whom to serve, so (unlike a product of independent agents, where each
 agent's policy ignores ``w``) the expert's policy carries information on ``w``.
@@ -43,11 +44,12 @@ def attention_mdp(
     agents: Sequence[BenchmarkMDP],
     weights: object,
     *,
+    drift: float = 0.2,
     sparse: bool | None = None,
 ) -> BenchmarkMDP:
     """The joint MDP of ``agents`` under one controller (see the module docstring).
 
-    ``weights``: ``(M,)`` non-negative, summing to one. Returns a
+    ``weights``: ``(M,)`` non-negative, summing to one; ``drift`` in ``[0, 1]``. Returns a
     :class:`BenchmarkMDP` whose ``reward`` is ``sum_i w_i r_i`` ``(prod N_i,)``
     and whose metadata holds ``agent_rewards`` ``(M, prod N_i)``, ``weights``,
     ``sizes``, the joint action list ``actions`` of ``(agent, local action)`` and
@@ -64,7 +66,13 @@ def attention_mdp(
         )
     sizes = [ag.n_states for ag in agents]
     local = [_local_mats(ag.P) for ag in agents]
-    passive = [sum(ms[1:], ms[0]) * (1.0 / len(ms)) for ms in local]
+    if not 0.0 <= drift <= 1.0:
+        raise ValidationError(f"drift must be a probability in [0, 1]; got {drift!r}")
+    passive = [
+        (1.0 - drift) * sp.identity(ms[0].shape[0], format="csr")
+        + drift * sum(ms[1:], ms[0]) * (1.0 / len(ms))
+        for ms in local
+    ]
     mats, actions = [], []
     for i, ms in enumerate(local):
         for a, m in enumerate(ms):
@@ -85,6 +93,7 @@ def attention_mdp(
         "actions": actions,
         "weights": w.tolist(),
         "agents": [ag.name for ag in agents],
+        "drift": drift,
         "agent_rewards": agent_rewards,
         "agent_features": agent_features,
     }

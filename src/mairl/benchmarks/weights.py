@@ -43,6 +43,7 @@ from mairl.errors import SolverError, ValidationError
 from mairl.irl.problem import IRLProblem, build_problem
 
 METHODS = ("alternating", "lifted")
+OBJECTIVES = ("sum", "min")
 
 
 @dataclass(frozen=True)
@@ -69,12 +70,15 @@ def _margin_lp(
     *,
     eps: float,
     kappa: float,
+    objective: str,
 ) -> tuple[np.ndarray, float]:
-    """Maximise the penalised margins over ``r = basis @ x``, ``x >= 0``, each group summing to 1.
+    """Maximise the margins over ``r = basis @ x``, ``x >= 0``, each group summing to 1.
 
-    Columns ``[x (K), v (N), t (D)]``; rows ``G v - basis x = 0``, per group
-    ``sum x = 1``, and ``t_s - m_sa <= 0``, ``t_s - kappa m_sa <= 0`` for each
-    difference row. Returns ``(x, objective)``.
+    Columns ``[x (K), v (N), t]``; rows ``G v - basis x = 0``, per group
+    ``sum x = 1``, then for ``objective="sum"`` one ``t_s`` per constrained state
+    with ``t_s - m_sa <= 0`` and ``t_s - kappa m_sa <= 0``, maximising ``sum t``;
+    for ``"min"`` a single ``t`` with ``t - m_sa <= 0`` for every difference row
+    that is not identically zero, maximising ``t``. Returns ``(x, objective)``.
     """
     import highspy
 
@@ -82,14 +86,23 @@ def _margin_lp(
 
     n, k = basis.shape
     n_d = problem.constrained.size
-    n_rows_diff = problem.diff.shape[0]
-    sel = sp.csr_matrix(
-        (
-            np.ones(n_rows_diff),
-            (np.arange(n_rows_diff), np.repeat(np.arange(n_d), problem.n_actions - 1)),
-        ),
-        shape=(n_rows_diff, n_d),
-    )
+    if objective == "sum":
+        diff = problem.diff
+        rows = diff.shape[0]
+        sel = sp.csr_matrix(
+            (np.ones(rows), (np.arange(rows), np.repeat(np.arange(n_d), problem.n_actions - 1))),
+            shape=(rows, n_d),
+        )
+        margin_block = [[-diff, sel], [-kappa * diff, sel]]
+        n_t = n_d
+    else:
+        # Rows with P_pi(s) = P_a(s) have margin 0 whatever the reward; they would pin t <= 0.
+        diff = problem.diff
+        keep = np.flatnonzero(abs(diff).max(axis=1).toarray().ravel() > 1e-12)
+        diff = diff[keep]
+        margin_block = [[-diff, sp.csr_matrix(np.ones((keep.size, 1)))]]
+        n_t = 1
+    n_rows_diff = sum(b[0].shape[0] for b in margin_block)
     group_rows = sp.csr_matrix(
         (
             np.ones(sum(g.size for g in groups)),
@@ -104,21 +117,20 @@ def _margin_lp(
     z = sp.csr_matrix
     matrix = sp.bmat(
         [
-            [-z(basis), g_mat, z((n, n_d))],
-            [group_rows, z((len(groups), n)), z((len(groups), n_d))],
-            [z((n_rows_diff, k)), -problem.diff, sel],
-            [z((n_rows_diff, k)), -kappa * problem.diff, sel],
+            [-z(basis), g_mat, z((n, n_t))],
+            [group_rows, z((len(groups), n)), z((len(groups), n_t))],
+            *[[z((b[0].shape[0], k)), b[0], b[1]] for b in margin_block],
         ],
         format="csc",
     )
-    n_cols = k + n + n_d
+    n_cols = k + n + n_t
     inf = np.inf
     cost = np.zeros(n_cols)
     cost[k + n :] = -1.0
-    lower = np.concatenate([np.zeros(k), np.full(n + n_d, -inf)])
+    lower = np.concatenate([np.zeros(k), np.full(n + n_t, -inf)])
     upper = np.full(n_cols, inf)
-    row_lo = np.concatenate([np.zeros(n), np.ones(len(groups)), np.full(2 * n_rows_diff, -inf)])
-    row_hi = np.concatenate([np.zeros(n), np.ones(len(groups)), np.zeros(2 * n_rows_diff)])
+    row_lo = np.concatenate([np.zeros(n), np.ones(len(groups)), np.full(n_rows_diff, -inf)])
+    row_hi = np.concatenate([np.zeros(n), np.ones(len(groups)), np.zeros(n_rows_diff)])
     h = _new_highs()
     # Interior point + crossover: about 3x faster than simplex on these LPs (measured, N=256).
     h.setOptionValue("solver", "ipm")
@@ -183,6 +195,7 @@ def recover_weights(
     method: str = "alternating",
     eps: float = 0.01,
     kappa: float = 100.0,
+    objective: str = "sum",
     n_starts: int = 5,
     max_rounds: int = 50,
     tol: float = 1e-9,
@@ -200,6 +213,8 @@ def recover_weights(
         n_starts, max_rounds, tol: alternation from ``n_starts`` Dirichlet(1) starts
             of ``w``, stopping when a round gains less than ``tol * (1 + |objective|)``.
     """
+    if objective not in OBJECTIVES:
+        raise ValidationError(f"objective must be one of {OBJECTIVES}; got {objective!r}")
     if method not in METHODS:
         raise ValidationError(f"method must be one of {METHODS}; got {method!r}")
     if not kappa >= 1.0:
@@ -215,7 +230,7 @@ def recover_weights(
     m = len(phis)
     offsets = np.concatenate([[0], np.cumsum(sizes)])
     agent_groups = [np.arange(offsets[i], offsets[i + 1]) for i in range(m)]
-    lp = dict(eps=eps, kappa=kappa)
+    lp = dict(eps=eps, kappa=kappa, objective=objective)
 
     if method == "lifted":
         beta, obj = _margin_lp(problem, np.hstack(phis), [np.arange(offsets[-1])], **lp)
