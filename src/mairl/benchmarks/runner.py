@@ -207,8 +207,8 @@ def run_weights(cfg: BenchConfig) -> list[dict]:
             expert = policy_iteration(mdp.P, mdp.reward).policy
             data = make_demo_data(mdp.P, expert, cfg.weight_demos, seed=seed)
             for source, P, pi in (("exact", mdp.P, expert), ("demos", data.model.P, data.policy)):
-                rec = recover_weights(P, pi, feats, n_starts=3, seed=seed)
-                lifted = recover_weights(P, pi, feats, method="lifted")
+                rec = recover_weights(P, pi, feats, method="lifted")
+                alt = recover_weights(P, pi, feats, method="alternating", n_starts=3, seed=seed)
                 best = policy_iteration(mdp.P, rec.reward).gain
                 rows.append(
                     {
@@ -220,8 +220,10 @@ def run_weights(cfg: BenchConfig) -> list[dict]:
                         "l1_error": float(np.abs(rec.weights - w).sum()),
                         "expert_gain_gap": float(best - gain_of(mdp.P, expert, rec.reward)),
                         "objective": rec.objective,
-                        "lifted_objective": lifted.objective,
                         "seconds": rec.solve_time,
+                        "alternating_objective": alt.objective,
+                        "alternating_l1_error": float(np.abs(alt.weights - w).sum()),
+                        "alternating_seconds": alt.solve_time,
                     }
                 )
     return rows
@@ -275,15 +277,16 @@ def format_table(results: dict) -> str:
         lines += [
             "",
             "| goals per agent | source | seed | planted w | recovered w | L1 error | "
-            "expert gain gap | alternating / lifted objective |",
-            "|---:|---|---:|---|---|---:|---:|---:|",
+            "expert gain gap | lifted objective | alternating objective (L1 error) |",
+            "|---:|---|---:|---|---|---:|---:|---:|---:|",
         ]
         for r in results["weights"]:
             lines.append(
                 f"| {r['n_goals']} | {r['source']} | {r['seed']} | "
                 f"{np.round(r['planted'], 3).tolist()} | {np.round(r['recovered'], 3).tolist()} | "
                 f"{r['l1_error']:.3f} | {r['expert_gain_gap']:.2e} | "
-                f"{r['objective']:.4f} / {r['lifted_objective']:.4f} |"
+                f"{r['objective']:.4f} | {r['alternating_objective']:.4f} "
+                f"({r['alternating_l1_error']:.3f}) |"
             )
     return "\n".join(lines)
 

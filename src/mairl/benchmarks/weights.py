@@ -192,7 +192,7 @@ def recover_weights(
     policy: object,
     features: Sequence[object],
     *,
-    method: str = "alternating",
+    method: str = "lifted",
     eps: float = 0.01,
     kappa: float = 100.0,
     objective: str = "sum",
@@ -207,7 +207,10 @@ def recover_weights(
         P: transitions of the joint MDP, ``(A, N, N)`` or a list of CSR.
         policy: ``(N,)`` demonstrated joint actions, ``-1`` where unknown.
         features: ``M`` arrays ``(N, K_i)`` (or ``(N,)`` for a known reward).
-        method: ``"alternating"`` or ``"lifted"``.
+        method: ``"lifted"`` (default: exact for this family, one LP) or
+            ``"alternating"`` (the general bilinear scheme; a local method).
+        objective: ``"sum"`` (sum over states of the penalised minimum margin, as in
+            eq. 18) or ``"min"`` (the smallest margin over all non-trivial rows).
         eps: conditioning of ``G`` as in :func:`mairl.irl.solve`.
         kappa: weight of margin violations, ``>= 1``.
         n_starts, max_rounds, tol: alternation from ``n_starts`` Dirichlet(1) starts

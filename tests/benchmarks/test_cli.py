@@ -1,0 +1,32 @@
+import argparse
+import json
+import time
+
+from mairl.benchmarks.cli import add_bench_parser
+
+
+def _parser():
+    parser = argparse.ArgumentParser(prog="mairl")
+    add_bench_parser(parser.add_subparsers(dest="command"))
+    return parser
+
+
+def test_bench_irl_quick_prints_table_within_a_minute(tmp_path, capsys):
+    args = _parser().parse_args(["bench", "irl", "--quick", "--out", str(tmp_path)])
+    start = time.perf_counter()
+    assert args.func(args) == 0
+    elapsed = time.perf_counter() - start
+    out = capsys.readouterr().out
+    assert elapsed < 60
+    assert "| MDP | method | demos |" in out
+    for method in ("avg_lp", "disc_lp", "maxent", "bc"):
+        assert f"| {method} |" in out
+    data = json.loads((tmp_path / "results.json").read_text())
+    assert {"rows", "summary", "weights", "config"} <= set(data)
+    assert len(data["rows"]) == 3 * 2 * 2 * 4  # MDPs x seeds x demo counts x methods
+    assert (tmp_path / "gain_gap.png").stat().st_size > 0
+
+
+def test_bench_parser_options():
+    args = _parser().parse_args(["bench", "irl", "--seeds", "3", "--no-plot"])
+    assert args.seeds == 3 and args.no_plot and not args.quick and args.out is None
