@@ -16,6 +16,8 @@ Measured on the true MDP: the policy match with the expert on the visited
 states, the gain gap ``rho* - rho(pi_hat)`` of the policy optimal for the
 learned reward (for ``bc``, of its own policy), the reward correlation with
 the true reward (NaN for ``bc`` or a constant reward) and the method's time.
+A solver failure (``SolverError``) is recorded as a failed run (NaN metrics),
+counted in the table's last column and left out of the means.
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ from mairl.benchmarks.baselines import behaviour_cloning, discounted_lp_irl, max
 from mairl.benchmarks.demos import DemoData, make_demo_data
 from mairl.benchmarks.mdps import BenchmarkMDP, garnet, gridworld, objectworld
 from mairl.benchmarks.multiagent import multiagent_gridworld, planted_goal_agents
-from mairl.errors import ValidationError
+from mairl.errors import SolverError, ValidationError
 
 METHODS = ("avg_lp", "disc_lp", "maxent", "bc")
 
@@ -146,8 +148,31 @@ def run_cell(
     data = make_demo_data(mdp.P, expert, n_demos, seed=seed)
     visited = data.policy >= 0
     rows = []
+    nan = float("nan")
     for method in cfg.methods:
-        reward, policy, seconds = _learn(method, data, cfg)
+        base = {
+            "mdp": mdp.name,
+            "method": method,
+            "n_demos": int(n_demos),
+            "seed": int(seed),
+            "coverage": float(visited.mean()),
+        }
+        try:
+            reward, policy, seconds = _learn(method, data, cfg)
+        except SolverError as exc:
+            # Reported, not hidden: the cell counts as a failure of the method.
+            rows.append(
+                {
+                    **base,
+                    "policy_match": nan,
+                    "gain_gap": nan,
+                    "reward_corr": nan,
+                    "seconds": nan,
+                    "failed": True,
+                    "status": exc.status,
+                }
+            )
+            continue
         if policy is None:
             policy = relative_value_iteration(mdp.P, reward).policy
             corr = reward_correlation(reward, mdp.reward)
@@ -155,15 +180,13 @@ def run_cell(
             corr = float("nan")
         rows.append(
             {
-                "mdp": mdp.name,
-                "method": method,
-                "n_demos": int(n_demos),
-                "seed": int(seed),
-                "coverage": float(visited.mean()),
+                **base,
                 "policy_match": policy_match(policy, expert, mask=visited),
                 "gain_gap": gain_gap(mdp.P, mdp.reward, policy),
                 "reward_corr": corr,
                 "seconds": seconds,
+                "failed": False,
+                "status": "ok",
             }
         )
     return rows
@@ -185,7 +208,13 @@ def summarise(rows: list[dict]) -> list[dict]:
     out = []
     for mdp, method, n in keys:
         group = [r for r in rows if (r["mdp"], r["method"], r["n_demos"]) == (mdp, method, n)]
-        entry = {"mdp": mdp, "method": method, "n_demos": n, "runs": len(group)}
+        entry = {
+            "mdp": mdp,
+            "method": method,
+            "n_demos": n,
+            "runs": len(group),
+            "failures": sum(bool(r.get("failed")) for r in group),
+        }
         for metric in ("coverage", "policy_match", "gain_gap", "reward_corr", "seconds"):
             entry[metric], entry[metric + "_std"] = _stats([r[metric] for r in group])
         out.append(entry)
@@ -207,8 +236,21 @@ def run_weights(cfg: BenchConfig) -> list[dict]:
             expert = policy_iteration(mdp.P, mdp.reward).policy
             data = make_demo_data(mdp.P, expert, cfg.weight_demos, seed=seed)
             for source, P, pi in (("exact", mdp.P, expert), ("demos", data.model.P, data.policy)):
-                rec = recover_weights(P, pi, feats, method="lifted")
-                alt = recover_weights(P, pi, feats, method="alternating", n_starts=3, seed=seed)
+                try:
+                    rec = recover_weights(P, pi, feats, method="lifted")
+                    alt = recover_weights(P, pi, feats, method="alternating", n_starts=3, seed=seed)
+                except SolverError as exc:
+                    rows.append(
+                        {
+                            "n_goals": n_goals,
+                            "seed": seed,
+                            "source": source,
+                            "planted": w.tolist(),
+                            "failed": True,
+                            "status": exc.status,
+                        }
+                    )
+                    continue
                 best = policy_iteration(mdp.P, rec.reward).gain
                 rows.append(
                     {
@@ -262,8 +304,9 @@ def _fmt(mean: float, std: float, digits: int = 3) -> str:
 def format_table(results: dict) -> str:
     """The summary (and the weight recovery) as markdown tables."""
     lines = [
-        "| MDP | method | demos | coverage | policy match | gain gap | reward corr | time (ms) |",
-        "|---|---|---:|---:|---:|---:|---:|---:|",
+        "| MDP | method | demos | coverage | policy match | gain gap | reward corr | time (ms) "
+        "| failed |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for e in results["summary"]:
         lines.append(
@@ -271,7 +314,8 @@ def format_table(results: dict) -> str:
             f"{_fmt(e['policy_match'], e['policy_match_std'], 2)} | "
             f"{_fmt(e['gain_gap'], e['gain_gap_std'], 4)} | "
             f"{_fmt(e['reward_corr'], e['reward_corr_std'], 2)} | "
-            f"{_fmt(1e3 * e['seconds'], 1e3 * e['seconds_std'], 1)} |"
+            f"{_fmt(1e3 * e['seconds'], 1e3 * e['seconds_std'], 1)} | "
+            f"{e['failures']}/{e['runs']} |"
         )
     if results.get("weights"):
         lines += [
@@ -281,6 +325,13 @@ def format_table(results: dict) -> str:
             "|---:|---|---:|---|---|---:|---:|---:|---:|",
         ]
         for r in results["weights"]:
+            if r.get("failed"):
+                lines.append(
+                    f"| {r['n_goals']} | {r['source']} | {r['seed']} | "
+                    f"{np.round(r['planted'], 3).tolist()} | solver failed: "
+                    f"{r['status']} | | | | |"
+                )
+                continue
             lines.append(
                 f"| {r['n_goals']} | {r['source']} | {r['seed']} | "
                 f"{np.round(r['planted'], 3).tolist()} | {np.round(r['recovered'], 3).tolist()} | "

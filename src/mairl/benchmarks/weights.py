@@ -233,10 +233,12 @@ def recover_weights(
     m = len(phis)
     offsets = np.concatenate([[0], np.cumsum(sizes)])
     agent_groups = [np.arange(offsets[i], offsets[i + 1]) for i in range(m)]
-    lp = dict(eps=eps, kappa=kappa, objective=objective)
+
+    def solve_lp(basis: np.ndarray, groups: Sequence[np.ndarray]) -> tuple[np.ndarray, float]:
+        return _margin_lp(problem, basis, groups, eps=eps, kappa=kappa, objective=objective)
 
     if method == "lifted":
-        beta, obj = _margin_lp(problem, np.hstack(phis), [np.arange(offsets[-1])], **lp)
+        beta, obj = solve_lp(np.hstack(phis), [np.arange(offsets[-1])])
         w, alphas = _split_beta(beta, sizes)
         return _result(phis, w, alphas, obj, [obj], 1, started, method)
 
@@ -247,12 +249,10 @@ def recover_weights(
         w = rng.dirichlet(np.ones(m))
         obj = -np.inf
         for _ in range(max_rounds):
-            x, _ = _margin_lp(
-                problem, np.hstack([w[i] * phis[i] for i in range(m)]), agent_groups, **lp
-            )
+            x, _ = solve_lp(np.hstack([w[i] * phis[i] for i in range(m)]), agent_groups)
             alphas = [x[g] / max(x[g].sum(), 1e-300) for g in agent_groups]
             columns = np.stack([phis[i] @ alphas[i] for i in range(m)], axis=1)
-            w, new_obj = _margin_lp(problem, columns, [np.arange(m)], **lp)
+            w, new_obj = solve_lp(columns, [np.arange(m)])
             w = w / w.sum()
             solves += 2
             gained = new_obj - obj
