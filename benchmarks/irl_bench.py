@@ -6,11 +6,17 @@
 
 from __future__ import annotations
 
-import argparse
 import os
-import sys
 
-from mairl.benchmarks.runner import (
+# Single-threaded BLAS: the solves here are small, and on a shared 2-core machine
+# threaded BLAS oversubscribes (measured: a 100 x 100 solve took 0.16 s instead of 1 ms).
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import argparse  # noqa: E402
+import sys  # noqa: E402
+
+from mairl.benchmarks.runner import (  # noqa: E402
     format_table,
     full_config,
     plot_gain_gap,

@@ -57,29 +57,53 @@ def _logsumexp_rows(q: np.ndarray) -> np.ndarray:
     return top + np.log(np.exp(q - top[:, None]).sum(axis=1))
 
 
+def _soft_policy_matrix(P: Transitions, pi: np.ndarray) -> np.ndarray | sp.spmatrix:
+    """``P_pi = sum_a diag(pi[:, a]) P_a`` for a stochastic policy ``(N, A)``."""
+    if is_sparse(P):
+        return sum(sp.diags(pi[:, a]) @ P[a] for a in range(pi.shape[1]))
+    return np.einsum("sa,asn->sn", pi, P)
+
+
+def _solve_shifted(p_pi, gamma: float, rhs: np.ndarray, *, transpose: bool = False) -> np.ndarray:
+    """Solve ``(I - gamma P_pi) x = rhs`` (or its transpose)."""
+    n = rhs.size
+    if sp.issparse(p_pi):
+        a = sp.csc_matrix(sp.identity(n) - gamma * p_pi)
+        return np.asarray(spla.spsolve(a.T if transpose else a, rhs)).ravel()
+    a = np.eye(n) - gamma * p_pi
+    return np.linalg.solve(a.T if transpose else a, rhs)
+
+
 def soft_value_iteration(
     P: Transitions,
     reward: np.ndarray,
     *,
     gamma: float,
     tol: float = 1e-10,
-    max_iter: int = 100_000,
+    max_iter: int = 10_000,
     v0: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Soft values ``V (N,)`` and ``Q (N, A)`` of a state reward ``(N,)``.
 
-    Iterates the soft Bellman operator (a ``gamma``-contraction in the sup norm)
-    from ``v0`` until successive values differ by less than ``tol``.
+    Solves the soft Bellman equations by soft policy iteration (Newton's method
+    on them): evaluate the softmax policy of the current ``Q`` exactly,
+    ``(I - gamma P_pi) V = r + H(pi)`` with ``H`` the policy's entropy, then
+    recompute ``Q``; it improves monotonically and converges quadratically,
+    in a handful of linear solves instead of hundreds of Bellman sweeps.
+    Stops when successive values differ by less than ``tol`` (sup norm).
     """
     _, n = shape_of(P)
     v = np.zeros(n) if v0 is None else np.array(v0, dtype=np.float64)
     for _ in range(max_iter):
         q = reward[:, None] + gamma * expected_next(P, v)
-        v_new = _logsumexp_rows(q)
-        if np.max(np.abs(v_new - v)) < tol:
-            v = v_new
-            break
+        log_pi = q - _logsumexp_rows(q)[:, None]
+        pi = np.exp(log_pi)
+        entropy = -np.sum(pi * log_pi, axis=1)
+        v_new = _solve_shifted(_soft_policy_matrix(P, pi), gamma, reward + entropy)
+        done = np.max(np.abs(v_new - v)) < tol
         v = v_new
+        if done:
+            break
     q = reward[:, None] + gamma * expected_next(P, v)
     return _logsumexp_rows(q), q
 
@@ -119,15 +143,8 @@ class _Model:
         log_pi = q - v[:, None]
         ll = float(np.sum(self.counts * log_pi)) / self.total
         pi = np.exp(log_pi)
-        n_actions, n = shape_of(self.P)
-        if is_sparse(self.P):
-            p_pi = sum(sp.diags(pi[:, a]) @ self.P[a] for a in range(n_actions))
-            mu = spla.spsolve(
-                sp.csc_matrix(sp.identity(n) - self.gamma * p_pi).T, self.u - self.gamma * self.w
-            )
-        else:
-            p_pi = np.einsum("sa,asn->sn", pi, self.P)
-            mu = np.linalg.solve((np.eye(n) - self.gamma * p_pi).T, self.u - self.gamma * self.w)
+        p_pi = _soft_policy_matrix(self.P, pi)
+        mu = _solve_shifted(p_pi, self.gamma, self.u - self.gamma * self.w, transpose=True)
         grad_r = (self.u - np.asarray(mu).ravel()) / self.total
         value = ll - 0.5 * self.l2 * float(alpha @ alpha)
         return value, self.features.T @ grad_r - self.l2 * alpha, pi
