@@ -156,6 +156,13 @@ def _margin_lp(
     h.run()
     status = h.getModelStatus()
     if status != highspy.HighsModelStatus.kOptimal:
+        # The program is feasible by construction (t is free), so a non-optimal IPM status
+        # is numerical; dual simplex from scratch is the fallback (seen once in 20 runs).
+        h.setOptionValue("solver", "simplex")
+        h.clearSolver()
+        h.run()
+        status = h.getModelStatus()
+    if status != highspy.HighsModelStatus.kOptimal:
         name = h.modelStatusToString(status)
         raise SolverError(f"HiGHS did not solve the weight LP: status {name!r}", status=name)
     x = np.asarray(h.getSolution().col_value)
