@@ -361,6 +361,7 @@ def write_json(results: dict, path: str | os.PathLike) -> None:
     try:
         with os.fdopen(fd, "w") as fh:
             json.dump(_clean(results), fh, indent=1, allow_nan=False)
+        os.chmod(tmp, 0o644)  # mkstemp creates 0600; results are meant to be shared
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
