@@ -37,6 +37,7 @@ def run_example(
     *,
     seed: int = 0,
     regularizer: str = "l1",
+    lam: float = 0.1,
     n_states: int = 20,
     n_actions: int = 4,
     n_demos: int = 5_000,
@@ -58,7 +59,9 @@ def run_example(
     model = estimate_transitions(*tuples, n_states=n_states, n_actions=n_actions)
     pi_demo = expert_policy(demo[0], demo[1], n_states=n_states, n_actions=n_actions)
 
-    result = solve(model.P, pi_demo, regularizer=regularizer)
+    # lam = 1 (the solver's default) already outweighs every margin here and returns
+    # theta = 0; 0.1 leaves room for a reward that separates the expert's actions.
+    result = solve(model.P, pi_demo, regularizer=regularizer, lam=lam)
     learned = relative_value_iteration(P, result.theta)
     visited = pi_demo >= 0
     match = policy_match(learned.policy, expert.policy, mask=visited)
@@ -67,8 +70,8 @@ def run_example(
         f"mairl example: random MDP with {n_states} states, {n_actions} actions, seed {seed}",
         f"  demonstrations: {n_demos} expert + {n_explore} exploratory (s, a, s') tuples",
         f"  expert's gain on the planted reward: {expert.gain:.4f}",
-        f"  IRL ({regularizer}): status {result.status}, objective {result.objective:.6f}, "
-        f"solved in {result.solve_time * 1e3:.1f} ms",
+        f"  IRL ({regularizer}, lam {lam:g}): status {result.status}, "
+        f"objective {result.objective:.6f}, solved in {result.solve_time * 1e3:.1f} ms",
         "  recovered reward theta: " + np.array2string(result.theta, precision=3),
         f"  policy match with the expert on {int(visited.sum())} visited states: {match:.3f}",
         f"  gain gap of the learned reward's optimal policy: {gap:.2e}",
