@@ -7,7 +7,7 @@ exit with status 2 and a message that names the bad value; a solver failure
 exits with status 1.
 
 Commands: ``example``, ``simulate``, ``demonstrate``, ``irl``, ``train``,
-``evaluate``, ``reproduce``.
+``evaluate``, ``reproduce`` and ``bench`` (from :mod:`mairl.benchmarks.cli`).
 """
 
 from __future__ import annotations
@@ -431,6 +431,10 @@ def build_parser() -> argparse.ArgumentParser:
     _opt(rep, "--temperature", positive_float, None, "learner's temperature (default 0.002)")
     _opt(rep, "--executor", EXECUTORS, None, "how the IRL programs run (default serial)")
     rep.set_defaults(func=_cmd_reproduce)
+
+    from mairl.benchmarks.cli import add_bench_parser  # argparse only: a cheap import
+
+    add_bench_parser(sub)  # ``mairl bench irl`` (owned by mairl.benchmarks)
     return parser
 
 

@@ -13,7 +13,7 @@ from mairl.data import read_demonstrations
 from mairl.experiments.rewards import load_rewards
 from mairl.experiments.training import load_learner
 
-COMMANDS = ["example", "simulate", "demonstrate", "irl", "train", "evaluate", "reproduce"]
+COMMANDS = ["example", "simulate", "demonstrate", "irl", "train", "evaluate", "reproduce", "bench"]
 
 
 @pytest.fixture(scope="module")
