@@ -53,8 +53,8 @@ def _fig2_findings(fig2: Mapping[str, Any]) -> list[str]:
         for f in fig2.get("failed", [])
     ]
     notes = (
-        ["Programs that failed and were left out of Figure 2 (no second solver installed; "
-         "pip install cvxpy clarabel): " + "; ".join(failed) + "."]
+        ["Programs that neither HiGHS nor Clarabel solved, left out of Figure 2: "
+         + "; ".join(failed) + "."]
         if failed else []
     )  # fmt: skip
     if not regs:

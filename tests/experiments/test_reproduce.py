@@ -150,7 +150,6 @@ def test_without_matplotlib_the_report_is_still_written(tmp_path, monkeypatch, c
 
 
 def test_failed_programs_without_a_second_solver_are_reported(monkeypatch):
-    import mairl.experiments.rewards as rewards_mod
     import mairl.irl
 
     real = mairl.irl.solve_per_agent
@@ -161,7 +160,6 @@ def test_failed_programs_without_a_second_solver_are_reported(monkeypatch):
         raise mairl.irl.PerAgentSolveError({}, {a: "SolverError: Solve error" for a in problems})
 
     monkeypatch.setattr(mairl.irl, "solve_per_agent", failing)
-    monkeypatch.setattr(rewards_mod, "_have_cvxpy", lambda: False)
     results = run(_tiny())
     fig2 = results["fig2"]
     assert "l2" not in fig2["regularizers"] and "linf" in fig2["regularizers"]

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import mairl.irl
 from mairl.data import from_columns
 from mairl.experiments.rewards import learn_rewards, load_rewards, save_rewards
 from mairl.irl import solve
@@ -75,18 +74,8 @@ def test_save_load_round_trip(tmp_path):
         load_rewards(tmp_path / "junk.npz")
 
 
-def test_failed_highs_solve_falls_back_to_the_dense_solver(monkeypatch):
-    pytest.importorskip("cvxpy")
+def test_rewards_record_the_solver_of_each_agent():
     demos, _ = _demos(n=600)
-    expected = learn_rewards(demos, regularizer="l2", lam=0.1)
-    real = mairl.irl.solve_per_agent
-
-    def failing(problems, **kwargs):
-        results = real(problems, **kwargs)
-        failures = {"S2": "SolverError: HiGHS did not reach an optimal solution"}
-        raise mairl.irl.PerAgentSolveError({"S1": results["S1"]}, failures)
-
-    monkeypatch.setattr(mairl.irl, "solve_per_agent", failing)
     got = learn_rewards(demos, regularizer="l2", lam=0.1)
-    assert list(got.meta["solver_fallback"]) == ["S2"]
-    assert got.objective[1] == pytest.approx(expected.objective[1], rel=1e-4, abs=1e-6)
+    assert set(got.meta["solver"]) == set(got.agents)
+    assert all(v.startswith(("highs", "clarabel")) for v in got.meta["solver"].values())

@@ -219,7 +219,7 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
                     try:
                         by_reg[reg].append(learn_rewards(d, regularizer=reg, **irl_kw))
                     except PerAgentSolveError as exc:
-                        # no second solver available: leave this seed out, and say so
+                        # neither HiGHS nor Clarabel solved it: leave this seed out, and say so
                         reasons = {str(a): m for a, m in exc.failures.items()}
                         failed.append(
                             {"regularizer": reg, "seed": demo_seeds[k], "failures": reasons}

@@ -80,17 +80,16 @@ def learn_rewards(
     prior: float = 0.0,
     unseen: str = "pool",
     executor: str = "serial",
-    time_limit: float | None = 5.0,
 ) -> LearnedRewards:
     """Estimate models and solve the per-agent IRL programs.
 
     ``examples``: keep only the first ``examples`` tuples of every agent (in episode
     and step order, both sources) before estimating; ``None`` uses all.
-    ``time_limit``: seconds HiGHS may spend on one agent's program. An agent whose
-    HiGHS solve fails (or hits the limit) is re-solved with the independent dense
-    formulation when cvxpy is installed (recorded in ``meta["solver_fallback"]``).
+    ``meta["solver"]`` records which backend solved each agent's program (HiGHS, or
+    Clarabel where HiGHS failed; see :func:`mairl.irl.solve`). A program no solver
+    could solve raises :class:`mairl.irl.PerAgentSolveError`.
     """
-    from mairl.irl import PerAgentSolveError, solve, solve_per_agent
+    from mairl.irl import solve_per_agent
 
     if examples is not None:
         demos = demos.first(examples)
@@ -101,23 +100,7 @@ def learn_rewards(
     problems: dict[Any, tuple[np.ndarray, np.ndarray]] = {
         agent: (P, pi) for agent, (P, pi, _) in models.items()
     }
-    fallback: dict[str, str] = {}
-    # the LPs take milliseconds; a wall-clock limit stops the rare QP that stalls
-    highs = {"time_limit": float(time_limit)} if time_limit is not None else None
-    try:
-        results = solve_per_agent(problems, executor=executor, options=highs, **options)
-    except PerAgentSolveError as exc:
-        results = dict(exc.results)
-        # HiGHS's QP solver can stop with "Solve error" or stall on some L2 programs; the
-        # independent dense formulation (cvxpy + Clarabel, the test extra) is a
-        # correct second opinion for these small problems. Without it, re-raise.
-        if not _have_cvxpy():
-            raise
-        for agent in exc.failures:
-            P, pi = problems[agent]
-            results[agent] = solve(P, pi, solver="cvxpy", **options)
-            fallback[str(agent)] = f"cvxpy after HiGHS failed: {exc.failures[agent]}"
-        results = {a: results[a] for a in problems}
+    results = solve_per_agent(problems, executor=executor, **options)
     agents = tuple(models)
     meta = {
         "schema": SCHEMA,
@@ -137,7 +120,7 @@ def learn_rewards(
         "unseen": unseen,
         "status": {a: results[a].status for a in agents},
         "solve_seconds": {a: results[a].solve_time for a in agents},
-        "solver_fallback": fallback,
+        "solver": {a: results[a].solver for a in agents},
     }
     return LearnedRewards(
         agents=agents,
@@ -148,12 +131,6 @@ def learn_rewards(
         objective=np.array([results[a].objective for a in agents]),
         meta=meta,
     )
-
-
-def _have_cvxpy() -> bool:
-    import importlib.util
-
-    return importlib.util.find_spec("cvxpy") is not None
 
 
 def _paths(path: str | os.PathLike[str]) -> tuple[Path, Path]:

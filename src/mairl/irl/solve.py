@@ -30,6 +30,8 @@ class IRLResult:
         solve_time: wall-clock seconds, model building included.
         iterations: solver iterations (simplex + ipm + qp).
         regularizer, lam, eps, theta_max: the options used.
+        solver: the backend that produced the solution; ``"clarabel (after HiGHS: ...)"``
+            when HiGHS failed and the same sparse program was re-solved by Clarabel.
     """
 
     theta: np.ndarray
@@ -44,6 +46,7 @@ class IRLResult:
     lam: float
     eps: float
     theta_max: float
+    solver: str = "highs"
 
 
 @dataclass(frozen=True)
@@ -139,17 +142,17 @@ def _solve_any(
     backend = _validate_solver(solver)
     problem = build_problem(P, policy)
     if backend in ("highs", "clarabel"):
-        from mairl.irl.highs_backend import build_program, solve_program
+        from mairl.irl.highs_backend import build_program
 
         program = build_program(
             problem, regularizer=reg, lam=lam_f, eps=eps_f, theta_max=tmax, weights=weights
         )
         if backend == "highs":
-            sol = solve_program(program, options)
+            sol, used = _solve_highs_then_clarabel(program, options)
         else:
             from mairl.irl.clarabel_backend import solve_program_clarabel
 
-            sol = solve_program_clarabel(program, options)
+            sol, used = solve_program_clarabel(program, options), "clarabel"
         lay = program.layout
         theta, v = lay.theta(sol.x), lay.values(sol.x)
         comps = lay.components(sol.x) if weights is not None else None
@@ -169,6 +172,7 @@ def _solve_any(
         )
         theta, v, comps = ref.theta, ref.v, ref.components
         obj, status, iters = ref.objective, ref.status, ref.iterations
+        used = "cvxpy"
     fields = _finish(
         problem,
         theta,
@@ -182,7 +186,44 @@ def _solve_any(
         eps=eps_f,
         theta_max=tmax,
     )
+    fields["solver"] = used
     return fields, comps
+
+
+# HiGHS' QP solver may stall on some L2 programs; bound it so the fallback gets its turn.
+QP_TIME_LIMIT = 10.0
+
+
+def _solve_highs_then_clarabel(program, options):  # type: ignore[no-untyped-def]
+    """Solve with HiGHS; if it does not report optimal, re-solve the same sparse program
+    with Clarabel (an interior-point method), and say so in the returned solver name.
+
+    HiGHS' QP solver stops with "Solve error" on some well-posed L2 programs from
+    estimated traffic models (and rarely the LP simplex does on large ones); Clarabel
+    solves those in milliseconds. A problem neither solves is a ``SolverError`` naming both.
+    A limit the caller set (``time_limit``, ``simplex_iteration_limit``, ...) is respected.
+    """
+    from mairl.errors import SolverError
+    from mairl.irl.clarabel_backend import solve_program_clarabel
+    from mairl.irl.highs_backend import solve_program
+
+    opts = dict(options or {})
+    if program.hessian is not None:
+        opts.setdefault("time_limit", QP_TIME_LIMIT)
+    user_limits = any("limit" in str(key) for key in (options or {}))
+    try:
+        return solve_program(program, opts), "highs"
+    except SolverError as first:
+        if user_limits and "limit" in first.status.lower():
+            raise  # the caller asked HiGHS to stop there
+        try:
+            sol = solve_program_clarabel(program, None)
+        except SolverError as second:
+            raise SolverError(
+                f"{first} (status {first.status!r}); Clarabel on the same program: {second}",
+                status=first.status,
+            ) from second
+        return sol, f"clarabel (after HiGHS: {first.status})"
 
 
 def solve(
