@@ -123,8 +123,8 @@ def bench_sumo(rows: int, cols: int, *, steps: int, warmup: int) -> dict[str, An
             [sys.executable, str(home / "tools" / "randomTrips.py"), "-n", str(net), "-o",
              str(trips), "--fringe-factor", "max", "--period", f"{1.0 / total_rate:.6f}",
              "--begin", "0", "--end", str(warmup + steps), "--seed", "1", "--validate",
-             "--min-distance", "100"],
-            check=True, capture_output=True,
+             "--min-distance", "100", "--route-file", str(Path(tmp) / "routes.rou.xml")],
+            check=True, capture_output=True, cwd=tmp,
         )  # fmt: skip
         libsumo.start(["sumo", "-n", str(net), "-r", str(trips), "--no-step-log", "true",
                        "--no-warnings", "true", "--step-length", "1"])  # fmt: skip
