@@ -5,11 +5,15 @@ from __future__ import annotations
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from mairl.errors import ValidationError
 from mairl.irl.problem import IRLProblem, build_problem, regularizer_value, validate_options
+
+if TYPE_CHECKING:
+    from mairl.irl.highs_backend import ProgramSolution, SparseProgram
 
 SOLVERS = ("highs", "clarabel", "cvxpy")
 
@@ -194,7 +198,9 @@ def _solve_any(
 QP_TIME_LIMIT = 10.0
 
 
-def _solve_highs_then_clarabel(program, options):  # type: ignore[no-untyped-def]
+def _solve_highs_then_clarabel(
+    program: SparseProgram, options: Mapping[str, object] | None
+) -> tuple[ProgramSolution, str]:
     """Solve with HiGHS; if it does not report optimal, re-solve the same sparse program
     with Clarabel (an interior-point method), and say so in the returned solver name.
 

@@ -7,13 +7,35 @@ registers nothing.
 
 from __future__ import annotations
 
-from mairl.envs.traffic.config import GridConfig, make_config
-from mairl.envs.traffic.gym_envs import IntersectionEnv, TrafficGridEnv
-from mairl.envs.traffic.network import TrafficNetwork, build_network
-from mairl.envs.traffic.parallel import TrafficParallelEnv, parallel_env
-from mairl.envs.traffic.render import record_episode_gif, render_frame, save_gif
-from mairl.envs.traffic.rewards import REWARDS
-from mairl.envs.traffic.sim import TrafficSim
+import importlib
+from typing import Any
+
+# Public names and the submodule each lives in; loaded on first use (PEP 562) so that
+# `from mairl.envs.traffic.state_codec import ...` does not pull in Numba and the front ends.
+_LAZY = {
+    "GridConfig": "config",
+    "make_config": "config",
+    "IntersectionEnv": "gym_envs",
+    "TrafficGridEnv": "gym_envs",
+    "TrafficNetwork": "network",
+    "build_network": "network",
+    "TrafficParallelEnv": "parallel",
+    "parallel_env": "parallel",
+    "record_episode_gif": "render",
+    "render_frame": "render",
+    "save_gif": "render",
+    "REWARDS": "rewards",
+    "TrafficSim": "sim",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        value = getattr(importlib.import_module(f"{__name__}.{_LAZY[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 ENV_IDS = ("mairl/Intersection-v0", "mairl/TrafficGrid-v0")
 
