@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-import os
 from collections.abc import Hashable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -13,8 +11,13 @@ import scipy.sparse as sp
 
 from mairl.errors import MairlError, ValidationError
 from mairl.irl.solve import IRLResult, solve
-
-EXECUTORS = ("serial", "process")
+from mairl.parallel.executors import (
+    EXECUTOR_NAMES,
+    Executor,
+    TaskFailures,
+    _chunks,  # noqa: F401  (re-exported: the chunking rule lives with the executors)
+    get_executor,
+)
 
 
 class PerAgentSolveError(MairlError):
@@ -37,18 +40,11 @@ class PerAgentSolveError(MairlError):
         self.failures = failures
 
 
-def _solve_chunk(
-    chunk: list[tuple[Hashable, Any, Any]], kwargs: dict[str, Any]
-) -> list[tuple[Hashable, IRLResult | None, str | None]]:
-    """Solve several agents in one task so a pool pays one pickle per chunk, not per agent."""
-    out: list[tuple[Hashable, IRLResult | None, str | None]] = []
-    for agent, P, policy in chunk:
-        try:
-            model = P.expand() if isinstance(P, _StackedRows) else P
-            out.append((agent, solve(model, policy, **kwargs), None))
-        except Exception as exc:  # reported per agent, never lost
-            out.append((agent, None, f"{type(exc).__name__}: {exc}"))
-    return out
+def _solve_one(item: tuple[Any, Any], kwargs: dict[str, Any]) -> IRLResult:
+    """One agent's program (a module-level function, so every executor can ship it)."""
+    P, policy = item
+    model = P.expand() if isinstance(P, _StackedRows) else P
+    return solve(model, policy, **kwargs)
 
 
 @dataclass(frozen=True)
@@ -71,27 +67,26 @@ def _compact(P: Any) -> Any:
     return P
 
 
-def _chunks(items: list[Any], n_chunks: int) -> list[list[Any]]:
-    size = max(1, math.ceil(len(items) / n_chunks))
-    return [items[i : i + size] for i in range(0, len(items), size)]
-
-
 def solve_per_agent(
     problems: Mapping[Hashable, tuple[object, object]],
     *,
-    executor: str = "serial",
+    executor: str | Executor = "serial",
     n_jobs: int | None = None,
     chunks_per_job: int = 4,
+    ray_address: str | None = None,
     **solve_kwargs: Any,
 ) -> dict[Hashable, IRLResult]:
     """Solve eq. 18 for every agent: ``{agent: (P_i, policy_i)} -> {agent: IRLResult}``.
 
     Args:
         problems: agent name -> ``(P_i, policy_i)`` (each as accepted by :func:`solve`).
-        executor: ``"serial"`` (in this process, in order) or ``"process"`` (a pool of
+        executor: ``"serial"`` (in this process, in order), ``"process"`` (a pool of
             ``n_jobs`` worker processes started with ``spawn``; the agents are split into
-            about ``n_jobs * chunks_per_job`` chunks, one task each).
-        n_jobs: pool size for ``"process"``; default ``os.cpu_count()``.
+            about ``n_jobs * chunks_per_job`` chunks, one task each), ``"ray"`` (Ray tasks,
+            at ``ray_address`` / ``RAY_ADDRESS`` or a local Ray), or an
+            :class:`mairl.parallel.Executor` instance (kept open; the caller closes it).
+        n_jobs: pool size for ``"process"`` (default ``os.cpu_count()``) or the CPUs of a
+            local Ray.
         solve_kwargs: keyword options passed to every :func:`solve` call
             (``regularizer``, ``lam``, ``eps``, ``theta_max``, ``solver``, ``options``).
 
@@ -105,8 +100,10 @@ def solve_per_agent(
         raise TypeError(
             f"problems must be a mapping agent -> (P, policy); got {type(problems).__name__}"
         )
-    if executor not in EXECUTORS:
-        raise ValidationError(f"executor must be one of {', '.join(EXECUTORS)}; got {executor!r}")
+    if not isinstance(executor, Executor) and executor not in EXECUTOR_NAMES:
+        raise ValidationError(
+            f"executor must be one of {', '.join(EXECUTOR_NAMES)}; got {executor!r}"
+        )
     if n_jobs is not None and (
         isinstance(n_jobs, bool) or not isinstance(n_jobs, int) or n_jobs < 1
     ):
@@ -117,33 +114,32 @@ def solve_per_agent(
         or chunks_per_job < 1
     ):
         raise ValidationError(f"chunks_per_job must be a positive int; got {chunks_per_job!r}")
-    items = []
+    agents, items = [], []
     for agent, pair in problems.items():
         if not isinstance(pair, tuple) or len(pair) != 2:
             raise ValidationError(f"problems[{agent!r}] must be a (P, policy) tuple")
-        items.append((agent, pair[0], pair[1]))
+        agents.append(agent)
+        items.append(pair)
 
-    if executor == "serial" or len(items) <= 1:
-        done = _solve_chunk(items, solve_kwargs)
+    owned = not isinstance(executor, Executor)
+    if isinstance(executor, Executor):
+        runner = executor
+    elif executor == "serial" or len(items) <= 1:
+        runner = get_executor("serial")
+    elif executor == "process":
+        runner = get_executor("process", n_jobs=n_jobs, chunks_per_job=chunks_per_job)
     else:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor
-
-        workers = min(n_jobs or os.cpu_count() or 1, len(items))
-        tasks = _chunks([(a, _compact(P), pol) for a, P, pol in items], workers * chunks_per_job)
-        # spawn: HiGHS keeps a thread pool, and forking a threaded process is unsafe.
-        ctx = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-            futures = [pool.submit(_solve_chunk, task, solve_kwargs) for task in tasks]
-            done = [row for fut in futures for row in fut.result()]
-
-    results: dict[Hashable, IRLResult] = {}
-    failures: dict[Hashable, str] = {}
-    for agent, result, error in done:
-        if error is None and result is not None:
-            results[agent] = result
-        else:
-            failures[agent] = error or "no result"
-    if failures:
-        raise PerAgentSolveError(results, failures)
-    return results
+        runner = get_executor(
+            "ray", address=ray_address, num_cpus=n_jobs, chunks_per_worker=chunks_per_job
+        )
+    if runner.name != "serial":
+        items = [(_compact(P), pol) for P, pol in items]
+    try:
+        values = runner.map(_solve_one, items, shared=dict(solve_kwargs), names=agents)
+    except TaskFailures as exc:
+        results = {a: r for a, r in zip(agents, exc.results, strict=True) if a not in exc.failures}
+        raise PerAgentSolveError(results, dict(exc.failures)) from None
+    finally:
+        if owned:
+            runner.close()
+    return dict(zip(agents, values, strict=True))
