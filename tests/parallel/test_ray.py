@@ -1,0 +1,65 @@
+"""Ray executor against a local 2-CPU Ray: same results as the serial executor."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from mairl.irl import solve_per_agent
+from mairl.irl.per_agent import PerAgentSolveError
+from mairl.parallel import RayExecutor, SerialExecutor, TaskFailures
+from mairl.parallel.pipeline import _demo_episode
+
+ray = pytest.importorskip("ray")
+pytestmark = pytest.mark.ray
+
+
+@pytest.fixture(scope="module")
+def ray_executor():
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        yield RayExecutor(chunks_per_worker=2)
+    finally:
+        ray.shutdown()
+
+
+def test_ray_map_equals_serial_and_failures_are_named(ray_executor) -> None:
+    shared = np.linspace(0.0, 1.0, 100_000)
+    got = ray_executor.map(np.multiply, [1.0, 2.0, 3.0], shared=shared)
+    want = SerialExecutor().map(np.multiply, [1.0, 2.0, 3.0], shared=shared)
+    for g, w in zip(got, want, strict=True):
+        np.testing.assert_array_equal(g, w)
+    with pytest.raises(TaskFailures) as info:
+        ray_executor.map(math.sqrt, [4.0, -1.0, 9.0], names=["x", "y", "z"])
+    assert list(info.value.failures) == ["y"]
+    assert info.value.results[0] == 2.0 and info.value.results[2] == 3.0
+
+
+def test_ray_per_agent_irl_equals_serial_and_keeps_good_agents(
+    ray_executor, agent_problems
+) -> None:
+    problems = agent_problems(5, seed=3)
+    serial = solve_per_agent(problems, executor="serial", lam=0.1)
+    on_ray = solve_per_agent(problems, executor=ray_executor, lam=0.1)
+    for agent in problems:
+        np.testing.assert_array_equal(on_ray[agent].theta, serial[agent].theta)
+    P, policy = problems["S2"]
+    problems["S2"] = (P, np.full_like(policy, 7))  # action 7 does not exist
+    with pytest.raises(PerAgentSolveError) as info:
+        solve_per_agent(problems, executor=ray_executor, lam=0.1)
+    assert list(info.value.failures) == ["S2"]
+    assert sorted(info.value.results) == ["S1", "S3", "S4", "S5"]
+
+
+def test_ray_demonstrations_equal_serial(ray_executor) -> None:
+    from mairl.experts import DecisionListController, paper_experts
+
+    tables = np.stack(list(DecisionListController(paper_experts(2, 2)).policy_tables().values()))
+    shared = dict(rows=2, cols=2, sim_options={}, expert=tables, epsilon=0.2, warmup=5)
+    items = [(50, 1, 2), (40, 3, 4)]
+    got = ray_executor.map(_demo_episode, items, shared=shared)
+    want = SerialExecutor().map(_demo_episode, items, shared=shared)
+    for g, w in zip(got, want, strict=True):
+        np.testing.assert_array_equal(g, w)
