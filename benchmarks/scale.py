@@ -137,14 +137,14 @@ def main() -> None:
     if args.quick:
         args.grids, args.sides, args.examples = "2x2,8x8", "32,60", 2_000
     rows_out = []
-    for spec in args.grids.split(","):
+    for spec in filter(None, args.grids.split(",")):
         r, c = (int(x) for x in spec.lower().split("x"))
         row = _run_child(["grid", str(r), str(c), str(args.examples), args.executor], args.timeout)
         row.setdefault("kind", "grid")
         row.setdefault("intersections", r * c)
         rows_out.append(row)
         print(json.dumps(row), flush=True)
-    for side in (int(x) for x in args.sides.split(",")):
+    for side in (int(x) for x in args.sides.split(",") if x):
         for method in args.methods.split(","):
             row = _run_child(["mdp", str(side), method, "auto"], args.timeout)
             row.setdefault("kind", "mdp")
