@@ -94,6 +94,34 @@ def _mdp_case(side: int, method: str, solver: str) -> dict:
     }
 
 
+def _agents_case(rows: int, cols: int, examples: int, executor: str) -> dict:
+    """Per-agent IRL alone: 16,000-tuple models of every agent, then one timed map."""
+    import numpy as np
+
+    from mairl.experts import DecisionListController, paper_experts
+    from mairl.irl import solve_per_agent
+    from mairl.mdp.estimation import estimate_transitions, expert_policy
+    from mairl.parallel import get_executor
+    from mairl.parallel.pipeline import _demo_episode
+
+    lists = paper_experts(rows, cols)
+    tables = np.stack(list(DecisionListController(lists).policy_tables().values()))
+    shared = dict(rows=rows, cols=cols, sim_options={}, expert=tables.astype(np.int64),
+                  epsilon=0.2, warmup=100)  # fmt: skip
+    demo = _demo_episode((examples, 1, 2), shared).astype(np.int64)
+    problems = {}
+    for i, agent in enumerate(lists):
+        s, a, s2 = demo[0, :-1, i], demo[1, :-1, i], demo[0, 1:, i]
+        est = estimate_transitions(s, a, s2, n_states=81, n_actions=4, sparse=False)
+        problems[agent] = (est.P, expert_policy(s, a, n_states=81, n_actions=4))
+    with get_executor(executor) as ex:
+        solve_per_agent(dict(list(problems.items())[:8]), executor=ex, lam=0.1)  # warm up
+        t0 = time.perf_counter()
+        solve_per_agent(problems, executor=ex, lam=0.1)
+        elapsed = time.perf_counter() - t0
+    return {"kind": "agents", "agents": len(problems), "executor": executor, "irl_s": elapsed}
+
+
 def _run_child(args: list[str], timeout: float) -> dict:
     cmd = [sys.executable, __file__, "--child", *args]
     try:
@@ -122,12 +150,19 @@ def main() -> None:
     ap.add_argument("--examples", type=int, default=16_000)
     ap.add_argument("--methods", default="full,generate")
     ap.add_argument("--timeout", type=float, default=900.0)
+    ap.add_argument(
+        "--agents",
+        default="serial,process,ray",
+        help="executors for the 1,024-agent IRL timing ('' to skip)",
+    )
     ap.add_argument("--quick", action="store_true", help="small sizes, for a smoke test")
     ap.add_argument("--child", nargs="*", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child is not None:
         kind, *rest = args.child
-        if kind == "grid":
+        if kind == "agents":
+            row = _agents_case(int(rest[0]), int(rest[1]), int(rest[2]), rest[3])
+        elif kind == "grid":
             rows, cols, examples = (int(x) for x in rest[:3])
             row = _grid_case(rows, cols, examples, rest[3])
         else:
@@ -142,6 +177,12 @@ def main() -> None:
         row = _run_child(["grid", str(r), str(c), str(args.examples), args.executor], args.timeout)
         row.setdefault("kind", "grid")
         row.setdefault("intersections", r * c)
+        rows_out.append(row)
+        print(json.dumps(row), flush=True)
+    for name in filter(None, args.agents.split(",")):
+        n = 8 if args.quick else 32
+        row = _run_child(["agents", str(n), str(n), str(args.examples), name], args.timeout)
+        row.setdefault("kind", "agents")
         rows_out.append(row)
         print(json.dumps(row), flush=True)
     for side in (int(x) for x in args.sides.split(",") if x):
@@ -180,6 +221,10 @@ def main() -> None:
             f"{row['states']:>8} {row['method']:>9} {row['solver']:>9} {row['rounds']:>6}"
             f" {used:>16} {row['solve_s']:>8.2f} {row['peak_mb']:>8.0f}"
         )
+    for row in rows_out:
+        if row["kind"] == "agents":
+            took = row.get("error") or f"{row['irl_s']:.2f} s"
+            print(f"per-agent IRL, {row.get('agents', 1024)} agents, {row['executor']}: {took}")
     _write_atomic(
         RESULTS,
         {"executor": args.executor, "examples": args.examples, "cpus": os.cpu_count(),
