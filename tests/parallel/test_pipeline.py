@@ -51,6 +51,11 @@ def test_a_different_seed_changes_the_demonstrations(serial_run) -> None:
     assert not np.array_equal(other.estimated_policy, serial_run.estimated_policy)
 
 
+def test_learner_can_start_from_the_estimated_models() -> None:
+    res = run_grid_pipeline(2, 2, executor="serial", seed=1, learner_model="estimated", **SMALL)
+    assert res.learned_policy.shape == (4, 81) and res.irl_failures == {}
+
+
 def test_pipeline_validation() -> None:
     with pytest.raises(ValidationError, match="rows"):
         run_grid_pipeline(0, 2)
@@ -58,3 +63,5 @@ def test_pipeline_validation() -> None:
         run_grid_pipeline(2, 2, examples=2, episodes=3)
     with pytest.raises(ValidationError, match="epsilon"):
         run_grid_pipeline(2, 2, epsilon=1.5)
+    with pytest.raises(ValidationError, match="learner_model"):
+        run_grid_pipeline(2, 2, learner_model="oracle")

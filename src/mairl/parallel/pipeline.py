@@ -65,8 +65,14 @@ def _demo_episode(item: tuple[int, int, int], shared: dict[str, Any]) -> np.ndar
     return out
 
 
-def _irl_agent(item: np.ndarray, shared: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
-    """One agent: ``item`` (3, T) uint8 (s, a, s'); returns (theta (81,), expert policy (81,))."""
+def _irl_agent(item: np.ndarray, shared: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, Any]:
+    """One agent: ``item`` (3, T) uint8 (s, a, s').
+
+    Returns theta (81,), the demonstrated policy (81,) and the estimated model as one
+    stacked ``(4 * 81, 81)`` CSR matrix (a small pickle).
+    """
+    import scipy.sparse as sp
+
     from mairl.irl import solve
     from mairl.mdp.estimation import estimate_transitions, expert_policy
 
@@ -76,7 +82,7 @@ def _irl_agent(item: np.ndarray, shared: dict[str, Any]) -> tuple[np.ndarray, np
     )
     policy = expert_policy(s, a, n_states=N_LOCAL_STATES, n_actions=N_PHASES)
     res = solve(est.P, policy, **shared)
-    return res.theta, policy
+    return res.theta, policy, sp.csr_matrix(est.P.reshape(-1, N_LOCAL_STATES))
 
 
 def _evaluate_run(item: tuple[str, int], shared: dict[str, Any]) -> dict[str, float]:
@@ -150,7 +156,8 @@ def run_grid_pipeline(
     train_steps: int | None = None,
     eval_steps: int = 1_000,
     eval_seeds: int = 2,
-    temperature: float = 0.5,
+    temperature: Any = 0.5,
+    learner_model: str = "learn",
     irl_options: dict[str, Any] | None = None,
     sim_options: dict[str, Any] | None = None,
     executor_options: dict[str, Any] | None = None,
@@ -163,7 +170,11 @@ def run_grid_pipeline(
     2. IRL: per agent, the ML transition model (unseen pairs pooled) and the most frequent
        action, then eq. 18 (``irl_options``, default L1 with ``lam=0.1``), on the executor.
     3. train: a :class:`~mairl.rl.FactoredController` with the learned rewards, Boltzmann
-       selection at ``temperature``, ``train_steps`` (default ``examples``) simulator steps.
+       selection at ``temperature`` (a number or a :class:`mairl.rl.Schedule`),
+       ``train_steps`` (default ``examples``) simulator steps. ``learner_model="learn"``
+       (the paper's setting) learns each local model online; ``"estimated"`` gives the
+       learner the models estimated from the demonstrations (when every agent's IRL
+       succeeded), so it only learns the bias and gain.
     4. evaluate: expert and learner greedy tables, ``eval_seeds`` runs of ``eval_steps``
        each, on the executor.
 
@@ -178,6 +189,10 @@ def run_grid_pipeline(
     episodes = _check_int("episodes", episodes, 1)
     if episodes > examples:
         raise ValidationError(f"episodes ({episodes}) must not exceed examples ({examples})")
+    if learner_model not in ("learn", "estimated"):
+        raise ValidationError(
+            f"learner_model must be 'learn' or 'estimated'; got {learner_model!r}"
+        )
     if not 0.0 <= float(epsilon) <= 1.0:
         raise ValidationError(f"epsilon must lie in [0, 1]; got {epsilon!r}")
     train_steps = examples if train_steps is None else _check_int("train_steps", train_steps, 0)
@@ -223,9 +238,12 @@ def run_grid_pipeline(
             out = runner.map(_irl_agent, per_agent, shared=solve_opts, names=agents)
         except TaskFailures as exc:
             out, failures = exc.results, {str(k): v for k, v in exc.failures.items()}
-        for i, pair in enumerate(out):
-            if pair is not None:
-                thetas[i], estimated[i] = pair
+        models: dict[str, Any] = {}
+        for i, triple in enumerate(out):
+            if triple is not None:
+                thetas[i], estimated[i], stacked = triple
+                n = N_LOCAL_STATES
+                models[agents[i]] = [stacked[k * n : (k + 1) * n] for k in range(N_PHASES)]
         timings["irl"] = time.perf_counter() - t0
 
         t0 = time.perf_counter()
@@ -233,7 +251,8 @@ def run_grid_pipeline(
             agents,
             theta={a: thetas[i] for i, a in enumerate(agents)},
             selection="boltzmann",
-            temperature=float(temperature),
+            temperature=temperature,
+            transitions=models if learner_model == "estimated" and not failures else None,
             seed=_int_seed(learner_ss),
         )
         sim = _make_sim(rows, cols, sim_opts, _int_seed(train_ss))
