@@ -105,3 +105,15 @@ def test_get_executor_validates_names_and_options() -> None:
         SerialExecutor().map(operator.neg, [1, 2], names=["x"])
     with pytest.raises(TypeError, match="fn must be callable"):
         SerialExecutor().map(3, [1])  # type: ignore[arg-type]
+
+
+def test_ray_executor_takes_its_address_from_the_environment(monkeypatch) -> None:
+    from mairl.parallel import RayExecutor
+
+    monkeypatch.setenv("RAY_ADDRESS", "ray://head:10001")
+    assert RayExecutor().address == "ray://head:10001"
+    assert RayExecutor("auto").address == "auto"  # an explicit address wins
+    monkeypatch.delenv("RAY_ADDRESS")
+    assert RayExecutor(num_cpus=2).address is None
+    with pytest.raises(TypeError, match="address must be a string"):
+        RayExecutor(5)  # type: ignore[arg-type]
