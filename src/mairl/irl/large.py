@@ -307,7 +307,6 @@ def solve_large(
     backend = choose_solver(problem.n_states, regularizer=reg) if solver == "auto" else solver
     opts = _backend_options(backend, options)
     rows_full = problem.diff.shape[0]
-    kw = dict(regularizer=reg, lam=lam_f, eps=eps_f, tmax=tmax)
 
     if method == "full" or problem.constrained.size == 0 or problem.n_actions == 2:
         program = build_program(problem, regularizer=reg, lam=lam_f, eps=eps_f, theta_max=tmax)
@@ -318,7 +317,7 @@ def solve_large(
         rows = _initial_rows(problem)
         in_set = np.zeros(rows_full, dtype=bool)
         in_set[rows] = True
-        program = _program_for(problem, rows, **kw)
+        program = _program_for(problem, rows, regularizer=reg, lam=lam_f, eps=eps_f, tmax=tmax)
         warm = backend == "highs" and program.hessian is None
         session = _HighsSession(program, opts) if warm else None
         iters, rounds = 0, 0
@@ -341,7 +340,9 @@ def solve_large(
             if session is not None:
                 session.add_rows(_margin_block(problem, new, program))
             else:
-                program = _program_for(problem, rows, **kw)
+                program = _program_for(
+                    problem, rows, regularizer=reg, lam=lam_f, eps=eps_f, tmax=tmax
+                )
         rows_used = int(rows.size)
 
     lay = program.layout

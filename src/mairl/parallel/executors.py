@@ -152,7 +152,7 @@ class SerialExecutor(Executor):
 
     name = "serial"
 
-    def _map_rows(self, fn, items, shared, has_shared):  # type: ignore[no-untyped-def]
+    def _map_rows(self, fn, items, shared, has_shared):
         return _run_chunk(fn, items, shared, has_shared)
 
 
@@ -200,7 +200,7 @@ class ProcessExecutor(Executor):
             self._pool = ProcessPoolExecutor(max_workers=self.n_jobs, mp_context=ctx)
         return self._pool
 
-    def _map_rows(self, fn, items, shared, has_shared):  # type: ignore[no-untyped-def]
+    def _map_rows(self, fn, items, shared, has_shared):
         if len(items) == 1 and self._pool is None:
             return _run_chunk(fn, items, shared, has_shared)  # not worth a pool
         pool = self._ensure_pool()
@@ -281,7 +281,7 @@ class RayExecutor(Executor):
             self._remote = ray.remote(_ray_chunk)
         return ray
 
-    def _map_rows(self, fn, items, shared, has_shared):  # type: ignore[no-untyped-def]
+    def _map_rows(self, fn, items, shared, has_shared):
         ray = self._ensure_ray()
         workers = max(1, int(ray.cluster_resources().get("CPU", 1)))
         shared_ref = ray.put(shared) if has_shared else None

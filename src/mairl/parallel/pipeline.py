@@ -82,7 +82,7 @@ def _irl_agent(item: np.ndarray, shared: dict[str, Any]) -> tuple[np.ndarray, np
     )
     policy = expert_policy(s, a, n_states=N_LOCAL_STATES, n_actions=N_PHASES)
     res = solve(est.P, policy, **shared)
-    return res.theta, policy, sp.csr_matrix(est.P.reshape(-1, N_LOCAL_STATES))
+    return res.theta, policy, sp.csr_matrix(np.asarray(est.P).reshape(-1, N_LOCAL_STATES))
 
 
 def _evaluate_run(item: tuple[str, int], shared: dict[str, Any]) -> dict[str, float]:
