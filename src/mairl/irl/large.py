@@ -239,7 +239,11 @@ def _rerun(h: Any) -> ProgramSolution:
 
 def _backend_options(solver: str, options: Mapping[str, object] | None) -> dict[str, object]:
     chosen: dict[str, object] = {}
-    if solver == "highs-ipm":
+    if solver == "clarabel":
+        # Clarabel 0.11's "auto" picks the multithreaded faer LDL here, which we measured
+        # 4.5x slower than QDLDL on a 10^4-state grid world (18.6 s vs 4.1 s, 42 iterations).
+        chosen["direct_solve_method"] = "qdldl"
+    elif solver == "highs-ipm":
         chosen["solver"] = "ipm"
     elif solver == "highs-pdlp":
         chosen["solver"] = "pdlp"
