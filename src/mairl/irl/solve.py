@@ -194,8 +194,9 @@ def _solve_any(
     return fields, comps
 
 
-# HiGHS' QP solver may stall on some L2 programs; bound it so the fallback gets its turn.
-QP_TIME_LIMIT = 10.0
+# HiGHS' QP solver may stall on some L2 programs (a 10 x 10 windy grid world never
+# returned); bound it so Clarabel, which solves those in milliseconds, gets its turn.
+QP_TIME_LIMIT = 2.0
 
 
 def _solve_highs_then_clarabel(
