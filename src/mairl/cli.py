@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from typing import Any
 
 from mairl import __version__
@@ -33,7 +34,7 @@ from mairl.errors import MairlError, ValidationError
 REGULARIZERS = ["l1", "l2", "linf", "l1+linf"]
 CONTROLLER_CHOICES = ["expert", "fixed-time", "max-pressure", "random", "learner"]
 BACKENDS = ["builtin", "sumo"]  # sumo: simulate and evaluate only (the sumo extra)
-EXECUTORS = ["serial", "process"]  # later: "ray"
+EXECUTORS = ["serial", "process", "ray"]
 SELECTIONS = ["boltzmann", "greedy", "epsilon"]
 
 
@@ -158,22 +159,37 @@ def _cmd_demonstrate(args: argparse.Namespace) -> int:
     return 0
 
 
+@contextmanager
+def _executor_session(args: argparse.Namespace) -> Iterator[None]:
+    """With ``--executor ray``, join (``--ray-address`` / ``RAY_ADDRESS``) or start Ray once
+    for the whole command; every parallel step then reuses it instead of starting its own."""
+    if getattr(args, "executor", None) != "ray":
+        yield
+        return
+    from mairl.parallel import get_executor
+
+    with get_executor("ray", address=args.ray_address) as ray_executor:
+        ray_executor.start()  # type: ignore[attr-defined]
+        yield
+
+
 def _cmd_irl(args: argparse.Namespace) -> int:
     from mairl.data import read_demonstrations
     from mairl.experiments.rewards import format_rewards, learn_rewards, save_rewards
 
     demos = read_demonstrations(args.demos, n_states=args.n_states, n_actions=args.n_actions)
-    rewards = learn_rewards(
-        demos,
-        regularizer=args.regularizer,
-        lam=args.lam,
-        eps=args.eps,
-        theta_max=args.theta_max,
-        examples=args.examples,
-        prior=args.prior,
-        unseen=args.unseen,
-        executor=args.executor,
-    )
+    with _executor_session(args):
+        rewards = learn_rewards(
+            demos,
+            regularizer=args.regularizer,
+            lam=args.lam,
+            eps=args.eps,
+            theta_max=args.theta_max,
+            examples=args.examples,
+            prior=args.prior,
+            unseen=args.unseen,
+            executor=args.executor,
+        )
     paths = save_rewards(args.out, rewards)
     print(format_rewards(rewards))
     print(f"rewards written to {paths[0]} (metadata {paths[1]})")
@@ -257,7 +273,8 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     config = config.replace(
         grid=args.grid, backend=args.backend, env_options=_env_options(args), seed=args.seed
     )
-    written = reproduce(config, out=args.out, progress=_progress(args))
+    with _executor_session(args):
+        written = reproduce(config, out=args.out, progress=_progress(args))
     for name, path in written.items():
         print(f"{name}: {path}")
     return 0
@@ -371,6 +388,8 @@ def build_parser() -> argparse.ArgumentParser:
     _opt(irl, "--prior", _nonnegative_float, 0.0, "Dirichlet pseudo-count of the model")
     _opt(irl, "--unseen", ["pool", "uniform", "self"], "pool", "rule for unseen (s, a) pairs")
     _opt(irl, "--executor", EXECUTORS, "serial", "how the per-agent programs run")
+    _opt(irl, "--ray-address", None, None, "Ray cluster to join with --executor ray "
+         "(default RAY_ADDRESS, else a local Ray)", metavar="ADDR")  # fmt: skip
     _opt(irl, "--out", None, "rewards.npz", "output .npz; metadata in the .json next to it",
          metavar="FILE")  # fmt: skip
     irl.set_defaults(func=_cmd_irl)
@@ -430,6 +449,8 @@ def build_parser() -> argparse.ArgumentParser:
     _opt(rep, "--lam", _nonnegative_float, None, "IRL regularisation weight (default 0.1)")
     _opt(rep, "--temperature", positive_float, None, "learner's temperature (default 0.002)")
     _opt(rep, "--executor", EXECUTORS, None, "how the IRL programs run (default serial)")
+    _opt(rep, "--ray-address", None, None, "Ray cluster to join with --executor ray "
+         "(default RAY_ADDRESS, else a local Ray)", metavar="ADDR")  # fmt: skip
     rep.set_defaults(func=_cmd_reproduce)
 
     from mairl.benchmarks.cli import add_bench_parser  # argparse only: a cheap import

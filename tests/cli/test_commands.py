@@ -228,3 +228,16 @@ def test_evaluate_on_sumo(tmp_path, capsys):
         lo, hi = c["delay_ci"]
         assert lo <= c["delay_mean"] <= hi and len(c["delay_per_seed"]) == 2
     assert main(["evaluate", "--backend", "sumo", "--controllers", "learner=x.npz"]) == 2
+
+
+@pytest.mark.ray
+def test_irl_on_ray_equals_serial(workdir, tmp_path):
+    pytest.importorskip("ray")
+    demos = str(workdir / "demos.parquet")
+    serial, ray_out = tmp_path / "serial.npz", tmp_path / "ray.npz"
+    assert main(["irl", "--demos", demos, "--out", str(serial)]) == 0
+    assert main(["irl", "--demos", demos, "--executor", "ray", "--out", str(ray_out)]) == 0
+    np.testing.assert_array_equal(load_rewards(ray_out).theta, load_rewards(serial).theta)
+    import ray
+
+    assert not ray.is_initialized()  # the command shut down the Ray it started

@@ -281,6 +281,10 @@ class RayExecutor(Executor):
             self._remote = ray.remote(_ray_chunk)
         return ray
 
+    def start(self) -> None:
+        """Connect to (or start) Ray now instead of on the first map."""
+        self._ensure_ray()
+
     def _map_rows(self, fn, items, shared, has_shared):
         ray = self._ensure_ray()
         workers = max(1, int(ray.cluster_resources().get("CPU", 1)))
