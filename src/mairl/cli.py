@@ -113,25 +113,36 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     result = simulate(
         controller=args.controller,
         learner=args.learner,
-        grid=args.grid,
-        steps=args.steps,
-        seeds=[args.seed + k for k in range(args.seeds)],
-        window=args.window,
-        backend=args.backend,
-        env_options=_env_options(args),
-        green_time=args.green_time,
-        min_green=args.min_green,
         gif=args.gif,
         gif_steps=args.gif_steps,
-        progress=_progress(args),
+        **_rollout_options(args),
     )
     print(format_measures(result))
-    if args.out:
+    _write_result(args.out, result, "measures")
+    return 0
+
+
+def _rollout_options(args: argparse.Namespace) -> dict[str, Any]:
+    """The options ``simulate`` and ``evaluate`` share: grid, budget, seeds, baselines."""
+    return {
+        "grid": args.grid,
+        "steps": args.steps,
+        "seeds": [args.seed + k for k in range(args.seeds)],
+        "window": args.window,
+        "backend": args.backend,
+        "env_options": _env_options(args),
+        "green_time": args.green_time,
+        "min_green": args.min_green,
+        "progress": _progress(args),
+    }
+
+
+def _write_result(path: str | None, result: Any, what: str) -> None:
+    if path:
         from mairl.data import write_json
 
-        write_json(args.out, result)
-        print(f"measures written to {args.out}")
-    return 0
+        write_json(path, result)
+        print(f"{what} written to {path}")
 
 
 def _cmd_demonstrate(args: argparse.Namespace) -> int:
@@ -239,24 +250,9 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     if args.backend == "sumo":
         return _sumo(args, [c.strip() for c in args.controllers.split(",") if c.strip()])
 
-    result = compare_controllers(
-        controllers=args.controllers,
-        grid=args.grid,
-        steps=args.steps,
-        seeds=[args.seed + k for k in range(args.seeds)],
-        window=args.window,
-        backend=args.backend,
-        env_options=_env_options(args),
-        green_time=args.green_time,
-        min_green=args.min_green,
-        progress=_progress(args),
-    )
+    result = compare_controllers(controllers=args.controllers, **_rollout_options(args))
     print(format_comparison(result))
-    if args.out:
-        from mairl.data import write_json
-
-        write_json(args.out, result)
-        print(f"comparison written to {args.out}")
+    _write_result(args.out, result, "comparison")
     return 0
 
 
