@@ -82,7 +82,7 @@ class Demonstrations:
     @property
     def agents(self) -> tuple[str, ...]:
         """Distinct agent names in natural order (``S1, S2, ..., S10``)."""
-        return tuple(sorted({str(a) for a in self.agent}, key=_agent_key))
+        return tuple(sorted((str(a) for a in np.unique(self.agent)), key=_agent_key))
 
     def _take(self, idx: np.ndarray) -> Demonstrations:
         return Demonstrations(
@@ -113,15 +113,15 @@ class Demonstrations:
             raise ValidationError(f"n must be >= 0; got {n}")
         if source is not None and source not in SOURCES:
             raise ValidationError(f"source must be one of {SOURCES}; got {source!r}")
-        keep = []
-        for name in self.agents:
-            mask = self.agent == name
-            if source is not None:
-                mask = mask & (self.source == source)
-            idx = np.flatnonzero(mask)
-            order = np.lexsort((self.step[idx], self.episode[idx]))
-            keep.append(idx[order[:n]])
-        idx = np.sort(np.concatenate(keep)) if keep else np.zeros(0, dtype=np.int64)
+        rows = np.arange(len(self)) if source is None else np.flatnonzero(self.source == source)
+        # one stable sort by (agent, episode, step), then each row's rank within its agent
+        # (a loop over agents with a full-table mask each was quadratic on large grids)
+        _, codes = np.unique(self.agent[rows], return_inverse=True)
+        order = np.lexsort((self.step[rows], self.episode[rows], codes))
+        sorted_codes = codes[order]
+        starts = np.flatnonzero(np.r_[True, sorted_codes[1:] != sorted_codes[:-1]])
+        rank = np.arange(order.size) - np.repeat(starts, np.diff(np.r_[starts, order.size]))
+        idx = np.sort(rows[order[rank < n]])
         return self._take(idx)
 
     def tuples(
