@@ -31,6 +31,7 @@ import os
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -91,16 +92,26 @@ class Demonstrations:
             self.n_states, self.n_actions, dict(self.extra),
         )  # fmt: skip
 
+    @cached_property
+    def _rows_by_agent(self) -> dict[str, np.ndarray]:
+        """Row indices of each agent, in table order (built once: a mask over the whole
+        table per agent is quadratic on large grids)."""
+        names, codes = np.unique(self.agent, return_inverse=True)
+        order = np.argsort(codes, kind="stable")
+        bounds = np.searchsorted(codes[order], np.arange(names.size + 1))
+        return {str(n): order[bounds[i] : bounds[i + 1]] for i, n in enumerate(names)}
+
     def select(self, *, agent: str | None = None, source: str | None = None) -> Demonstrations:
         """Rows of one agent and/or one source, in table order."""
-        mask = np.ones(len(self), dtype=bool)
-        if agent is not None:
-            mask &= self.agent == agent
+        if source is not None and source not in SOURCES:
+            raise ValidationError(f"source must be one of {SOURCES}; got {source!r}")
+        if agent is None:
+            idx = np.arange(len(self))
+        else:
+            idx = self._rows_by_agent.get(str(agent), np.zeros(0, dtype=np.int64))
         if source is not None:
-            if source not in SOURCES:
-                raise ValidationError(f"source must be one of {SOURCES}; got {source!r}")
-            mask &= self.source == source
-        return self._take(np.flatnonzero(mask))
+            idx = idx[self.source[idx] == source]
+        return self._take(idx)
 
     def first(self, n: int, *, source: str | None = None) -> Demonstrations:
         """The first ``n`` rows of every agent (of ``source``, or of any source when
