@@ -112,10 +112,8 @@ def learn_rewards(
         "eps": eps,
         "theta_max": theta_max,
         "examples": examples,
-        "tuples_per_agent": {a: int((demos.agent == a).sum()) for a in agents},
-        "expert_tuples_per_agent": {
-            a: int(((demos.agent == a) & (demos.source == "expert")).sum()) for a in agents
-        },
+        "tuples_per_agent": _rows_per_agent(demos.agent, agents),
+        "expert_tuples_per_agent": _rows_per_agent(demos.agent[demos.source == "expert"], agents),
         "prior": prior,
         "unseen": unseen,
         "status": {a: results[a].status for a in agents},
@@ -131,6 +129,13 @@ def learn_rewards(
         objective=np.array([results[a].objective for a in agents]),
         meta=meta,
     )
+
+
+def _rows_per_agent(column: np.ndarray, agents: tuple[str, ...]) -> dict[str, int]:
+    """How many rows of ``column`` name each agent (one pass, not a mask per agent)."""
+    names, counts = np.unique(column, return_counts=True)
+    found = dict(zip((str(n) for n in names), counts.tolist(), strict=True))
+    return {a: int(found.get(a, 0)) for a in agents}
 
 
 def _paths(path: str | os.PathLike[str]) -> tuple[Path, Path]:
