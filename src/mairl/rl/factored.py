@@ -27,11 +27,9 @@ from mairl.errors import ValidationError
 from mairl.mdp.model import validate_reward
 from mairl.rl import kernels as _kernels
 from mairl.rl import scalar_kernels as _scalar
-from mairl.rl.hlearning import check_weights
+from mairl.rl.hlearning import check_weights, restore_model_state
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import TABLE_KEYS, empty_tables, tables_from_transitions
-
-ARRAY_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
 
 kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 scalar: Any = _scalar
@@ -309,16 +307,7 @@ class FactoredController:
                 f"checkpoint is for {meta.get('class')} with agents {meta.get('agents')}; "
                 f"this controller has agents {self.agents}"
             )
-        missing = [k for k in ARRAY_KEYS if k not in arrays]
-        if missing:
-            raise ValidationError(f"checkpoint arrays lack {missing}")
-        self._t = {k: np.array(arrays[k]) for k in TABLE_KEYS}
-        self._rew, self._visits = np.array(arrays["rew"]), np.array(arrays["visits"])
-        self._h, self._rho = np.array(arrays["h"]), np.array(arrays["rho"])
-        self._w, self._scal = np.array(arrays["w"]), np.array(arrays["scal"])
-        self._flags = np.array(arrays["flags"], dtype=np.bool_)
-        self.steps = int(meta["steps"])
-        self.rng.bit_generator.state = meta["rng"]
+        restore_model_state(self, arrays, meta)
         self._last = None
 
     # ---- helpers -----------------------------------------------------------------

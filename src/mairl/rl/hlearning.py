@@ -36,6 +36,22 @@ from mairl.rl.tables import (
 
 STATE_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
 
+
+def restore_model_state(learner: Any, arrays: dict[str, np.ndarray], meta: dict[str, Any]) -> None:
+    """Copy the arrays of :data:`STATE_KEYS`, the step count and the RNG state of a
+    checkpoint into an H-learner or factored controller (shape already checked)."""
+    missing = [k for k in STATE_KEYS if k not in arrays]
+    if missing:
+        raise ValidationError(f"checkpoint arrays lack {missing}")
+    learner._t = {k: np.array(arrays[k]) for k in TABLE_KEYS}
+    learner._rew, learner._visits = np.array(arrays["rew"]), np.array(arrays["visits"])
+    learner._h, learner._rho = np.array(arrays["h"]), np.array(arrays["rho"])
+    learner._w, learner._scal = np.array(arrays["w"]), np.array(arrays["scal"])
+    learner._flags = np.array(arrays["flags"], dtype=np.bool_)
+    learner.steps = int(meta["steps"])
+    learner.rng.bit_generator.state = meta["rng"]
+
+
 kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 scalar: Any = _scalar
 
@@ -297,16 +313,7 @@ class VectorHLearner:
                 f"checkpoint is for {meta.get('class')} of shape {meta.get('shape')}; "
                 f"this learner is {type(self).__name__} of shape {shape}"
             )
-        missing = [k for k in STATE_KEYS if k not in arrays]
-        if missing:
-            raise ValidationError(f"checkpoint arrays lack {missing}")
-        self._t = {k: np.array(arrays[k]) for k in TABLE_KEYS}
-        self._rew, self._visits = np.array(arrays["rew"]), np.array(arrays["visits"])
-        self._h, self._rho = np.array(arrays["h"]), np.array(arrays["rho"])
-        self._w, self._scal = np.array(arrays["w"]), np.array(arrays["scal"])
-        self._flags = np.array(arrays["flags"], dtype=np.bool_)
-        self.steps = int(meta["steps"])
-        self.rng.bit_generator.state = meta["rng"]
+        restore_model_state(self, arrays, meta)
         self._refresh_views()
 
     # ---- helpers ----------------------------------------------------------------
