@@ -33,7 +33,7 @@ from mairl.errors import MairlError, ValidationError
 
 REGULARIZERS = ["l1", "l2", "linf", "l1+linf"]
 CONTROLLER_CHOICES = ["expert", "fixed-time", "max-pressure", "random", "learner"]
-BACKENDS = ["builtin", "sumo"]  # sumo: simulate and evaluate only (the sumo extra)
+BACKENDS = ["builtin", "sumo"]  # sumo: the sumo extra (mairl.experiments.sumo_bridge)
 EXECUTORS = ["serial", "process", "ray"]
 SELECTIONS = ["boltzmann", "greedy", "epsilon"]
 
@@ -78,14 +78,6 @@ def _cmd_example(args: argparse.Namespace) -> int:
     return 0
 
 
-def _builtin_only(args: argparse.Namespace) -> None:
-    if getattr(args, "backend", "builtin") != "builtin":
-        raise ValidationError(
-            f"mairl {args.command} runs on the builtin simulator; --backend {args.backend} is "
-            "available for simulate and evaluate (the SUMO pipeline: mairl.envs.sumo.pipeline)"
-        )
-
-
 def _sumo(args: argparse.Namespace, controllers: list[str]) -> int:
     from mairl.experiments.sumo_bridge import evaluate_sumo
 
@@ -109,7 +101,10 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if args.backend == "sumo":
         if args.gif:
             raise ValidationError("--gif needs the builtin backend")
-        return _sumo(args, [args.controller])
+        if args.controller == "learner" and not args.learner:
+            raise ValidationError("controller 'learner' needs a saved learner (--learner FILE)")
+        spec = f"learner={args.learner}" if args.controller == "learner" else args.controller
+        return _sumo(args, [spec])
     result = simulate(
         controller=args.controller,
         learner=args.learner,
@@ -146,13 +141,21 @@ def _write_result(path: str | None, result: Any, what: str) -> None:
 
 
 def _cmd_demonstrate(args: argparse.Namespace) -> int:
-    _builtin_only(args)
+    if args.backend == "sumo":
+        from mairl.experiments.sumo_bridge import demonstrate_sumo
+
+        print(demonstrate_sumo(
+            scenario=args.scenario, out=args.out or "demonstrations.npz", episodes=args.episodes,
+            epsilon=args.epsilon, seed=args.seed, horizon=args.steps,
+            env_options=_env_options(args),
+        ))  # fmt: skip
+        return 0
     from mairl.data import write_demonstrations
     from mairl.experiments.demonstrate import record_demonstrations
 
     demos = record_demonstrations(
         grid=args.grid,
-        steps=args.steps,
+        steps=args.steps or 16_000,
         episodes=args.episodes,
         epsilon=args.epsilon,
         exploration_steps=args.exploration_steps,
@@ -161,11 +164,11 @@ def _cmd_demonstrate(args: argparse.Namespace) -> int:
         env_options=_env_options(args),
         progress=_progress(args),
     )
-    write_demonstrations(args.out, demos)
+    write_demonstrations(args.out or "demonstrations.parquet", demos)
     n_expert = int((demos.source == "expert").sum())
     print(
         f"{len(demos)} tuples ({n_expert} expert, {len(demos) - n_expert} exploration) "
-        f"for {len(demos.agents)} agents written to {args.out}"
+        f"for {len(demos.agents)} agents written to {args.out or 'demonstrations.parquet'}"
     )
     return 0
 
@@ -185,6 +188,18 @@ def _executor_session(args: argparse.Namespace) -> Iterator[None]:
 
 
 def _cmd_irl(args: argparse.Namespace) -> int:
+    from mairl.envs.sumo.storage import DEMOS_KIND, file_kind
+
+    if file_kind(args.demos) == DEMOS_KIND:  # a SUMO demonstration file (any phase counts)
+        from mairl.experiments.sumo_bridge import irl_sumo
+
+        with _executor_session(args):
+            print(irl_sumo(
+                demos=args.demos, out=args.out, regularizer=args.regularizer, lam=args.lam,
+                eps=args.eps, theta_max=args.theta_max, examples=args.examples,
+                unseen=args.unseen, prior=args.prior, executor=args.executor,
+            ))  # fmt: skip
+        return 0
     from mairl.data import read_demonstrations
     from mairl.experiments.rewards import format_rewards, learn_rewards, save_rewards
 
@@ -208,13 +223,14 @@ def _cmd_irl(args: argparse.Namespace) -> int:
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
-    _builtin_only(args)
-    from mairl.experiments.training import save_learner, train_learner
-
     if args.rewards is None and not args.true_reward:
         raise ValidationError("give --rewards FILE (learned rewards) or --true-reward")
     if args.rewards is not None and args.true_reward:
         raise ValidationError("give either --rewards or --true-reward, not both")
+    if args.backend == "sumo":
+        return _train_sumo(args)
+    from mairl.experiments.training import save_learner, train_learner
+
     demos = None
     if args.demos:
         from mairl.data import read_demonstrations
@@ -223,9 +239,9 @@ def _cmd_train(args: argparse.Namespace) -> int:
     learner, summary = train_learner(
         rewards=args.rewards,
         grid=args.grid,
-        steps=args.steps,
+        steps=args.steps or 20_000,
         selection=args.selection,
-        temperature=args.temperature,
+        temperature=args.temperature or 0.002,
         epsilon=args.epsilon,
         reward_scale=args.reward_scale,
         seed=args.seed,
@@ -244,6 +260,21 @@ def _cmd_train(args: argparse.Namespace) -> int:
     return 0
 
 
+def _train_sumo(args: argparse.Namespace) -> int:
+    from mairl.experiments.sumo_bridge import train_sumo
+
+    if args.true_reward:
+        raise ValidationError("--true-reward is for the builtin backend; give --rewards FILE")
+    if args.selection == "epsilon":
+        raise ValidationError("with --backend sumo --selection is boltzmann or greedy")
+    print(train_sumo(
+        scenario=args.scenario, rewards=args.rewards, out=args.out, episodes=args.episodes,
+        seed=args.seed, temperature=args.temperature or 0.05, greedy=args.selection == "greedy",
+        demos=args.demos, horizon=args.steps, env_options=_env_options(args),
+    ))  # fmt: skip
+    return 0
+
+
 def _cmd_evaluate(args: argparse.Namespace) -> int:
     from mairl.experiments.evaluation import compare_controllers, format_comparison
 
@@ -256,8 +287,35 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _reproduce_sumo(args: argparse.Namespace) -> int:
+    from mairl.experiments.sumo_bridge import pipeline_module
+    from mairl.experiments.sumo_reproduce import SumoReproduceConfig, format_table, reproduce
+
+    if args.eval_steps is not None:
+        raise ValidationError("with --backend sumo give --horizon SECONDS, not --eval-steps")
+    pipeline_module()  # a missing sumo extra says what to install before anything runs
+    names = ("seeds", "examples", "epsilon", "lam", "temperature", "executor", "horizon",
+             "demo_episodes", "train_episodes")  # fmt: skip
+    config = SumoReproduceConfig.preset(
+        quick=args.quick, scenario=args.scenario, seed=args.seed, env_options=_env_options(args),
+        **{key: getattr(args, key) for key in names},
+    )  # fmt: skip
+    with _executor_session(args):
+        written = reproduce(config, out=args.out)
+    import json
+
+    print(format_table(json.loads(written["results.json"].read_text())))
+    for name, path in written.items():
+        print(f"{name}: {path}")
+    return 0
+
+
 def _cmd_reproduce(args: argparse.Namespace) -> int:
-    _builtin_only(args)
+    if args.backend == "sumo":
+        return _reproduce_sumo(args)
+    for flag in ("horizon", "demo_episodes", "train_episodes"):
+        if getattr(args, flag) is not None:
+            raise ValidationError(f"--{flag.replace('_', '-')} is for --backend sumo")
     from mairl.experiments.reproduce import ReproduceConfig, reproduce
 
     overrides = {
@@ -355,12 +413,18 @@ def build_parser() -> argparse.ArgumentParser:
         "action was drawn are marked source=exploration.",
     )
     _add_common(demo)
-    _opt(demo, "--steps", positive_int, 16_000, "steps per episode = tuples per agent")
+    demo.add_argument(
+        "--steps",
+        type=positive_int,
+        default=None,
+        help="steps per episode = tuples per agent (default 16000); with "
+        "--backend sumo simulated seconds per episode (default the scenario's)",
+    )
     _opt(demo, "--episodes", positive_int, 1, "episodes")
     _opt(demo, "--epsilon", _probability, 0.2, "probability of a random action per agent/step")
     _opt(demo, "--exploration-steps", nonnegative_int, 0, "extra steps of a random controller")
-    _opt(demo, "--out", None, "demonstrations.parquet", "output, .parquet or .csv",
-         metavar="FILE")  # fmt: skip
+    _opt(demo, "--out", None, None, "output, .parquet or .csv (default demonstrations.parquet; "
+         "--backend sumo: .npz, default demonstrations.npz)", metavar="FILE")  # fmt: skip
     demo.set_defaults(func=_cmd_demonstrate)
 
     irl = sub.add_parser(
@@ -400,12 +464,20 @@ def build_parser() -> argparse.ArgumentParser:
     _opt(train, "--rewards", None, None, "rewards .npz from mairl irl", metavar="FILE")
     train.add_argument("--true-reward", action="store_true",
                        help="use the environment's reward (minus vehicles waiting)")  # fmt: skip
-    _opt(train, "--steps", positive_int, 20_000, "training steps")
+    train.add_argument(
+        "--steps",
+        type=positive_int,
+        default=None,
+        help="training steps (default 20000); with --backend sumo simulated "
+        "seconds per episode (default the scenario's)",
+    )
+    _opt(train, "--episodes", positive_int, 2, "--backend sumo: training episodes")
     _opt(train, "--demos", None, None, "demonstrations to warm-start from (with --rewards)",
          metavar="FILE")  # fmt: skip
     _opt(train, "--reward-scale", positive_float, 10.0, "--true-reward: env reward divided by")
     _opt(train, "--selection", SELECTIONS, "boltzmann", "action selection")
-    _opt(train, "--temperature", positive_float, 0.002, "Boltzmann temperature")
+    _opt(train, "--temperature", positive_float, None, "Boltzmann temperature (default 0.002; "
+         "--backend sumo 0.05)")  # fmt: skip
     _opt(train, "--epsilon", _probability, 0.1, "exploration probability of --selection epsilon")
     _opt(train, "--out", None, "learner.npz", "output .npz; metadata in the .json next to it",
          metavar="FILE")  # fmt: skip
@@ -444,7 +516,14 @@ def build_parser() -> argparse.ArgumentParser:
     _opt(rep, "--epsilon", _probability, None, "exploration while demonstrating (default 0.2)")
     _opt(rep, "--lam", _nonnegative_float, None, "IRL regularisation weight (default 0.1)")
     _opt(rep, "--temperature", positive_float, None, "learner's temperature (default 0.002)")
-    _opt(rep, "--executor", EXECUTORS, None, "how the IRL programs run (default serial)")
+    _opt(rep, "--executor", EXECUTORS, None, "how the IRL programs run (default serial; "
+         "--backend sumo: one task per seed)")  # fmt: skip
+    _opt(rep, "--horizon", positive_int, None, "--backend sumo: seconds per episode "
+         "(default the scenario's; quick 600)")  # fmt: skip
+    _opt(rep, "--demo-episodes", positive_int, None, "--backend sumo: demonstration episodes "
+         "(default 8; quick 2)")  # fmt: skip
+    _opt(rep, "--train-episodes", nonnegative_int, None, "--backend sumo: training episodes "
+         "(default 4; quick 1)")  # fmt: skip
     _opt(rep, "--ray-address", None, None, "Ray cluster to join with --executor ray "
          "(default RAY_ADDRESS, else a local Ray)", metavar="ADDR")  # fmt: skip
     rep.set_defaults(func=_cmd_reproduce)

@@ -207,13 +207,6 @@ def test_irl_on_a_user_log_with_other_sizes(tmp_path, capsys):
     assert "column 'state': 2 is out of range" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("command", ["demonstrate", "train", "reproduce"])
-def test_sumo_backend_is_refused_where_not_supported(command, capsys):
-    assert main([command, "--backend", "sumo", "--true-reward"] if command == "train"
-                else [command, "--backend", "sumo"]) == 2  # fmt: skip
-    assert "runs on the builtin simulator" in capsys.readouterr().err
-
-
 @pytest.mark.sumo
 def test_evaluate_on_sumo(tmp_path, capsys):
     pytest.importorskip("libsumo")

@@ -75,7 +75,7 @@ def test_mean_ci_matches_the_t_interval():
     m, lo, hi = mean_ci(values)
     ref = stats.t.interval(0.95, 3, loc=np.mean(values), scale=stats.sem(values))
     assert m == pytest.approx(4.5) and (lo, hi) == pytest.approx(ref)
-    assert np.isnan(mean_ci([1.0])[1])
+    assert mean_ci([1.0]) == (1.0, 1.0, 1.0)  # one run: no spread, not an invented one
 
 
 def test_bad_tripinfo_files(tmp_path):

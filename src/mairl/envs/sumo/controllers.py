@@ -197,6 +197,8 @@ class HLearningController:
         if missing:
             raise ValidationError(f"theta lacks agents {missing}")
         root = np.random.default_rng(seed)
+        self.learner_kwargs = dict(learner_kwargs)  # kept so a saved learner can be rebuilt
+        self.theta = {a: np.asarray(theta[a], dtype=np.float64) for a in self.n_actions}
         self.learners = {}
         for agent, k in self.n_actions.items():
             reward = np.asarray(theta[agent], dtype=np.float64)

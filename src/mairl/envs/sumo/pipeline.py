@@ -68,25 +68,44 @@ class Demonstrations:
     free: dict[str, np.ndarray]
     expert_tables: dict[str, np.ndarray] = field(default_factory=dict)
 
-    def save(self, path: str | Path) -> None:
+    def save(self, path: str | Path) -> Path:
+        """Write one ``.npz`` atomically (:mod:`mairl.envs.sumo.storage`)."""
+        from mairl.envs.sumo.storage import DEMOS_KIND, write_arrays
+
         arrays: dict[str, np.ndarray] = {}
         for agent in self.n_actions:
-            for key in ("states", "actions", "next_states", "random", "free"):
+            for key in PER_LIGHT:
                 arrays[f"{key}/{agent}"] = getattr(self, key)[agent]
-        arrays["meta"] = np.array(repr({"scenario": self.scenario, "n_actions": self.n_actions}))
-        np.savez_compressed(path, **arrays)  # type: ignore[arg-type]
+        for agent, table in self.expert_tables.items():
+            arrays[f"expert_tables/{agent}"] = table
+        meta = {"scenario": self.scenario, "n_actions": self.n_actions,
+                "expert_tables": list(self.expert_tables)}  # fmt: skip
+        return write_arrays(path, DEMOS_KIND, meta, arrays)
 
     @classmethod
     def load(cls, path: str | Path) -> Demonstrations:
-        import ast
+        from mairl.envs.sumo.storage import DEMOS_KIND, per_light, read_arrays
 
-        with np.load(path) as data:
-            meta = ast.literal_eval(str(data["meta"]))
-            parts = {
-                k: {a: data[f"{k}/{a}"] for a in meta["n_actions"]}
-                for k in ("states", "actions", "next_states", "random", "free")
-            }
-        return cls(meta["scenario"], meta["n_actions"], **parts)
+        meta, data = read_arrays(path, DEMOS_KIND)
+        k = {a: int(v) for a, v in meta["n_actions"].items()}
+        parts = {key: per_light(data, key, k) for key in PER_LIGHT}
+        tables = per_light(data, "expert_tables", meta.get("expert_tables", []))
+        return cls(meta["scenario"], k, **parts, expert_tables=tables)
+
+    def __len__(self) -> int:
+        """Decisions per light (the smallest count over lights)."""
+        return min((len(s) for s in self.states.values()), default=0)
+
+    def first(self, n: int) -> Demonstrations:
+        """The first ``n`` decisions of every light (all of them if fewer)."""
+        if n < 1:
+            raise ValidationError(f"n must be >= 1; got {n}")
+        parts = {key: {a: v[:n] for a, v in getattr(self, key).items()} for key in PER_LIGHT}
+        return Demonstrations(self.scenario, dict(self.n_actions), **parts,
+                              expert_tables=dict(self.expert_tables))  # fmt: skip
+
+
+PER_LIGHT = ("states", "actions", "next_states", "random", "free")
 
 
 def _scenario(scenario: str | Scenario, seed: int = 0) -> Scenario:
@@ -201,11 +220,13 @@ def demonstrate(
 @dataclass(frozen=True)
 class LearnedRewards:
     """Per light: ``theta`` (3^K,), the estimated expert ``policy`` (3^K,) (-1 unvisited),
-    and the IRL results."""
+    the IRL results and the estimated ``transitions`` (sparse, as the solver saw them;
+    empty when loaded from a file)."""
 
     theta: dict[str, np.ndarray]
     policy: dict[str, np.ndarray]
     results: dict[str, Any]
+    transitions: dict[str, Any] = field(default_factory=dict)
 
 
 def irl(
@@ -235,6 +256,7 @@ def irl(
 
     problems: dict[Hashable, tuple[object, object]] = {}
     policies: dict[str, np.ndarray] = {}
+    models: dict[str, Any] = {}
     for agent, k in demos.n_actions.items():
         n = n_states(k)
         s, a, s2 = demos.states[agent], demos.actions[agent], demos.next_states[agent]
@@ -247,7 +269,7 @@ def irl(
         est = estimate_transitions(s, a, s2, n_states=n, n_actions=k, unseen=unseen, sparse=True)
         own = ~rnd
         policy = expert_policy(s[own], a[own], n_states=n, n_actions=k)
-        problems[agent], policies[agent] = (est.P, policy), policy
+        problems[agent], policies[agent], models[agent] = (est.P, policy), policy, est.P
     results = solve_per_agent(
         problems, executor=executor, regularizer=regularizer, lam=lam, theta_max=theta_max, eps=eps
     )
@@ -261,7 +283,7 @@ def irl(
             # states the expert never let happen (typically gridlock): call them worst.
             th[~visited] = th[visited].min()
         theta[agent] = th
-    return LearnedRewards(theta, policies, {str(a): r for a, r in results.items()})
+    return LearnedRewards(theta, policies, {str(a): r for a, r in results.items()}, models)
 
 
 def train(

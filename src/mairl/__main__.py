@@ -1,0 +1,5 @@
+"""``python -m mairl``: the command line."""
+
+from mairl.cli import main
+
+raise SystemExit(main())
