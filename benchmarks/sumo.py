@@ -15,8 +15,9 @@ asking for a fixed phase sequence every ``delta_time`` seconds:
 - ``raw-control``: the same plus reading the lane counts the env reads;
 - ``env``: :class:`mairl.envs.sumo.SumoTrafficEnv` (yellow, min green, codec, infos).
 
-Delay: expert (decision lists), learner (IRL + H-learning), fixed-time (the
-net's program) and max-pressure, on grid2x2, grid4x4 and cologne8.
+Delay: the SUMO reproduction (:mod:`mairl.experiments.sumo_reproduce`: expert decision
+lists, the IRL learner acting by Boltzmann and greedily, H-learning on the true reward,
+fixed-time, actuated, max-pressure) on grid2x2, grid4x4 and cologne8, 1800 s horizons.
 """
 
 from __future__ import annotations
@@ -148,39 +149,22 @@ def overhead(horizon: int, repeats: int, delta_time: int = 5) -> dict[str, float
     return out
 
 
-def delays(
-    name: str, *, horizon: int, seeds: list[int], demo_episodes: int, train_episodes: int
-) -> dict:
-    from mairl.envs.sumo import pipeline as pl
-    from mairl.envs.sumo.scenarios import get_scenario
+def delays(name: str, *, quick: bool, horizon: int, seeds: int, executor: str) -> dict:
+    """The SUMO reproduction (``mairl reproduce --backend sumo``) on one scenario."""
+    from mairl.experiments.sumo_reproduce import SumoReproduceConfig, format_table, run
 
-    sc = get_scenario(name, seed=0)
+    cfg = SumoReproduceConfig.preset(quick=quick, scenario=name, horizon=horizon, seeds=seeds,
+                                     executor=executor)  # fmt: skip
     t0 = time.perf_counter()
-    demos = pl.demonstrate(sc, epsilon=0.3, episodes=demo_episodes, horizon=horizon, seed=100)
-    rewards = pl.irl(demos)
-    learner = pl.train(sc, rewards, episodes=train_episodes, demos=demos, horizon=horizon, seed=200)
-    match = pl.policy_match(learner, rewards)
-    table = pl.evaluate(
-        sc,
-        {
-            "expert": "expert",
-            "learner": learner,
-            "fixed-time": "fixed-time",
-            "max-pressure": "max-pressure",
-        },
-        seeds=seeds,
-        horizon=horizon,
-    )
-    print(table.format(), flush=True)
-    tuples = {a: len(s) for a, s in demos.states.items()}
+    results = run(cfg)
+    print(format_table(results, measures=("delay", "queue", "throughput")), flush=True)
     return {
-        "rows": table.rows,
-        "runs": table.runs,
-        "policy_match": match,
-        "tuples_per_light": tuples,
-        "horizon_s": horizon,
-        "seeds": seeds,
+        "evaluation": results["evaluation"],
+        "comparisons": results["comparisons"],
+        "fig3": results["fig3"],
+        "config": results["config"],
         "seconds": time.perf_counter() - t0,
+        "executor": executor,
     }
 
 
@@ -188,6 +172,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="short horizons, 2 seeds")
     parser.add_argument("--parts", default="overhead,delay", help="overhead and/or delay")
+    parser.add_argument("--executor", default="serial", help="serial, process or ray (seeds)")
     opts = parser.parse_args(argv)
     quick, parts = opts.quick, set(opts.parts.split(","))
     out = Path(__file__).parent / "results" / "sumo.json"
@@ -207,17 +192,10 @@ def main(argv: list[str] | None = None) -> int:
             f"time outside SUMO's step / inside: {ov['env_python_over_sumo_step_pct']:.1f} %",
             flush=True,
         )
-    seeds = [1, 2] if quick else [1, 2, 3, 4, 5]
     scenarios = (("grid2x2", 1800), ("grid4x4", 1800), ("cologne8", 1800))
     for name, horizon in scenarios if "delay" in parts else ():
-        h = 300 if quick else horizon
-        results[name] = delays(
-            name,
-            horizon=h,
-            seeds=seeds,
-            demo_episodes=2 if quick else 8,
-            train_episodes=1 if quick else 4,
-        )
+        results[name] = delays(name, quick=quick, horizon=300 if quick else horizon,
+                               seeds=2 if quick else 5, executor=opts.executor)  # fmt: skip
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=out.parent, suffix=".json.tmp")
     with os.fdopen(fd, "w") as fh:

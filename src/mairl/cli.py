@@ -229,6 +229,8 @@ def _cmd_train(args: argparse.Namespace) -> int:
         raise ValidationError("give either --rewards or --true-reward, not both")
     if args.backend == "sumo":
         return _train_sumo(args)
+    if args.act_temperature is not None:
+        raise ValidationError("--act-temperature is for --backend sumo")
     from mairl.experiments.training import save_learner, train_learner
 
     demos = None
@@ -270,6 +272,7 @@ def _train_sumo(args: argparse.Namespace) -> int:
     print(train_sumo(
         scenario=args.scenario, rewards=args.rewards, out=args.out, episodes=args.episodes,
         seed=args.seed, temperature=args.temperature or 0.05, greedy=args.selection == "greedy",
+        act_temperature=args.act_temperature,
         demos=args.demos, horizon=args.steps, env_options=_env_options(args),
     ))  # fmt: skip
     return 0
@@ -295,7 +298,7 @@ def _reproduce_sumo(args: argparse.Namespace) -> int:
         raise ValidationError("with --backend sumo give --horizon SECONDS, not --eval-steps")
     pipeline_module()  # a missing sumo extra says what to install before anything runs
     names = ("seeds", "examples", "epsilon", "lam", "temperature", "executor", "horizon",
-             "demo_episodes", "train_episodes")  # fmt: skip
+             "demo_episodes", "train_episodes", "act_temperature")  # fmt: skip
     config = SumoReproduceConfig.preset(
         quick=args.quick, scenario=args.scenario, seed=args.seed, env_options=_env_options(args),
         **{key: getattr(args, key) for key in names},
@@ -313,7 +316,7 @@ def _reproduce_sumo(args: argparse.Namespace) -> int:
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     if args.backend == "sumo":
         return _reproduce_sumo(args)
-    for flag in ("horizon", "demo_episodes", "train_episodes"):
+    for flag in ("horizon", "demo_episodes", "train_episodes", "act_temperature"):
         if getattr(args, flag) is not None:
             raise ValidationError(f"--{flag.replace('_', '-')} is for --backend sumo")
     from mairl.experiments.reproduce import ReproduceConfig, reproduce
@@ -472,6 +475,8 @@ def build_parser() -> argparse.ArgumentParser:
         "seconds per episode (default the scenario's)",
     )
     _opt(train, "--episodes", positive_int, 2, "--backend sumo: training episodes")
+    _opt(train, "--act-temperature", positive_float, None, "--backend sumo: temperature "
+         "the saved learner acts with (default --temperature)")  # fmt: skip
     _opt(train, "--demos", None, None, "demonstrations to warm-start from (with --rewards)",
          metavar="FILE")  # fmt: skip
     _opt(train, "--reward-scale", positive_float, 10.0, "--true-reward: env reward divided by")
@@ -515,7 +520,8 @@ def build_parser() -> argparse.ArgumentParser:
     _opt(rep, "--eval-steps", positive_int, None, "steps of each Figure 4 run (default 2000)")
     _opt(rep, "--epsilon", _probability, None, "exploration while demonstrating (default 0.2)")
     _opt(rep, "--lam", _nonnegative_float, None, "IRL regularisation weight (default 0.1)")
-    _opt(rep, "--temperature", positive_float, None, "learner's temperature (default 0.002)")
+    _opt(rep, "--temperature", positive_float, None, "learner's temperature (default 0.002; "
+         "--backend sumo: while training, 0.05)")  # fmt: skip
     _opt(rep, "--executor", EXECUTORS, None, "how the IRL programs run (default serial; "
          "--backend sumo: one task per seed)")  # fmt: skip
     _opt(rep, "--horizon", positive_int, None, "--backend sumo: seconds per episode "
@@ -524,6 +530,8 @@ def build_parser() -> argparse.ArgumentParser:
          "(default 8; quick 2)")  # fmt: skip
     _opt(rep, "--train-episodes", nonnegative_int, None, "--backend sumo: training episodes "
          "(default 4; quick 1)")  # fmt: skip
+    _opt(rep, "--act-temperature", positive_float, None, "--backend sumo: the trained "
+         "learner's Boltzmann temperature when it acts (default 0.005)")  # fmt: skip
     _opt(rep, "--ray-address", None, None, "Ray cluster to join with --executor ray "
          "(default RAY_ADDRESS, else a local Ray)", metavar="ADDR")  # fmt: skip
     rep.set_defaults(func=_cmd_reproduce)

@@ -43,6 +43,7 @@ def test_sparse_planner_follows_the_reward_on_a_chain():
         ({"controllers": ("expert", "oracle")}, "'oracle'"),
         ({"examples": (0, 10)}, "examples must be positive"),
         ({"epsilon": 1.5}, "epsilon must be in"),
+        ({"seeds": 200, "demo_episodes": 8}, "seeds x demo_episodes must be <= 1000"),
     ],
 )
 def test_bad_options_are_named(options, message):
@@ -72,3 +73,14 @@ def test_examples_beyond_the_demonstrations_are_refused():
     cfg = SumoReproduceConfig.preset(quick=True, horizon=100, seeds=1, examples=(10, 500))
     with pytest.raises(ValidationError, match=r"up to 500 decisions.*hold 40"):
         run(cfg)
+
+
+def test_seed_indices_never_share_a_run():
+    from mairl.experiments.sumo_reproduce import demo_seed, train_seed
+
+    cfg = SumoReproduceConfig.preset(seeds=5, demo_episodes=8, train_episodes=4)
+    demo_runs = [demo_seed(cfg, k) + e for k in range(5) for e in range(8)]
+    train_runs = [train_seed(cfg, k) + 1000 + e for k in range(5) for e in range(4)]
+    evaluation = [cfg.seed + 1000 + k for k in range(5)]
+    everything = demo_runs + train_runs + evaluation
+    assert len(set(everything)) == len(everything)

@@ -143,6 +143,7 @@ def irl_sumo(
 def train_sumo(
     *, scenario: str, rewards: str, out: str, episodes: int, seed: int, temperature: float,
     greedy: bool, demos: str | None = None, horizon: int | None = None,
+    act_temperature: float | None = None,
     env_options: Mapping[str, Any] | None = None,
 ) -> str:  # fmt: skip
     """Per-light H-learning on saved rewards (warm-started from ``demos``); save; a summary."""
@@ -152,7 +153,7 @@ def train_sumo(
     learned = load_rewards(rewards)
     warm = pl.Demonstrations.load(demos) if demos else None
     learner = pl.train(scenario, learned, episodes=episodes, seed=seed, demos=warm,
-                       temperature=temperature, greedy=greedy,
+                       temperature=temperature, greedy=greedy, act_temperature=act_temperature,
                        **_horizon(horizon, env_options))  # fmt: skip
     path = save_learner(out, learner, scenario=scenario, rewards=str(rewards))
     match = pl.policy_match(learner, learned)

@@ -3,14 +3,21 @@
 For each of ``seeds`` seeds ``k`` (one task per seed on the chosen executor):
 
 1. demonstrations: ``demo_episodes`` runs of the scenario's decision-list experts with
-   ``epsilon``-random phases (seeds ``seed + k``, ``+ 1``, ...);
+   ``epsilon``-random phases (run seeds ``seed + k * demo_episodes + e``: no two seeds
+   share a run);
 2. Figure 3: L1 rewards from the first ``n`` decisions per light for each ``n`` in
    ``examples``; the match of the learned reward's optimal policy (on the estimated
    model, :func:`plan_policy_sparse`) with the expert's decision list
    over the states the expert visited;
 3. Figure 2: rewards from the largest count under every regulariser (range, sparsity);
-4. training: per-light H-learning on the L1 rewards, warm-started from the
-   demonstrations, ``train_episodes`` online runs (seed ``seed + 2000 + k``);
+4. training: per-light H-learning on the L1 rewards at ``temperature``, warm-started
+   from the demonstrations, ``train_episodes`` online runs (training seed
+   ``seed + 2000 + k * train_episodes``); it then acts at ``act_temperature`` (the paper's
+   Boltzmann learner) or greedily (``learner-greedy``, ties to the estimated expert phase);
+   ``true-reward`` is the same learner on the reference reward (minus the mean density
+   level, :func:`mairl.envs.sumo.pipeline.true_reward`) with semi-MDP steps (free
+   decision to free decision), acting greedily: what H-learning reaches when the reward
+   is right;
 5. evaluation on seed ``seed + 1000 + k``: every controller of ``controllers``; the
    measures are SUMO's (average delay per vehicle from trip info, trip time, waiting
    time, queue, throughput, vehicles never departed).
@@ -36,12 +43,14 @@ import numpy as np
 from mairl.errors import ValidationError
 
 SCHEMA = "mairl.sumo-reproduce/1"
-CONTROLLERS = ("expert", "learner", "learner-greedy", "fixed-time", "actuated", "max-pressure")
+CONTROLLERS = ("expert", "learner", "learner-greedy", "true-reward", "fixed-time", "actuated",
+               "max-pressure")  # fmt: skip
 MEASURES = ("delay", "trip_time", "waiting_time", "queue", "throughput", "undeparted")
 LABELS = {
     "expert": "expert (decision lists)",
     "learner": "learner (IRL reward, H-learning)",
     "learner-greedy": "learner, greedy selection",
+    "true-reward": "H-learning, true reward (semi-MDP)",
     "fixed-time": "fixed-time (the net's program)",
     "actuated": "actuated (SUMO)",
     "max-pressure": "max-pressure",
@@ -66,6 +75,7 @@ class SumoReproduceConfig:
     eps: float = 0.01
     theta_max: float = 1.0
     temperature: float = 0.05
+    act_temperature: float = 0.005
     controllers: tuple[str, ...] = CONTROLLERS
     executor: str = "serial"
     env_options: dict[str, Any] = field(default_factory=dict)
@@ -94,6 +104,11 @@ class SumoReproduceConfig:
         bad = [c for c in self.controllers if c not in CONTROLLERS]
         if bad or not self.controllers:
             raise ValidationError(f"controllers must be among {list(CONTROLLERS)}; got {bad}")
+        if self.seeds * self.demo_episodes > 1000:
+            raise ValidationError(
+                f"seeds x demo_episodes must be <= 1000 (the demonstration runs' seeds stay "
+                f"below the evaluation seeds); got {self.seeds} x {self.demo_episodes}"
+            )
         if not 0.0 <= self.epsilon <= 1.0:
             raise ValidationError(f"epsilon must be in [0, 1]; got {self.epsilon}")
         return self
@@ -171,7 +186,7 @@ def _seed_task(k: int, shared: dict[str, Any]) -> dict[str, Any]:
     t0 = time.perf_counter()
     timing: dict[str, float] = {}
     demos = pl.demonstrate(sc, epsilon=cfg.epsilon, episodes=cfg.demo_episodes,
-                           seed=cfg.seed + k, **env_kw)  # fmt: skip
+                           seed=demo_seed(cfg, k), **env_kw)  # fmt: skip
     timing["demonstrations"] = time.perf_counter() - t0
     visited = _visited(demos)
     examples = shared["examples"]
@@ -186,18 +201,22 @@ def _seed_task(k: int, shared: dict[str, Any]) -> dict[str, Any]:
     timing["irl"] = time.perf_counter() - t0 - timing["demonstrations"]
     t1 = time.perf_counter()
     learner = pl.train(sc, full, episodes=cfg.train_episodes, demos=demos,
-                       seed=cfg.seed + 2000 + k, temperature=cfg.temperature, **env_kw)  # fmt: skip
+                       seed=train_seed(cfg, k), temperature=cfg.temperature,
+                       act_temperature=cfg.act_temperature, **env_kw)  # fmt: skip
     learner_match = pl.policy_match(learner, full)
+    reference = None
+    if "true-reward" in cfg.controllers:
+        reference = pl.train(sc, pl.true_reward(demos.n_actions), episodes=cfg.train_episodes,
+                             demos=demos, seed=train_seed(cfg, k), temperature=cfg.temperature,
+                             greedy=True, smdp=True, **env_kw)  # fmt: skip
     timing["training"] = time.perf_counter() - t1
     t2 = time.perf_counter()
     runs = {}
     for name in cfg.controllers:
-        if name == "learner-greedy":
-            learner.greedy = True
-        spec = learner if name.startswith("learner") else name
-        table = pl.evaluate(sc, {name: spec}, [cfg.seed + 1000 + k], **env_kw)
+        learner.greedy = name == "learner-greedy"
+        spec = {"learner": learner, "learner-greedy": learner, "true-reward": reference}
+        table = pl.evaluate(sc, {name: spec.get(name) or name}, [cfg.seed + 1000 + k], **env_kw)
         runs[name] = table.runs[name][0]
-        learner.greedy = False
     timing["evaluation"] = time.perf_counter() - t2
     return {
         "fig3": match,
@@ -207,6 +226,16 @@ def _seed_task(k: int, shared: dict[str, Any]) -> dict[str, Any]:
         "runs": runs,
         "timing": timing,
     }
+
+
+def demo_seed(cfg: SumoReproduceConfig, k: int) -> int:
+    """Seed of seed index ``k``'s first demonstration run (its runs: this + 0..E-1)."""
+    return cfg.seed + k * cfg.demo_episodes
+
+
+def train_seed(cfg: SumoReproduceConfig, k: int) -> int:
+    """Training seed of seed index ``k`` (the pipeline's runs: this + 1000 + 0..T-1)."""
+    return cfg.seed + 2000 + k * max(cfg.train_episodes, 1)
 
 
 def _default_examples(decisions: int) -> tuple[int, ...]:
@@ -260,14 +289,15 @@ def run(config: SumoReproduceConfig) -> dict[str, Any]:
         for name in cfg.controllers
     }  # fmt: skip
     comparisons: dict[str, dict[str, float]] = {}
-    if "learner" in controllers:
-        mine = controllers["learner"]["delay"]["per_seed"]
-        for other in cfg.controllers:
-            if other != "learner":
-                diff = paired_difference(mine, controllers[other]["delay"]["per_seed"])
-                comparisons[f"learner_vs_{other}"] = {
-                    k: int(v) if k == "n" else float(v) for k, v in diff.items()
-                }
+    pairs = [("learner", other) for other in cfg.controllers if other != "learner"]
+    pairs += [(a, "expert") for a in ("learner-greedy", "true-reward")]
+    for mine, other in pairs:
+        if mine in controllers and other in controllers:
+            diff = paired_difference(controllers[mine]["delay"]["per_seed"],
+                                     controllers[other]["delay"]["per_seed"])  # fmt: skip
+            comparisons[f"{mine}_vs_{other}"] = {
+                k: int(v) if k == "n" else float(v) for k, v in diff.items()
+            }
     return {
         "schema": SCHEMA,
         "config": {**cfg.to_json(), "horizon": horizon, "examples": list(examples)},
@@ -278,8 +308,8 @@ def run(config: SumoReproduceConfig) -> dict[str, Any]:
             "decisions_per_light": decisions,
         },
         "seeds": {
-            "demonstration": [cfg.seed + k for k in range(cfg.seeds)],
-            "training": [cfg.seed + 2000 + k for k in range(cfg.seeds)],
+            "demonstration": [demo_seed(cfg, k) for k in range(cfg.seeds)],
+            "training": [train_seed(cfg, k) for k in range(cfg.seeds)],
             "evaluation": [cfg.seed + 1000 + k for k in range(cfg.seeds)],
         },
         "fig2": fig2,
@@ -321,7 +351,8 @@ def format_report(results: Mapping[str, Any]) -> str:
            f"light, epsilon {cfg['epsilon']}); {cfg['train_episodes']} training episodes; "
            f"total {results['timing']['total_seconds']:.1f} s.", "",
            "## Evaluation (delay: s per vehicle, SUMO trip info)", "", "```",
-           format_table(results), "```", "", "## Policy match (L1 rewards)", "",
+           format_table(results), "```", "", *_per_seed_table(results),
+           "## Policy match (L1 rewards)", "",
            "| decisions per light | match | 95% CI |", "|---:|---:|---|"]  # fmt: skip
     for n, m, ci in zip(f3["examples"], f3["match_mean"], f3["match_ci"], strict=True):
         out.append(f"| {n} | {m:.3f} | {_fmt_ci(ci)} |")
@@ -333,12 +364,24 @@ def format_report(results: Mapping[str, Any]) -> str:
         row = results["fig2"][reg]
         out.append(f"| {reg} | {row['range']['mean']:.3f} | {row['sparsity']['mean']:.3f} |")
     if results["comparisons"]:
-        out += ["", "## Learner's delay minus each controller's (paired by seed)", "",
-                "| vs | difference (s) | 95% CI |", "|---|---:|---|"]  # fmt: skip
+        out += ["", "## Differences in delay (s; first minus second, paired by seed)", "",
+                "| controllers | difference | 95% CI |", "|---|---:|---|"]  # fmt: skip
         for key, d in results["comparisons"].items():
-            out.append(f"| {key.removeprefix('learner_vs_')} | {d['difference']:.2f} | "
+            out.append(f"| {key.replace('_vs_', ' - ')} | {d['difference']:.2f} | "
                        f"{_fmt_ci([d['low'], d['high']])} |")  # fmt: skip
     return "\n".join(out) + "\n"
+
+
+def _per_seed_table(results: Mapping[str, Any]) -> list[str]:
+    """Delay per evaluation seed: one bad seed shows here, not only as a wide interval."""
+    seeds = results["seeds"]["evaluation"]
+    lines = ["Delay per evaluation seed:", "",
+             "| controller | " + " | ".join(str(s) for s in seeds) + " |",
+             "|---|" + "---:|" * len(seeds)]  # fmt: skip
+    for name, row in results["evaluation"]["controllers"].items():
+        lines.append(f"| {name} | " + " | ".join(f"{v:.1f}" for v in row["delay"]["per_seed"])
+                     + " |")  # fmt: skip
+    return [*lines, ""]
 
 
 def _fmt_ci(ci: Sequence[float]) -> str:

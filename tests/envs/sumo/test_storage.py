@@ -67,3 +67,18 @@ def test_wrong_kind_missing_and_broken_files_are_named(tmp_path):
     with pytest.raises(ValidationError, match=r"broken\.npz"):
         storage.load_rewards(broken)
     assert storage.file_kind(broken) is None and storage.file_kind(tmp_path / "x.csv") is None
+
+
+def test_learner_options_survive_the_file(tmp_path):
+    from mairl.envs.sumo.controllers import HLearningController
+
+    theta = _rewards().theta
+    learner = HLearningController({"a": 2, "b": 3}, theta, seed=0, temperature=0.05)
+    fallback = {"a": np.arange(9) % 2, "b": np.arange(27) % 3}
+    learner.set_tie_break("policy", fallback)
+    learner.set_temperature(0.005)
+    learner.smdp, learner.greedy = True, True
+    back = storage.load_learner(storage.save_learner(tmp_path / "l.npz", learner))
+    assert back.tie_break == "policy" and back.smdp and back.greedy
+    assert back.learner_kwargs["temperature"] == 0.005
+    np.testing.assert_array_equal(back.fallback["b"], fallback["b"])

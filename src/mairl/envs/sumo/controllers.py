@@ -27,6 +27,8 @@ from mairl.envs.sumo.codec import n_states
 from mairl.envs.sumo.decision_lists import PhaseDecisionList, parse_phase_list, priority_list_text
 from mairl.errors import ValidationError
 
+TIE_BREAKS = ("keep", "random", "policy")
+
 
 def _n_actions(n_actions: Mapping[str, int]) -> dict[str, int]:
     if not isinstance(n_actions, Mapping) or not n_actions:
@@ -177,9 +179,15 @@ class HLearningController:
     """One :class:`mairl.rl.HLearner` per light, rewarded by ``theta[agent][s]`` (3^K,).
 
     ``observe`` learns the light's model and bias from each transition; ``greedy``
-    switches selection off (evaluation): the best phase, keeping the current green
-    when it ties with the best (within ``tie_tol``). ``learner_kwargs`` go to every learner
-    (``selection``, ``temperature``, ``epsilon``, ``gain_step`` ...).
+    switches selection off (evaluation): the best phase. Phases within ``tie_tol`` of the
+    best tie, and ``tie_break`` decides: ``"policy"`` takes ``fallback[agent][s]`` (e.g.
+    the estimated expert policy) when it is among them, else a uniform draw; ``"random"``
+    a uniform draw (the light's generator); ``"keep"`` the current green if tied (this
+    one can hold a phase for ever where all values tie, e.g. in states never seen).
+    ``smdp``: learn only from the decisions where the light could switch, each one paired
+    with the state at the light's next such decision (a semi-MDP step), instead of every
+    5-s step (where a blocked request is read as if it had an effect).
+    ``learner_kwargs`` go to every learner (``selection``, ``temperature``, ``gain_step``...).
     """
 
     def __init__(
@@ -215,9 +223,33 @@ class HLearningController:
             )
         self.greedy = False
         self.only_free = False
+        self.smdp = False
         self.tie_tol = 1e-9
+        self.tie_break = "random"
+        self.fallback: dict[str, np.ndarray] = {}
+        self._pending: dict[str, tuple[int, int]] = {}
+
+    def set_tie_break(self, rule: str, fallback: Mapping[str, object] | None = None) -> None:
+        """``rule`` in ``keep``, ``random``, ``policy`` (``fallback``: agent -> (3^K,) phases,
+        -1 where unknown)."""
+        if rule not in TIE_BREAKS:
+            raise ValidationError(f"tie_break must be one of {TIE_BREAKS}; got {rule!r}")
+        if rule == "policy":
+            if fallback is None or set(fallback) != set(self.n_actions):
+                raise ValidationError("tie_break 'policy' needs a fallback policy for every light")
+            self.fallback = {a: np.asarray(fallback[a], dtype=np.int64) for a in self.n_actions}
+        self.tie_break = rule
+
+    def set_temperature(self, temperature: float) -> None:
+        """Act (and learn) with Boltzmann selection at ``temperature`` from now on."""
+        from mairl.rl.selection import make_selection
+
+        for learner in self.learners.values():
+            learner.selection = make_selection("boltzmann", temperature=temperature, epsilon=0.0)
+        self.learner_kwargs.update(selection="boltzmann", temperature=float(temperature))
 
     def reset(self, *, seed: int | None = None) -> None:
+        self._pending = {}  # a semi-MDP step never spans two episodes
         if seed is not None:
             for i, learner in enumerate(self.learners.values()):
                 learner.rng = np.random.default_rng([seed, i])
@@ -229,12 +261,20 @@ class HLearningController:
             return {a: self.learners[a].act(int(o)) for a, o in observations.items()}
         actions = {}
         for agent, obs in observations.items():
-            q = self.learners[agent].action_values(int(obs))
+            learner, state = self.learners[agent], int(obs)
+            q = learner.action_values(state)
             best = np.flatnonzero(q >= q.max() - self.tie_tol * (1.0 + abs(q.max())))
+            actions[agent] = int(best[0])
+            if best.size == 1:
+                continue
             current = infos[agent].get("phase") if infos and agent in infos else None
-            # On a tie keep the current green: a switch costs yellow time for nothing.
-            keep = current is not None and int(current) in best
-            actions[agent] = int(current) if keep else int(best[0])  # type: ignore[arg-type]
+            guess = int(self.fallback[agent][state]) if self.tie_break == "policy" else -1
+            if self.tie_break == "keep" and current is not None and int(current) in best:
+                actions[agent] = int(current)
+            elif guess in best:
+                actions[agent] = guess
+            elif self.tie_break != "keep":
+                actions[agent] = int(learner.rng.choice(best))
         return actions
 
     def observe(
@@ -245,8 +285,16 @@ class HLearningController:
         free: Mapping[str, bool] | None = None,
     ) -> None:
         """Learn from one joint step; with ``only_free`` set, skip the lights that could
-        not switch (``free[agent]`` false), whose action had no effect."""
+        not switch (``free[agent]`` false), whose action had no effect; with ``smdp``, learn
+        from free decision to free decision (see the class doc)."""
         for agent, learner in self.learners.items():
+            if self.smdp:
+                if free is None or free.get(agent, True):
+                    state = int(observations[agent])
+                    if agent in self._pending:
+                        learner.update(*self._pending[agent], None, state)
+                    self._pending[agent] = (state, int(actions[agent]))
+                continue
             if self.only_free and free is not None and not free.get(agent, True):
                 continue
             if agent in next_observations:

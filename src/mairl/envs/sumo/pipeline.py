@@ -57,7 +57,8 @@ class Demonstrations:
     """Per light: ``states``, ``actions``, ``next_states`` (T,) int, ``random`` (T,) bool
     (the step's action was exploration, not the expert's) and ``free`` (T,) bool (the light
     could switch at that decision: no yellow under way, min green served; elsewhere the
-    action had no effect); ``n_actions`` K per light."""
+    action had no effect), ``episode`` (T,) int (which run; may be empty for tables built
+    by hand, then one run is assumed); ``n_actions`` K per light."""
 
     scenario: str
     n_actions: dict[str, int]
@@ -67,6 +68,7 @@ class Demonstrations:
     random: dict[str, np.ndarray]
     free: dict[str, np.ndarray]
     expert_tables: dict[str, np.ndarray] = field(default_factory=dict)
+    episode: dict[str, np.ndarray] = field(default_factory=dict)
 
     def save(self, path: str | Path) -> Path:
         """Write one ``.npz`` atomically (:mod:`mairl.envs.sumo.storage`)."""
@@ -78,6 +80,8 @@ class Demonstrations:
                 arrays[f"{key}/{agent}"] = getattr(self, key)[agent]
         for agent, table in self.expert_tables.items():
             arrays[f"expert_tables/{agent}"] = table
+        for agent, runs in self.episode.items():
+            arrays[f"episode/{agent}"] = runs
         meta = {"scenario": self.scenario, "n_actions": self.n_actions,
                 "expert_tables": list(self.expert_tables)}  # fmt: skip
         return write_arrays(path, DEMOS_KIND, meta, arrays)
@@ -90,7 +94,8 @@ class Demonstrations:
         k = {a: int(v) for a, v in meta["n_actions"].items()}
         parts = {key: per_light(data, key, k) for key in PER_LIGHT}
         tables = per_light(data, "expert_tables", meta.get("expert_tables", []))
-        return cls(meta["scenario"], k, **parts, expert_tables=tables)
+        runs = per_light(data, "episode", k) if all(f"episode/{a}" in data for a in k) else {}
+        return cls(meta["scenario"], k, **parts, expert_tables=tables, episode=runs)
 
     def __len__(self) -> int:
         """Decisions per light (the smallest count over lights)."""
@@ -101,8 +106,19 @@ class Demonstrations:
         if n < 1:
             raise ValidationError(f"n must be >= 1; got {n}")
         parts = {key: {a: v[:n] for a, v in getattr(self, key).items()} for key in PER_LIGHT}
+        runs = {a: v[:n] for a, v in self.episode.items()}
         return Demonstrations(self.scenario, dict(self.n_actions), **parts,
-                              expert_tables=dict(self.expert_tables))  # fmt: skip
+                              expert_tables=dict(self.expert_tables), episode=runs)  # fmt: skip
+
+    def semi_mdp(self, agent: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(s, a, s')`` of the light's free decisions, ``s'`` the state at its next free
+        decision of the same run: the steps a semi-MDP learner sees (``smdp`` in train)."""
+        free = np.flatnonzero(self.free[agent])
+        runs = self.episode.get(agent)
+        run = np.zeros(len(self.states[agent]), np.int64) if runs is None else runs
+        pair = run[free[:-1]] == run[free[1:]]
+        head, tail = free[:-1][pair], free[1:][pair]
+        return self.states[agent][head], self.actions[agent][head], self.states[agent][tail]
 
 
 PER_LIGHT = ("states", "actions", "next_states", "random", "free")
@@ -186,12 +202,15 @@ def demonstrate(
     texts = {a: t for a, t in sc.experts.items() if a in k}
     expert_ctl = DecisionListExpert(k, {**texts, **(expert or {})})
     noisy = NoisyController(expert_ctl, k, epsilon, seed=seed)
-    rec: dict[str, dict[str, list]] = {a: {"s": [], "a": [], "s2": [], "r": [], "f": []} for a in k}
+    rec: dict[str, dict[str, list]] = {a: {"s": [], "a": [], "s2": [], "r": [], "f": [], "e": []}
+                                       for a in k}  # fmt: skip
+    run = [0]
 
     def record(obs: dict, actions: dict, nxt: dict, free: dict) -> None:
         for agent in k:
             if agent in nxt:
                 r = rec[agent]
+                r["e"].append(run[0])
                 r["s"].append(obs[agent])
                 r["a"].append(actions[agent])
                 r["s2"].append(nxt[agent])
@@ -200,6 +219,7 @@ def demonstrate(
 
     try:
         for ep in range(episodes):
+            run[0] = ep
             run_episode(env, noisy, seed=seed + ep, on_step=record)
     finally:
         env.close()
@@ -214,6 +234,7 @@ def demonstrate(
         {a: np.asarray(rec[a]["r"], dtype=bool) for a in k},
         {a: np.asarray(rec[a]["f"], dtype=bool) for a in k},
         expert_ctl.policy_tables(),
+        {a: np.asarray(rec[a]["e"], dtype=np.int64) for a in k},
     )
 
 
@@ -295,23 +316,31 @@ def train(
     scenario_seed: int = 0,
     demos: Demonstrations | None = None,
     temperature: float = 0.05,
+    act_temperature: float | None = None,
     greedy: bool = False,
     only_free: bool = False,
+    smdp: bool = False,
     **env_kwargs: Any,
 ) -> HLearningController:
     """Per-light H-learning on the learned rewards with Boltzmann selection at
     ``temperature``; ``demos`` warm-start the models. The returned learner is frozen
-    (no more learning) and keeps Boltzmann selection, as the paper's learner acts,
-    unless ``greedy`` (then a greedy learner that may lock a phase when values tie).
-    ``only_free``: learn only from decisions where the light could switch."""
+    (no more learning) and keeps Boltzmann selection, as the paper's learner acts, at
+    ``act_temperature`` (default ``temperature``), unless ``greedy``: then it acts
+    greedily, ties going to the estimated expert phase (``rewards.policy``) when that is
+    among them, else to a random one of them (``tie_break``, see the controller).
+    ``only_free``: learn only from decisions where the light could switch; ``smdp``: learn
+    from each such decision to the light's next one (semi-MDP steps, warm start too)."""
     theta = rewards.theta if isinstance(rewards, LearnedRewards) else dict(rewards)
     env = make_env(scenario, scenario_seed=scenario_seed, **env_kwargs)
     learner = HLearningController(
         n_actions_of(env), theta, seed=seed, selection="boltzmann", temperature=temperature
     )
-    learner.only_free = only_free
+    learner.only_free, learner.smdp = only_free, smdp
     if demos is not None:
         for agent, hl in learner.learners.items():
+            if smdp:
+                hl.update_batch(*_with_none(demos.semi_mdp(agent)))
+                continue
             keep = demos.free[agent] if only_free else slice(None)
             hl.update_batch(
                 demos.states[agent][keep],
@@ -325,7 +354,27 @@ def train(
     finally:
         env.close()
     learner.greedy = greedy
+    if isinstance(rewards, LearnedRewards) and set(rewards.policy) == set(learner.n_actions):
+        learner.set_tie_break("policy", rewards.policy)
+    if act_temperature is not None:
+        learner.set_temperature(act_temperature)
     return learner
+
+
+def _with_none(sas: tuple[np.ndarray, np.ndarray, np.ndarray]) -> tuple[Any, ...]:
+    s, a, s2 = sas
+    return s, a, None, s2
+
+
+def true_reward(n_actions: Mapping[str, int]) -> dict[str, np.ndarray]:
+    """The reference state reward: minus the mean density level over the light's phases,
+    ``-sum(levels) / (2 K)`` in [-1, 0] (the IRL rewards' scale); agent -> (3^K,)."""
+    from mairl.envs.sumo.codec import decode_state
+
+    return {
+        a: -decode_state(np.arange(n_states(k)), k).sum(axis=1) / (2.0 * k)
+        for a, k in n_actions.items()
+    }
 
 
 @dataclass(frozen=True)

@@ -107,12 +107,16 @@ def save_learner(path: str | os.PathLike[str], learner: Any, **meta: Any) -> Pat
         parts, state_meta = hl.state_dict()
         arrays.update({f"{agent}/{k}": v for k, v in parts.items()})
         arrays[f"theta/{agent}"] = learner.theta[agent]
+        if agent in learner.fallback:
+            arrays[f"fallback/{agent}"] = learner.fallback[agent]
         states[agent] = state_meta
     info = {
         "n_actions": learner.n_actions,
         "learner_kwargs": learner.learner_kwargs,
         "greedy": bool(learner.greedy),
         "only_free": bool(learner.only_free),
+        "smdp": bool(learner.smdp),
+        "tie_break": learner.tie_break,
         "states": states,
         **meta,
     }
@@ -132,4 +136,9 @@ def load_learner(path: str | os.PathLike[str]) -> Any:
         parts = {k[len(prefix) :]: v for k, v in arrays.items() if k.startswith(prefix)}
         hl.load_state_dict(parts, meta["states"][agent])
     learner.greedy, learner.only_free = bool(meta["greedy"]), bool(meta["only_free"])
+    learner.smdp = bool(meta.get("smdp", False))
+    rule = meta.get("tie_break", "random")
+    learner.set_tie_break(
+        rule, per_light(arrays, "fallback", n_actions) if rule == "policy" else None
+    )
     return learner
