@@ -332,12 +332,12 @@ def format_table(
     n = len(results["seeds"]["evaluation"])
     lines = [f"{results['scenario']['name']}, {n} seeds, "
              f"{results['config']['horizon']} s each: mean [95% CI]",
-             f"{'controller':<16}" + "".join(f"{m:>24}" for m in measures)]  # fmt: skip
+             f"{'controller':<16}" + "".join(f"{m:>26}" for m in measures)]  # fmt: skip
     for name, row in ev.items():
         cells = []
         for m in measures:
             low, high = row[m]["ci"]
-            cells.append(f"{row[m]['mean']:.2f} [{low:.1f}, {high:.1f}]".rjust(24))
+            cells.append(f"{row[m]['mean']:.2f} [{low:.1f}, {high:.1f}]".rjust(26))
         lines.append(f"{name:<16}" + "".join(cells))
     return "\n".join(lines)
 
