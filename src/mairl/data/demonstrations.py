@@ -22,13 +22,19 @@ domain) are stored in the Parquet schema metadata under ``mairl.demonstrations``
 can be overridden when reading. Validation stops at the first problem and names the
 0-based data row and the column (for CSV also the file line, the header being line 1).
 Every ``(episode, agent, step)`` must be unique. Writing is atomic.
+
+In memory the table is compact: agents and sources are integer codes
+(``agent_index`` into ``agent_names``, ``source_index`` into :data:`SOURCES`), and each
+integer column has the smallest dtype that holds its range (``uint8`` states on the
+traffic grid), so a 32 x 32 grid's 16 M rows per run take ~17 bytes each, not ~100.
+Cast to ``int64`` before arithmetic that can leave that range (:meth:`Demonstrations.tuples`
+already returns ``int64``). The file format is unchanged (int64 and string columns).
 """
 
 from __future__ import annotations
 
 import json
 import os
-import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -38,6 +44,15 @@ import numpy as np
 import pyarrow as pa
 
 from mairl.data.atomic import atomic_path
+from mairl.data.columns import (
+    agent_key,
+    check_unique_keys,
+    code_column,
+    compact_int,
+    count_columns,
+    int_column,
+    where,
+)
 from mairl.errors import ValidationError
 
 INT_COLUMNS = ("episode", "step", "state", "action", "next_state")
@@ -47,71 +62,110 @@ METADATA_KEY = b"mairl.demonstrations"
 SCHEMA_VERSION = 1
 DEFAULT_N_STATES = 81
 DEFAULT_N_ACTIONS = 4
-_COUNT_RE = re.compile(r"^count_(\d+)$")
+_EMPTY_ROWS = np.zeros(0, dtype=np.int64)
 
 
-def _agent_key(name: str) -> tuple[str, int, str]:
-    # natural order: S2 before S10
-    m = re.match(r"^(\D*)(\d+)(.*)$", name)
-    return (m.group(1), int(m.group(2)), m.group(3)) if m else (name, -1, "")
-
-
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Demonstrations:
     """A validated demonstration table held as numpy columns, all of length ``T``.
 
+    ``agent_index`` ``(T,)`` codes into ``agent_names`` (unique, natural order);
+    ``source_index`` ``(T,)`` codes into :data:`SOURCES` (0 expert, 1 exploration);
     ``counts`` has shape ``(T, K)`` (``K = 0`` when the log has no count columns).
-    Build one with :func:`from_columns`, :func:`read_demonstrations` or
-    :func:`validate_table`; the constructor itself does not validate.
+    Build one with :func:`from_columns`, :func:`from_arrays`, :func:`read_demonstrations`
+    or :func:`validate_table`; the constructor itself does not validate.
     """
 
     episode: np.ndarray
     step: np.ndarray
-    agent: np.ndarray
+    agent_index: np.ndarray
     state: np.ndarray
     action: np.ndarray
     next_state: np.ndarray
-    source: np.ndarray
+    source_index: np.ndarray
     counts: np.ndarray
+    agent_names: tuple[str, ...]
     n_states: int = DEFAULT_N_STATES
     n_actions: int = DEFAULT_N_ACTIONS
-    extra: dict[str, object] = field(default_factory=dict, compare=False)
+    extra: dict[str, object] = field(default_factory=dict)
 
     def __len__(self) -> int:
         return int(self.state.shape[0])
 
     @property
+    def agent(self) -> np.ndarray:
+        """``(T,)`` agent names (object array, built on each access: prefer ``agent_index``)."""
+        return np.asarray(self.agent_names, dtype=object)[self.agent_index]
+
+    @property
+    def source(self) -> np.ndarray:
+        """``(T,)`` source names (object array, built on each access: prefer ``is_expert``)."""
+        return np.asarray(SOURCES, dtype=object)[self.source_index]
+
+    @property
+    def is_expert(self) -> np.ndarray:
+        """``(T,)`` bool: the row is the demonstrator's own choice."""
+        return self.source_index == 0
+
+    @cached_property
     def agents(self) -> tuple[str, ...]:
         """Distinct agent names in natural order (``S1, S2, ..., S10``)."""
-        return tuple(sorted((str(a) for a in np.unique(self.agent)), key=_agent_key))
+        present = np.bincount(self.agent_index, minlength=len(self.agent_names)) > 0
+        return tuple(n for n, p in zip(self.agent_names, present, strict=True) if p)
 
     def _take(self, idx: np.ndarray) -> Demonstrations:
         return Demonstrations(
-            self.episode[idx], self.step[idx], self.agent[idx], self.state[idx],
-            self.action[idx], self.next_state[idx], self.source[idx], self.counts[idx],
-            self.n_states, self.n_actions, dict(self.extra),
+            self.episode[idx], self.step[idx], self.agent_index[idx], self.state[idx],
+            self.action[idx], self.next_state[idx], self.source_index[idx], self.counts[idx],
+            self.agent_names, self.n_states, self.n_actions, dict(self.extra),
         )  # fmt: skip
 
     @cached_property
-    def _rows_by_agent(self) -> dict[str, np.ndarray]:
-        """Row indices of each agent, in table order (built once: a mask over the whole
-        table per agent is quadratic on large grids)."""
-        names, codes = np.unique(self.agent, return_inverse=True)
-        order = np.argsort(codes, kind="stable")
-        bounds = np.searchsorted(codes[order], np.arange(names.size + 1))
-        return {str(n): order[bounds[i] : bounds[i + 1]] for i, n in enumerate(names)}
+    def _grouped(self) -> tuple[np.ndarray, np.ndarray]:
+        """Rows grouped by agent code (table order within each) and the group bounds
+        ``(len(agent_names) + 1,)``: built once, a mask per agent is quadratic on big grids."""
+        order = np.argsort(self.agent_index, kind="stable")
+        if order.size < 2**31:
+            order = order.astype(np.int32)
+        sizes = np.bincount(self.agent_index, minlength=len(self.agent_names))
+        return order, np.concatenate([[0], np.cumsum(sizes)])
+
+    @cached_property
+    def _time_ordered(self) -> bool:
+        """Rows are in (episode, step) order (as recorded), so table order is time order."""
+        e = self.episode.astype(np.int64)
+        s = self.step.astype(np.int64)
+        de, ds = np.diff(e), np.diff(s)
+        return bool(np.all((de > 0) | ((de == 0) & (ds >= 0))))
+
+    def _code(self, agent: str) -> int | None:
+        try:
+            return self.agent_names.index(str(agent))
+        except ValueError:
+            return None
+
+    def rows_of(self, agent: str, *, source: str | None = None) -> np.ndarray:
+        """Row indices of one agent (optionally one source), in table order."""
+        if source is not None and source not in SOURCES:
+            raise ValidationError(f"source must be one of {SOURCES}; got {source!r}")
+        code = self._code(agent)
+        if code is None:
+            return _EMPTY_ROWS
+        order, bounds = self._grouped
+        idx = order[bounds[code] : bounds[code + 1]]
+        if source is not None:
+            idx = idx[self.source_index[idx] == SOURCES.index(source)]
+        return idx
 
     def select(self, *, agent: str | None = None, source: str | None = None) -> Demonstrations:
         """Rows of one agent and/or one source, in table order."""
         if source is not None and source not in SOURCES:
             raise ValidationError(f"source must be one of {SOURCES}; got {source!r}")
-        if agent is None:
-            idx = np.arange(len(self))
-        else:
-            idx = self._rows_by_agent.get(str(agent), np.zeros(0, dtype=np.int64))
-        if source is not None:
-            idx = idx[self.source[idx] == source]
-        return self._take(idx)
+        if agent is not None:
+            return self._take(self.rows_of(agent, source=source))
+        if source is None:
+            return self._take(np.arange(len(self)))
+        return self._take(np.flatnonzero(self.source_index == SOURCES.index(source)))
 
     def first(self, n: int, *, source: str | None = None) -> Demonstrations:
         """The first ``n`` rows of every agent (of ``source``, or of any source when
@@ -124,42 +178,120 @@ class Demonstrations:
             raise ValidationError(f"n must be >= 0; got {n}")
         if source is not None and source not in SOURCES:
             raise ValidationError(f"source must be one of {SOURCES}; got {source!r}")
-        rows = np.arange(len(self)) if source is None else np.flatnonzero(self.source == source)
-        # one stable sort by (agent, episode, step), then each row's rank within its agent
-        # (a loop over agents with a full-table mask each was quadratic on large grids)
-        _, codes = np.unique(self.agent[rows], return_inverse=True)
-        order = np.lexsort((self.step[rows], self.episode[rows], codes))
-        sorted_codes = codes[order]
-        starts = np.flatnonzero(np.r_[True, sorted_codes[1:] != sorted_codes[:-1]])
-        rank = np.arange(order.size) - np.repeat(starts, np.diff(np.r_[starts, order.size]))
-        idx = np.sort(rows[order[rank < n]])
-        return self._take(idx)
+        if source is None:
+            rows = np.arange(len(self))
+        else:
+            rows = np.flatnonzero(self.source_index == SOURCES.index(source))
+        codes = self.agent_index[rows]
+        if self._time_ordered:
+            # table order is time order: one stable grouping gives each row's rank
+            order = np.argsort(codes, kind="stable")
+        else:
+            order = np.lexsort((self.step[rows], self.episode[rows], codes))
+        sizes = np.bincount(codes, minlength=len(self.agent_names))
+        starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+        rank_sorted = np.arange(order.size) - starts[codes[order]]
+        return self._take(np.sort(rows[order[rank_sorted < n]]))
 
     def tuples(
         self, agent: str, *, source: str | None = None
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(states, actions, next_states)`` int64 arrays ``(T_i,)`` of one agent."""
-        part = self.select(agent=agent, source=source)
-        return part.state, part.action, part.next_state
+        idx = self.rows_of(agent, source=source)
+        return (
+            self.state[idx].astype(np.int64),
+            self.action[idx].astype(np.int64),
+            self.next_state[idx].astype(np.int64),
+        )
 
     def to_table(self) -> pa.Table:
-        """The Arrow table of this data, schema metadata included."""
+        """The Arrow table of this data (int64 and string columns), schema metadata included."""
+        names = pa.array(list(self.agent_names), pa.string())
+        agent = pa.DictionaryArray.from_arrays(pa.array(self.agent_index.astype(np.int32)), names)
+        source = pa.DictionaryArray.from_arrays(
+            pa.array(self.source_index.astype(np.int32)), pa.array(list(SOURCES), pa.string())
+        )
         cols: dict[str, pa.Array] = {
-            "episode": pa.array(self.episode, pa.int64()),
-            "step": pa.array(self.step, pa.int64()),
-            "agent": pa.array([str(a) for a in self.agent], pa.string()),
-            "state": pa.array(self.state, pa.int64()),
-            "action": pa.array(self.action, pa.int64()),
-            "next_state": pa.array(self.next_state, pa.int64()),
-            "source": pa.array([str(s) for s in self.source], pa.string()),
+            "episode": pa.array(self.episode.astype(np.int64), pa.int64()),
+            "step": pa.array(self.step.astype(np.int64), pa.int64()),
+            "agent": agent.dictionary_decode(),
+            "state": pa.array(self.state.astype(np.int64), pa.int64()),
+            "action": pa.array(self.action.astype(np.int64), pa.int64()),
+            "next_state": pa.array(self.next_state.astype(np.int64), pa.int64()),
+            "source": source.dictionary_decode(),
         }
         for k in range(self.counts.shape[1]):
-            cols[f"count_{k + 1}"] = pa.array(self.counts[:, k], pa.int64())
+            cols[f"count_{k + 1}"] = pa.array(self.counts[:, k].astype(np.int64), pa.int64())
         meta: dict[str, object] = {
             "version": SCHEMA_VERSION, "n_states": self.n_states, "n_actions": self.n_actions,
         }  # fmt: skip
         meta.update({k: v for k, v in self.extra.items() if k not in meta})
         return pa.table(cols).replace_schema_metadata({METADATA_KEY: json.dumps(meta).encode()})
+
+
+def _natural_names(names: Iterable[str]) -> tuple[str, ...]:
+    return tuple(sorted(set(names), key=agent_key))
+
+
+def from_arrays(
+    *,
+    episode: np.ndarray,
+    step: np.ndarray,
+    agent_index: np.ndarray,
+    agent_names: Sequence[str],
+    state: np.ndarray,
+    action: np.ndarray,
+    next_state: np.ndarray,
+    expert: np.ndarray,
+    counts: np.ndarray | None = None,
+    n_states: int = DEFAULT_N_STATES,
+    n_actions: int = DEFAULT_N_ACTIONS,
+    extra: dict[str, object] | None = None,
+) -> Demonstrations:
+    """Validated :class:`Demonstrations` from integer arrays ``(T,)`` (the fast constructor).
+
+    ``agent_index`` codes into ``agent_names``; ``expert`` is bool (``False`` =
+    exploration); ``counts`` ``(T, K)`` or ``None``. Names are re-coded into natural order.
+    """
+    names = [str(a) for a in agent_names]
+    if len(set(names)) != len(names) or not names:
+        raise ValidationError(f"agent_names must be unique and non-empty; got {names[:10]}")
+    cols = {
+        "episode": np.asarray(episode), "step": np.asarray(step), "state": np.asarray(state),
+        "action": np.asarray(action), "next_state": np.asarray(next_state),
+    }  # fmt: skip
+    codes = np.asarray(agent_index)
+    flags = np.asarray(expert)
+    t = codes.shape[0] if codes.ndim == 1 else -1
+    shapes = {k: v.shape for k, v in {**cols, "agent_index": codes, "expert": flags}.items()}
+    if t < 1 or any(s != (t,) for s in shapes.values()):
+        raise ValidationError(f"columns must be non-empty with equal shapes (T,); got {shapes}")
+    for name, arr in {**cols, "agent_index": codes}.items():
+        if arr.dtype.kind not in "iu":
+            raise ValidationError(f"column '{name}' must hold integers; got dtype {arr.dtype}")
+    if flags.dtype != np.bool_:
+        raise ValidationError(f"expert must be a bool array; got dtype {flags.dtype}")
+    c = np.zeros((t, 0), dtype=np.uint8) if counts is None else np.asarray(counts)
+    if c.ndim != 2 or c.shape[0] != t or (c.size and c.dtype.kind not in "iu"):
+        raise ValidationError(f"counts must be integers of shape ({t}, K); got shape {c.shape}")
+    _check_range(codes, "agent_index", 0, len(names), None)
+    natural = _natural_names(names)
+    remap = np.array([natural.index(n) for n in names], dtype=np.int64)
+    bounds = {"episode": None, "step": None, "state": n_states, "action": n_actions,
+              "next_state": n_states}  # fmt: skip
+    for name, high in bounds.items():
+        _check_range(cols[name], name, 0, high, None)
+    for k in range(c.shape[1]):
+        _check_range(c[:, k], f"count_{k + 1}", 0, None, None)
+    out = {name: compact_int(arr, high) for name, arr in cols.items()}
+    demos = Demonstrations(
+        **out, agent_index=compact_int(remap[codes], len(natural)),
+        source_index=(~flags).astype(np.uint8), counts=compact_int(c, None),
+        agent_names=natural, n_states=int(n_states), n_actions=int(n_actions),
+        extra=dict(extra or {}),
+    )  # fmt: skip
+    check_unique_keys(demos, None)
+    return demos
 
 
 def from_columns(
@@ -221,103 +353,41 @@ def concat(parts: Sequence[Demonstrations]) -> Demonstrations:
                 f"{(first.n_states, first.n_actions, first.counts.shape[1])} vs "
                 f"{(p.n_states, p.n_actions, p.counts.shape[1])}"
             )
+    names = _natural_names(n for p in parts for n in p.agent_names)
+    codes = []
+    for p in parts:
+        remap = np.array([names.index(n) for n in p.agent_names], dtype=np.int64)
+        codes.append(remap[p.agent_index])
     cat = {
         name: np.concatenate([getattr(p, name) for p in parts])
-        for name in ("episode", "step", "agent", "state", "action", "next_state", "source")
+        for name in ("episode", "step", "state", "action", "next_state", "source_index")
     }
     counts = np.concatenate([p.counts for p in parts], axis=0)
-    merged = Demonstrations(**cat, counts=counts, n_states=first.n_states,
+    merged = Demonstrations(**cat, agent_index=compact_int(np.concatenate(codes), len(names)),
+                            counts=counts, agent_names=names, n_states=first.n_states,
                             n_actions=first.n_actions, extra=dict(first.extra))  # fmt: skip
-    _check_unique_keys(merged, line_offset=None)
+    check_unique_keys(merged, None)
     return merged
 
 
 # --- validation -------------------------------------------------------------------------
 
 
-def _where(row: int, line_offset: int | None) -> str:
-    return f"row {row}" + (f" (file line {row + line_offset})" if line_offset is not None else "")
-
-
-def _int_column(table: pa.Table, name: str, line_offset: int | None) -> np.ndarray:
-    col = table.column(name).combine_chunks()
-    typ = col.type
-    if col.null_count:
-        row = int(np.flatnonzero(np.asarray(col.is_null()))[0])
-        raise ValidationError(f"{_where(row, line_offset)}, column '{name}': missing value")
-    if pa.types.is_integer(typ):
-        return np.asarray(col.to_numpy(), dtype=np.int64)
-    if pa.types.is_floating(typ):
-        vals = np.asarray(col.to_numpy(), dtype=np.float64)
-        bad = np.flatnonzero(~np.isfinite(vals) | (vals != np.round(vals)))
-        if bad.size:
-            row = int(bad[0])
-            value = float(vals[row])
-            raise ValidationError(
-                f"{_where(row, line_offset)}, column '{name}': {value!r} is not an integer"
-            )
-        return vals.astype(np.int64)
-    if pa.types.is_string(typ) or pa.types.is_large_string(typ):
-        out = np.empty(len(col), dtype=np.int64)
-        for row, text in enumerate(col.to_pylist()):
-            try:
-                out[row] = int(text.strip())
-            except ValueError:
-                raise ValidationError(
-                    f"{_where(row, line_offset)}, column '{name}': {text!r} is not an integer"
-                ) from None
-        return out
-    raise ValidationError(f"column '{name}' has type {typ}; expected integers")
-
-
-def _str_column(table: pa.Table, name: str, line_offset: int | None) -> np.ndarray:
-    col = table.column(name).combine_chunks()
-    if not (pa.types.is_string(col.type) or pa.types.is_large_string(col.type)
-            or pa.types.is_integer(col.type)):  # fmt: skip
-        raise ValidationError(f"column '{name}' has type {col.type}; expected strings")
-    values = col.to_pylist()
-    for row, v in enumerate(values):
-        if v is None or str(v).strip() == "":
-            raise ValidationError(f"{_where(row, line_offset)}, column '{name}': missing value")
-    return np.array([str(v).strip() for v in values], dtype=object)
-
-
 def _check_range(
     values: np.ndarray, name: str, low: int, high: int | None, line_offset: int | None
 ) -> None:
-    bad = values < low if high is None else (values < low) | (values >= high)
-    if np.any(bad):
-        row = int(np.flatnonzero(bad)[0])
-        allowed = f">= {low}" if high is None else f"in {low}..{high - 1}"
-        raise ValidationError(
-            f"{_where(row, line_offset)}, column '{name}': {int(values[row])} is out of range "
-            f"(must be {allowed})"
-        )
-
-
-def _check_unique_keys(demos: Demonstrations, line_offset: int | None) -> None:
-    if len(demos) < 2:
+    if values.size == 0:
         return
-    _, agent_codes = np.unique(demos.agent.astype(str), return_inverse=True)
-    order = np.lexsort((demos.step, agent_codes, demos.episode))
-    keys = np.stack([demos.episode[order], agent_codes[order], demos.step[order]], axis=1)
-    dup = np.flatnonzero(np.all(keys[1:] == keys[:-1], axis=1))
-    if dup.size:
-        row = int(max(order[dup[0]], order[dup[0] + 1]))
-        raise ValidationError(
-            f"{_where(row, line_offset)}: duplicate (episode, agent, step) = "
-            f"({demos.episode[row]}, {demos.agent[row]}, {demos.step[row]})"
-        )
-
-
-def _count_columns(names: Sequence[str]) -> list[str]:
-    numbers = sorted(int(m.group(1)) for n in names if (m := _COUNT_RE.match(n)))
-    if numbers != list(range(1, len(numbers) + 1)):
-        raise ValidationError(
-            f"count columns must be count_1..count_K without gaps; got "
-            f"{['count_' + str(k) for k in numbers]}"
-        )
-    return [f"count_{k}" for k in numbers]
+    lo, hi = values.min(), values.max()
+    if lo >= low and (high is None or hi < high):
+        return  # the common case: two reductions instead of a full boolean mask
+    bad = values < low if high is None else (values < low) | (values >= high)
+    row = int(np.flatnonzero(bad)[0])
+    allowed = f">= {low}" if high is None else f"in {low}..{high - 1}"
+    raise ValidationError(
+        f"{where(row, line_offset)}, column '{name}': {int(values[row])} is out of range "
+        f"(must be {allowed})"
+    )
 
 
 def validate_table(
@@ -351,13 +421,20 @@ def validate_table(
         raise ValidationError(f"missing column(s) {missing}; found columns {table.column_names}")
     if table.num_rows == 0:
         raise ValidationError("the demonstration table has no rows")
-    ints = {name: _int_column(table, name, line_offset) for name in INT_COLUMNS}
-    agent = _str_column(table, "agent", line_offset)
-    source = _str_column(table, "source", line_offset)
-    count_names = _count_columns(table.column_names)
+    ints = {name: int_column(table, name, line_offset) for name in INT_COLUMNS}
+    raw_codes, raw_names = code_column(table, "agent", line_offset)
+    src_codes, src_names = code_column(table, "source", line_offset)
+    bad = [k for k, s in enumerate(src_names) if s not in SOURCES]
+    if bad:
+        row = int(np.flatnonzero(np.isin(src_codes, bad))[0])
+        raise ValidationError(
+            f"{where(row, line_offset)}, column 'source': {src_names[src_codes[row]]!r} "
+            f"is not one of {SOURCES}"
+        )
+    count_names = count_columns(table.column_names)
     counts = np.zeros((table.num_rows, len(count_names)), dtype=np.int64)
     for k, name in enumerate(count_names):
-        counts[:, k] = _int_column(table, name, line_offset)
+        counts[:, k] = int_column(table, name, line_offset)
     _check_range(ints["episode"], "episode", 0, None, line_offset)
     _check_range(ints["step"], "step", 0, None, line_offset)
     _check_range(ints["state"], "state", 0, n_states, line_offset)
@@ -365,18 +442,19 @@ def validate_table(
     _check_range(ints["next_state"], "next_state", 0, n_states, line_offset)
     for k, name in enumerate(count_names):
         _check_range(counts[:, k], name, 0, None, line_offset)
-    bad_source = np.flatnonzero(~np.isin(source.astype(str), SOURCES))
-    if bad_source.size:
-        row = int(bad_source[0])
-        raise ValidationError(
-            f"{_where(row, line_offset)}, column 'source': {source[row]!r} is not one of {SOURCES}"
-        )
+    names = _natural_names(raw_names)
+    remap = np.array([names.index(n) for n in raw_names], dtype=np.int64)
+    src_remap = np.array([SOURCES.index(s) for s in src_names], dtype=np.uint8)
+    highs = {"episode": None, "step": None, "state": n_states, "action": n_actions,
+             "next_state": n_states}  # fmt: skip
     extra = {k: v for k, v in meta.items() if k not in ("version", "n_states", "n_actions")}
     demos = Demonstrations(
-        **ints, agent=agent, source=source, counts=counts,
-        n_states=n_states, n_actions=n_actions, extra=extra,
+        **{k: compact_int(v, highs[k]) for k, v in ints.items()},
+        agent_index=compact_int(remap[raw_codes], len(names)), source_index=src_remap[src_codes],
+        counts=compact_int(counts, None), agent_names=names, n_states=n_states,
+        n_actions=n_actions, extra=extra,
     )  # fmt: skip
-    _check_unique_keys(demos, line_offset)
+    check_unique_keys(demos, line_offset)
     return demos
 
 

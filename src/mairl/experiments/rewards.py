@@ -49,9 +49,76 @@ class LearnedRewards:
 
 
 def estimate_agent_models(
-    demos: Demonstrations, *, prior: float = 0.0, unseen: str = "pool"
+    demos: Demonstrations, *, prior: float = 0.0, unseen: str = "pool", chunk: int = 128
 ) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """agent -> ``(P (A, N, N), expert policy (N,), visits (N, A))`` from the demonstrations."""
+    """agent -> ``(P (A, N, N), expert policy (N,), visits (N, A))`` from the demonstrations.
+
+    Equal to :func:`mairl.mdp.estimate_transitions` and :func:`mairl.mdp.expert_policy`
+    per agent (bit for bit; tested), but for the default ``unseen="pool"``, ``prior=0``
+    computed for ``chunk`` agents at a time with one ``bincount`` instead of sparse
+    matrices per agent (the per-agent route cost ~5 ms an agent). The models are views
+    into one ``(M, A, N, N)`` array.
+    """
+    agents = demos.agents
+    for agent in agents:
+        if demos.rows_of(agent, source="expert").size == 0:
+            raise ValidationError(f"agent {agent!r} has no expert rows (source == 'expert')")
+    if prior != 0.0 or unseen != "pool":
+        return _models_one_by_one(demos, prior=prior, unseen=unseen)
+    n, na = demos.n_states, demos.n_actions
+    P = np.empty((len(agents), na, n, n))
+    visits = np.empty((len(agents), n, na), dtype=np.int64)
+    policy = np.empty((len(agents), n), dtype=np.int64)
+    order, bounds = demos._grouped
+    codes = [demos.agent_names.index(a) for a in agents]
+    for lo in range(0, len(agents), chunk):
+        part = codes[lo : lo + chunk]
+        rows = np.concatenate([order[bounds[c] : bounds[c + 1]] for c in part])
+        local = np.repeat(np.arange(len(part)), [bounds[c + 1] - bounds[c] for c in part])
+        _estimate_chunk(demos, rows, local, P[lo : lo + chunk], visits[lo : lo + chunk],
+                        policy[lo : lo + chunk])  # fmt: skip
+    return {a: (P[i], policy[i], visits[i]) for i, a in enumerate(agents)}
+
+
+def _estimate_chunk(
+    demos: Demonstrations,
+    rows: np.ndarray,
+    local: np.ndarray,
+    P: np.ndarray,
+    visits: np.ndarray,
+    policy: np.ndarray,
+) -> None:
+    """Fill ``P`` (g, A, N, N), ``visits`` (g, N, A), ``policy`` (g, N) of g agents whose
+    rows are ``rows`` (agent ``local[k]`` owns ``rows[k]``)."""
+    g, na, n = P.shape[0], P.shape[1], P.shape[2]
+    s = demos.state[rows].astype(np.int64)
+    a = demos.action[rows].astype(np.int64)
+    s2 = demos.next_state[rows].astype(np.int64)
+    flat = ((local * na + a) * n + s) * n + s2
+    counts = np.bincount(flat, minlength=g * na * n * n).reshape(g, na, n, n).astype(np.float64)
+    tried = counts.sum(axis=3)  # (g, A, N), exact integers
+    visits[:] = tried.transpose(0, 2, 1).astype(np.int64)
+    # ML rows: count * (1 / visits), the same product the sparse estimator forms
+    recip = np.divide(1.0, tried, out=np.zeros_like(tried), where=tried > 0)
+    np.multiply(counts, recip[..., None], out=P)
+    # unseen (s, a): the pooled distribution of s over the actions seen; a self-loop if none
+    pooled = counts.sum(axis=1)  # (g, N, N)
+    tot = pooled.sum(axis=2)
+    fill = pooled * np.divide(1.0, tot, out=np.zeros_like(tot), where=tot > 0)[..., None]
+    gi, si = np.nonzero(tot == 0)
+    fill[gi, si, si] = 1.0
+    gm, am, sm = np.nonzero(tried == 0)
+    P[gm, am, sm] = fill[gm, sm]
+    expert = demos.source_index[rows] == 0
+    freq = np.bincount((local[expert] * n + s[expert]) * na + a[expert], minlength=g * n * na)
+    freq = freq.reshape(g, n, na)
+    policy[:] = np.argmax(freq, axis=2)  # the first maximum, as expert_policy
+    policy[freq.sum(axis=2) == 0] = -1
+
+
+def _models_one_by_one(
+    demos: Demonstrations, *, prior: float, unseen: str
+) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
     from mairl.mdp import estimate_transitions, expert_policy
 
     out = {}
@@ -62,8 +129,6 @@ def estimate_agent_models(
             s, act, s2, n_states=n, n_actions=a, prior=prior, unseen=unseen, sparse=False
         )
         es, ea, _ = demos.tuples(agent, source="expert")
-        if es.size == 0:
-            raise ValidationError(f"agent {agent!r} has no expert rows (source == 'expert')")
         policy = expert_policy(es, ea, n_states=n, n_actions=a)
         out[agent] = (np.asarray(est.P), policy, np.asarray(est.visits))
     return out
@@ -79,7 +144,8 @@ def learn_rewards(
     examples: int | None = None,
     prior: float = 0.0,
     unseen: str = "pool",
-    executor: str = "serial",
+    executor: Any = "serial",
+    solver: str | None = None,
 ) -> LearnedRewards:
     """Estimate models and solve the per-agent IRL programs.
 
@@ -88,14 +154,22 @@ def learn_rewards(
     ``meta["solver"]`` records which backend solved each agent's program (HiGHS, or
     Clarabel where HiGHS failed; see :func:`mairl.irl.solve`). A program no solver
     could solve raises :class:`mairl.irl.PerAgentSolveError`.
+
+    ``solver``: ``None`` picks per regulariser: Clarabel for ``l2`` (its interior point
+    method solves the 81-state QP in ~5 ms where HiGHS' QP solver takes ~150 ms, to the
+    same optimum within 1e-5), HiGHS otherwise. ``executor``: a name or an open
+    :class:`mairl.parallel.Executor` (kept open, so many calls share one pool).
     """
     from mairl.irl import solve_per_agent
 
     if examples is not None:
         demos = demos.first(examples)
     models = estimate_agent_models(demos, prior=prior, unseen=unseen)
+    if solver is None:
+        solver = "clarabel" if regularizer == "l2" else "highs"
     options: dict[str, Any] = {
         "regularizer": regularizer, "lam": lam, "eps": eps, "theta_max": theta_max,
+        "solver": solver,
     }  # fmt: skip
     problems: dict[Any, tuple[np.ndarray, np.ndarray]] = {
         agent: (P, pi) for agent, (P, pi, _) in models.items()
@@ -112,8 +186,8 @@ def learn_rewards(
         "eps": eps,
         "theta_max": theta_max,
         "examples": examples,
-        "tuples_per_agent": _rows_per_agent(demos.agent, agents),
-        "expert_tuples_per_agent": _rows_per_agent(demos.agent[demos.source == "expert"], agents),
+        "tuples_per_agent": _rows_per_agent(demos, agents),
+        "expert_tuples_per_agent": _rows_per_agent(demos, agents, expert=True),
         "prior": prior,
         "unseen": unseen,
         "status": {a: results[a].status for a in agents},
@@ -123,19 +197,35 @@ def learn_rewards(
     return LearnedRewards(
         agents=agents,
         theta=np.stack([results[a].theta for a in agents]),
-        expert_policy=np.stack([models[a][1] for a in agents]),
-        transitions=np.stack([models[a][0] for a in agents]),
-        visits=np.stack([models[a][2] for a in agents]),
+        expert_policy=_stacked([models[a][1] for a in agents]),
+        transitions=_stacked([models[a][0] for a in agents]),
+        visits=_stacked([models[a][2] for a in agents]),
         objective=np.array([results[a].objective for a in agents]),
         meta=meta,
     )
 
 
-def _rows_per_agent(column: np.ndarray, agents: tuple[str, ...]) -> dict[str, int]:
-    """How many rows of ``column`` name each agent (one pass, not a mask per agent)."""
-    names, counts = np.unique(column, return_counts=True)
-    found = dict(zip((str(n) for n in names), counts.tolist(), strict=True))
-    return {a: int(found.get(a, 0)) for a in agents}
+def _stacked(parts: list[np.ndarray]) -> np.ndarray:
+    """``np.stack(parts)``, without a copy when the parts are consecutive views of one array
+    (as :func:`estimate_agent_models` returns them; the models of a 32 x 32 grid are 215 MB)."""
+    base = parts[0].base
+    if (
+        base is not None
+        and all(p.base is base for p in parts)
+        and base.shape == (len(parts), *parts[0].shape)
+        and all(p.ctypes.data == base[i].ctypes.data for i, p in enumerate(parts))
+    ):
+        return base
+    return np.stack(parts)
+
+
+def _rows_per_agent(
+    demos: Demonstrations, agents: tuple[str, ...], *, expert: bool = False
+) -> dict[str, int]:
+    """How many rows (expert rows) each agent has: one bincount over the agent codes."""
+    codes = demos.agent_index[demos.is_expert] if expert else demos.agent_index
+    found = np.bincount(codes, minlength=len(demos.agent_names))
+    return {a: int(found[demos.agent_names.index(a)]) for a in agents}
 
 
 def _paths(path: str | os.PathLike[str]) -> tuple[Path, Path]:

@@ -7,6 +7,12 @@ One function, :func:`run_controller`, drives a PettingZoo parallel env with any
 ``observe(observations, actions, rewards, next_observations, infos)`` (an online
 learner) is told every transition. Episodes that end (truncation at the env's
 horizon) are reset and counted in ``episode``.
+
+Fast path: on the built-in grid (index observations) a controller with an array form
+(every built-in one: experts, baselines, the learners; see
+:func:`mairl.parallel.arrays.array_policy`) is stepped on the simulator's arrays
+directly, without a dict per agent per step, with the same result as the dict loop
+(tested); other controllers take the dict loop. ``fast=False`` forces the dict loop.
 """
 
 from __future__ import annotations
@@ -152,34 +158,30 @@ def run_controller(
     record_tuples: bool = False,
     bar: Any = None,
     on_frame: Callable[[int], None] | None = None,
+    fast: bool = True,
 ) -> RunRecord:
     """Run ``controller`` on ``env`` for ``steps`` steps from ``env.reset(seed=seed)``.
 
     ``bar``: an optional tqdm bar advanced once per step; ``on_frame(t)`` is called
-    after every step (used to grab animation frames).
+    after every step (used to grab animation frames). ``fast``: use the array path when
+    the env and the controller allow it (same result; see the module docstring).
     """
     if steps < 1:
         raise ValidationError(f"steps must be >= 1; got {steps}")
     obs, infos = env.reset(seed=seed)
     agents = tuple(env.possible_agents)
     controller.reset(seed=seed)
+    policy = _array_form(env, controller) if fast else None
+    if policy is not None:
+        return _run_arrays(env, policy, steps=steps, record_tuples=record_tuples, bar=bar,
+                           on_frame=on_frame)  # fmt: skip
     observe = getattr(controller, "observe", None)
     m = len(agents)
     waiting = np.zeros(steps)
     in_network = np.zeros(steps)
     throughput = np.zeros(steps)
     agent_waiting = np.zeros((steps, m))
-    rec: dict[str, np.ndarray] | None = None
-    if record_tuples:
-        rec = {
-            "state": np.zeros((steps, m), np.int64),
-            "action": np.zeros((steps, m), np.int64),
-            "next_state": np.zeros((steps, m), np.int64),
-            "counts": np.zeros((steps, m, 4), np.int64),
-            "random": np.zeros((steps, m), bool),
-            "episode": np.zeros(steps, np.int64),
-            "step": np.zeros(steps, np.int64),
-        }
+    rec = _tuple_buffers(env, steps) if record_tuples else None
     episode, t_ep = 0, 0
     travel_sum, delay_sum, finished = 0.0, 0.0, 0
     for t in range(steps):
@@ -218,6 +220,125 @@ def run_controller(
         waiting=waiting,
         in_network=in_network,
         throughput=throughput,
+        agent_waiting=agent_waiting,
+        travel_time=travel_sum / finished if finished else None,
+        delay=delay_sum / finished if finished else None,
+        tuples=rec,
+    )
+
+
+def _tuple_buffers(env: Any, steps: int) -> dict[str, np.ndarray]:
+    """Record arrays for ``steps`` steps: the smallest dtypes that hold the values (a
+    32 x 32 grid records 16 M agent-steps per run), the same on both paths."""
+    m = len(env.possible_agents)
+    n_states = getattr(env.observation_space(env.possible_agents[0]), "n", 2**31)
+    state_t = np.uint8 if n_states <= 256 else np.int32
+    cap = getattr(getattr(getattr(env, "sim", None), "net", None), "link_cap", None)
+    # a phase serves at most the vehicles on the 4 approaches of its intersection
+    bound = 4 * int(np.max(cap)) if cap is not None else 2**31
+    count_t = np.int16 if bound < 2**15 else np.int32
+    return {
+        "state": np.zeros((steps, m), state_t),
+        "action": np.zeros((steps, m), np.uint8),
+        "next_state": np.zeros((steps, m), state_t),
+        "counts": np.zeros((steps, m, 4), count_t),
+        "random": np.zeros((steps, m), bool),
+        "episode": np.zeros(steps, np.int64),
+        "step": np.zeros(steps, np.int64),
+    }
+
+
+def _array_form(env: Any, controller: Any) -> Any:
+    """The controller's array form when ``env`` is the built-in grid with index
+    observations, else ``None``."""
+    from mairl.envs.traffic.parallel import TrafficParallelEnv
+
+    if type(env) is not TrafficParallelEnv or env.config.observation != "index":
+        return None
+    from mairl.parallel.arrays import array_policy
+
+    return array_policy(controller, list(env.possible_agents))
+
+
+def _run_arrays(
+    env: Any,
+    policy: Any,
+    *,
+    steps: int,
+    record_tuples: bool,
+    bar: Any,
+    on_frame: Callable[[int], None] | None,
+) -> RunRecord:
+    """The dict loop of :func:`run_controller` on the simulator's arrays (env already reset)."""
+    from mairl.envs.traffic import kernel as K
+    from mairl.envs.traffic.rewards import queue_reward
+
+    sim = env.sim
+    agents = tuple(env.possible_agents)
+    stats = np.zeros((steps, K.N_STATS), dtype=np.int64)
+    agent_waiting = np.zeros((steps, len(agents)))
+    rec = _tuple_buffers(env, steps) if record_tuples else None
+    default_reward = env._reward is queue_reward
+    episode, t_ep = 0, 0
+    obs = sim.obs_index[0].copy()
+    acts = policy.act(sim)
+    for t in range(steps):
+        if rec is not None:
+            rec["state"][t] = obs
+            rec["counts"][t] = sim.phase_counts[0][:, :4]
+            rec["action"][t] = acts
+            if policy.random is not None:
+                rec["random"][t] = policy.random
+            rec["episode"][t], rec["step"][t] = episode, t_ep
+        sim.step(acts)
+        nxt = sim.obs_index[0].copy()
+        stats[t] = sim.stats[0]
+        agent_waiting[t] = sim.agent_waiting[0]
+        if rec is not None:
+            rec["next_state"][t] = nxt
+        rewards = None
+        if policy.needs_rewards:
+            rewards = (-sim.agent_waiting[0] if default_reward else env._custom_reward()).astype(
+                float
+            )
+        if on_frame is not None:
+            on_frame(t)
+        if bar is not None:
+            bar.update(1)
+        t_ep += 1
+        done = int(sim.clock[0]) >= env.config.horizon
+        if t == steps - 1 and not done:
+            if policy.learns:
+                policy.learn(obs, acts, rewards, nxt)
+            break
+        if done:
+            if policy.learns:
+                policy.learn(obs, acts, rewards, nxt)
+            episode, t_ep = episode + 1, 0
+            env.reset()  # as the dict loop: new episode, random streams continue
+            obs = sim.obs_index[0].copy()
+            if t < steps - 1:
+                acts = policy.act(sim)
+        elif policy.learns:
+            acts = policy.learn_act(obs, acts, rewards, nxt, sim)
+            obs = nxt
+        else:
+            obs = nxt
+            acts = policy.act(sim)
+    policy.finish()
+    dt = env.config.step_seconds
+    finished = int(stats[:, K.STEP_EXITED].sum())
+    travel_sum = delay_sum = 0.0
+    # summed step by step in float, as the dict loop does (bit-identical means)
+    for tr, de in zip((stats[:, K.STEP_TRAVEL] * dt).tolist(),
+                      (stats[:, K.STEP_DELAY] * dt).tolist(), strict=True):  # fmt: skip
+        travel_sum += tr
+        delay_sum += de
+    return RunRecord(
+        agents=agents,
+        waiting=stats[:, K.WAITING].astype(float),
+        in_network=stats[:, K.IN_NETWORK].astype(float),
+        throughput=stats[:, K.STEP_EXITED].astype(float),
         agent_waiting=agent_waiting,
         travel_time=travel_sum / finished if finished else None,
         delay=delay_sum / finished if finished else None,

@@ -100,30 +100,11 @@ class OnlineLearner:
         """
         if self.mode != "learned":
             raise ValidationError("warm_start needs learned rewards (the logs hold no env reward)")
-        cols = []
-        keys = None
-        base = int(demos.step.max()) + 1  # one key per (episode, step), the same for all agents
-        for agent in self.agents:
-            part = demos.select(agent=agent)
-            if len(part) == 0:
-                raise ValidationError(f"no demonstrations of agent {agent!r} to warm-start from")
-            key = part.episode * base + part.step
-            cols.append((key, part))
-            keys = set(key.tolist()) if keys is None else keys & set(key.tolist())
-        common = np.array(sorted(keys or ()), dtype=np.int64)
-        if common.size == 0:
+        s, a, s2 = aligned_steps(demos, self.agents)
+        if s.shape[0] == 0:
             return 0
-        s, a, s2 = [], [], []
-        for key, part in cols:
-            order = np.argsort(key)
-            idx = order[np.searchsorted(key[order], common)]
-            s.append(part.state[idx])
-            a.append(part.action[idx])
-            s2.append(part.next_state[idx])
-        self.controller.update_batch(
-            np.stack(s, axis=1), np.stack(a, axis=1), None, np.stack(s2, axis=1)
-        )
-        return int(common.size)
+        self.controller.update_batch(s, a, None, s2)
+        return int(s.shape[0])
 
     def greedy_policy(self) -> dict[str, np.ndarray]:
         return self.controller.greedy_policy()
@@ -131,6 +112,39 @@ class OnlineLearner:
     @property
     def steps(self) -> int:
         return int(self.controller.steps)
+
+
+def aligned_steps(
+    demos: Demonstrations, agents: Sequence[str]
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Joint steps of ``agents``: ``(state, action, next_state)``, each ``(T, G)`` int64.
+
+    Rows are aligned by (episode, step); steps some agent lacks are dropped; steps come
+    in (episode, step) order. One pass over the table (no per-agent key sets).
+    """
+    codes = []
+    for agent in agents:
+        code = demos.agent_names.index(agent) if agent in demos.agent_names else -1
+        if code < 0 or demos.rows_of(agent).size == 0:
+            raise ValidationError(f"no demonstrations of agent {agent!r} to warm-start from")
+        codes.append(code)
+    column = np.full(len(demos.agent_names), -1, dtype=np.int64)
+    column[codes] = np.arange(len(codes))
+    col = column[demos.agent_index]
+    mine = np.flatnonzero(col >= 0)
+    key = demos.episode[mine].astype(np.int64) * (int(demos.step.max()) + 1) + demos.step[mine]
+    if demos._time_ordered:
+        fresh = np.r_[True, key[1:] != key[:-1]]  # keys already sorted: no np.unique sort
+        slot, n_keys = np.cumsum(fresh) - 1, int(fresh.sum())
+    else:
+        uniq, slot = np.unique(key, return_inverse=True)
+        n_keys = uniq.size
+    rows = np.full((n_keys, len(codes)), -1, dtype=np.int64)
+    rows[slot, col[mine]] = mine
+    rows = rows[np.all(rows >= 0, axis=1)]
+    return tuple(  # type: ignore[return-value]
+        getattr(demos, name)[rows].astype(np.int64) for name in ("state", "action", "next_state")
+    )
 
 
 def build_learner(

@@ -1,0 +1,144 @@
+"""Column helpers of the demonstration table: Arrow columns -> compact numpy codes.
+
+Kept apart from :mod:`mairl.data.demonstrations` so that module stays about the table
+itself. Every check names the first bad 0-based row (and file line for a CSV).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
+
+from mairl.errors import ValidationError
+
+if TYPE_CHECKING:
+    from mairl.data.demonstrations import Demonstrations
+
+_COUNT_RE = re.compile(r"^count_(\d+)$")
+_INT_TYPES = (np.uint8, np.int16, np.int32, np.int64)
+
+
+def agent_key(name: str) -> tuple[str, int, str]:
+    """Natural sort key: ``S2`` before ``S10``."""
+    m = re.match(r"^(\D*)(\d+)(.*)$", name)
+    return (m.group(1), int(m.group(2)), m.group(3)) if m else (name, -1, "")
+
+
+def where(row: int, line_offset: int | None) -> str:
+    return f"row {row}" + (f" (file line {row + line_offset})" if line_offset is not None else "")
+
+
+def compact_int(values: np.ndarray, high: int | None) -> np.ndarray:
+    """``values`` (non-negative integers, already range-checked) in the smallest of
+    uint8 / int16 / int32 / int64 that holds ``0 .. high - 1`` (or the values' maximum
+    when ``high`` is None)."""
+    arr = np.asarray(values)
+    top = (int(arr.max()) + 1 if arr.size else 1) if high is None else int(high)
+    for dtype in _INT_TYPES:
+        if top - 1 <= np.iinfo(dtype).max:
+            return arr if arr.dtype == dtype else arr.astype(dtype)
+    return arr.astype(np.int64)
+
+
+def int_column(table: pa.Table, name: str, line_offset: int | None) -> np.ndarray:
+    """An integer column as int64 (floats must be whole, text must parse)."""
+    col = table.column(name).combine_chunks()
+    typ = col.type
+    if col.null_count:
+        row = int(np.flatnonzero(np.asarray(col.is_null()))[0])
+        raise ValidationError(f"{where(row, line_offset)}, column '{name}': missing value")
+    if pa.types.is_integer(typ):
+        return np.asarray(col.to_numpy(), dtype=np.int64)
+    if pa.types.is_floating(typ):
+        vals = np.asarray(col.to_numpy(), dtype=np.float64)
+        bad = np.flatnonzero(~np.isfinite(vals) | (vals != np.round(vals)))
+        if bad.size:
+            row = int(bad[0])
+            value = float(vals[row])
+            raise ValidationError(
+                f"{where(row, line_offset)}, column '{name}': {value!r} is not an integer"
+            )
+        return vals.astype(np.int64)
+    if pa.types.is_string(typ) or pa.types.is_large_string(typ):
+        out = np.empty(len(col), dtype=np.int64)
+        for row, text in enumerate(col.to_pylist()):
+            try:
+                out[row] = int(text.strip())
+            except ValueError:
+                raise ValidationError(
+                    f"{where(row, line_offset)}, column '{name}': {text!r} is not an integer"
+                ) from None
+        return out
+    raise ValidationError(f"column '{name}' has type {typ}; expected integers")
+
+
+def code_column(
+    table: pa.Table, name: str, line_offset: int | None
+) -> tuple[np.ndarray, list[str]]:
+    """A text column as ``(codes (T,) int64, distinct stripped values)``.
+
+    Dictionary-encoded in Arrow (one pass, no Python string per row); integers are read
+    as their text. Values that differ only in surrounding whitespace share a code.
+    """
+    col = table.column(name).combine_chunks()
+    if pa.types.is_dictionary(col.type):
+        col = col.dictionary_decode()
+    if pa.types.is_integer(col.type):
+        col = pc.cast(col, pa.string())
+    if not (pa.types.is_string(col.type) or pa.types.is_large_string(col.type)):
+        raise ValidationError(f"column '{name}' has type {col.type}; expected strings")
+    if col.null_count:
+        row = int(np.flatnonzero(np.asarray(col.is_null()))[0])
+        raise ValidationError(f"{where(row, line_offset)}, column '{name}': missing value")
+    enc = col.dictionary_encode()
+    raw_codes = np.asarray(enc.indices.to_numpy(zero_copy_only=False), dtype=np.int64)
+    stripped = [str(v).strip() for v in enc.dictionary.to_pylist()]
+    empty = [k for k, v in enumerate(stripped) if v == ""]
+    if empty:
+        row = int(np.flatnonzero(np.isin(raw_codes, empty))[0])
+        raise ValidationError(f"{where(row, line_offset)}, column '{name}': missing value")
+    values = list(dict.fromkeys(stripped))
+    remap = np.array([values.index(v) for v in stripped], dtype=np.int64)
+    return remap[raw_codes], values
+
+
+def count_columns(names: Sequence[str]) -> list[str]:
+    numbers = sorted(int(m.group(1)) for n in names if (m := _COUNT_RE.match(n)))
+    if numbers != list(range(1, len(numbers) + 1)):
+        raise ValidationError(
+            f"count columns must be count_1..count_K without gaps; got "
+            f"{['count_' + str(k) for k in numbers]}"
+        )
+    return [f"count_{k}" for k in numbers]
+
+
+def check_unique_keys(demos: Demonstrations, line_offset: int | None) -> None:
+    """Raise unless every ``(episode, agent, step)`` is unique (naming the later row)."""
+    if len(demos) < 2:
+        return
+    e = demos.episode.astype(np.int64)
+    s = demos.step.astype(np.int64)
+    g = demos.agent_index.astype(np.int64)
+    n_agents, n_steps = len(demos.agent_names), int(s.max()) + 1
+    if (int(e.max()) + 1) * n_agents * n_steps < 2**62:
+        key = (e * n_steps + s) * n_agents + g  # one int64 key per (episode, step, agent)
+        if np.all(key[1:] > key[:-1]):
+            return  # recorded order: strictly increasing keys, no sort needed
+        order = np.argsort(key, kind="stable")
+        dup = np.flatnonzero(key[order][1:] == key[order][:-1])
+    else:
+        order = np.lexsort((s, g, e))
+        keys = np.stack([e[order], g[order], s[order]], axis=1)
+        dup = np.flatnonzero(np.all(keys[1:] == keys[:-1], axis=1))
+    if dup.size:
+        row = int(max(order[dup[0]], order[dup[0] + 1]))
+        raise ValidationError(
+            f"{where(row, line_offset)}: duplicate (episode, agent, step) = "
+            f"({demos.episode[row]}, {demos.agent_names[demos.agent_index[row]]}, "
+            f"{demos.step[row]})"
+        )
