@@ -183,12 +183,14 @@ class Demonstrations:
         else:
             rows = np.flatnonzero(self.source_index == SOURCES.index(source))
         codes = self.agent_index[rows]
+        sizes = np.bincount(codes, minlength=len(self.agent_names))
+        if source is None and n >= sizes.max():
+            return self  # every row is kept: no copy (the table is immutable)
         if self._time_ordered:
             # table order is time order: one stable grouping gives each row's rank
             order = np.argsort(codes, kind="stable")
         else:
             order = np.lexsort((self.step[rows], self.episode[rows], codes))
-        sizes = np.bincount(codes, minlength=len(self.agent_names))
         starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
         rank_sorted = np.arange(order.size) - starts[codes[order]]
         return self._take(np.sort(rows[order[rank_sorted < n]]))
@@ -283,7 +285,7 @@ def from_arrays(
         _check_range(cols[name], name, 0, high, None)
     for k in range(c.shape[1]):
         _check_range(c[:, k], f"count_{k + 1}", 0, None, None)
-    out = {name: compact_int(arr, high) for name, arr in cols.items()}
+    out = {name: compact_int(arr, bounds[name]) for name, arr in cols.items()}
     demos = Demonstrations(
         **out, agent_index=compact_int(remap[codes], len(natural)),
         source_index=(~flags).astype(np.uint8), counts=compact_int(c, None),

@@ -15,24 +15,26 @@ from typing import Any
 
 import numpy as np
 
-from mairl.data import Demonstrations, concat, from_columns
+from mairl.data import Demonstrations, concat, from_arrays
 from mairl.errors import ValidationError
 from mairl.experiments.rollout import make_env, progress_bar, run_controller
 
 
 def _to_demos(record: Any, *, episode_offset: int, all_exploration: bool) -> Demonstrations:
+    """A run's ``(T, M)`` tuple arrays -> table rows (step-major: every agent of step 0,
+    then of step 1, ...), without a Python object per row."""
     tup = record.tuples
     t, m = tup["state"].shape
-    agents = np.array(record.agents, dtype=object)
     explore = np.ones((t, m), bool) if all_exploration else tup["random"]
-    return from_columns(
+    return from_arrays(
         episode=np.repeat(tup["episode"] + episode_offset, m),
         step=np.repeat(tup["step"], m),
-        agent=np.tile(agents, t),
+        agent_index=np.tile(np.arange(m, dtype=np.int32), t),
+        agent_names=record.agents,
         state=tup["state"].ravel(),
         action=tup["action"].ravel(),
         next_state=tup["next_state"].ravel(),
-        source=np.where(explore.ravel(), "exploration", "expert"),
+        expert=~explore.ravel(),
         counts=tup["counts"].reshape(t * m, -1),
     )
 
@@ -79,6 +81,6 @@ def record_demonstrations(
             rec = run_controller(env, experts.RandomController(seed=s), steps=exploration_steps,
                                  seed=s, record_tuples=True, bar=bar)  # fmt: skip
             parts.append(_to_demos(rec, episode_offset=episodes, all_exploration=True))
-    demos = concat(parts)
+    demos = parts[0] if len(parts) == 1 else concat(parts)
     demos.extra.update({"grid": list(grid), "epsilon": epsilon, "seed": seed})
     return demos

@@ -130,12 +130,14 @@ def evaluate_factories(
     }  # fmt: skip
     records: dict[str, list[Any]] = {}
     total = steps * len(seeds) * len(factories)
+    # one env for every run: reset(seed=seed) restores exactly the state a fresh env with
+    # that seed starts from, and building the network of a big grid is not free
+    env = make_env(grid=grid, seed=seeds[0], backend=backend, env_options=env_options,
+                   horizon=steps)  # fmt: skip
     with progress_bar(total, desc="evaluate", enabled=progress) as bar:
         for name, (label, factory) in factories.items():
             runs = []
             for seed in seeds:
-                env = make_env(grid=grid, seed=seed, backend=backend, env_options=env_options,
-                               horizon=steps)  # fmt: skip
                 runs.append(run_controller(env, factory(seed), steps=steps, seed=seed, bar=bar))
             series = window_average(np.stack([r.waiting for r in runs]), window=window)
             band = mean_ci(series)

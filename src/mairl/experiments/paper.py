@@ -85,6 +85,16 @@ def match_fraction(
     return float(agree.sum() / max(1, visited.sum())), per_agent
 
 
+def expert_visits(demos: Demonstrations) -> np.ndarray:
+    """``(M, N)`` expert rows per (agent, state), agents in ``demos.agents`` order."""
+    position = np.full(len(demos.agent_names), -1, dtype=np.int64)
+    position[[demos.agent_names.index(a) for a in demos.agents]] = np.arange(len(demos.agents))
+    expert = demos.is_expert
+    flat = position[demos.agent_index[expert]] * demos.n_states + demos.state[expert]
+    counts = np.bincount(flat, minlength=len(demos.agents) * demos.n_states)
+    return counts.reshape(len(demos.agents), demos.n_states)
+
+
 def _ci_pair(values: Sequence[float]) -> tuple[float, list[float]]:
     ci = mean_ci(values)
     return float(ci["mean"]), [float(ci["low"]), float(ci["high"])]
@@ -112,10 +122,7 @@ def fig3_section(
     for demos in demos_by_seed:
         agents = demos.agents
         tables = np.stack([np.asarray(expert_tables[a]) for a in agents])
-        full = demos.select(source="expert")
-        visited = np.zeros_like(tables, dtype=bool)
-        for k, a in enumerate(agents):
-            visited[k, np.unique(full.select(agent=a).state)] = True
+        visited = expert_visits(demos) > 0
         n_visited.append(int(visited.sum()))
         row, row_agents, h_row = [], [], []
         for n in examples:

@@ -52,6 +52,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from mairl.errors import ValidationError
 
 SCHEMA = "mairl.reproduce/1"
@@ -162,16 +164,7 @@ class _Timer:
 
 def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
     """Run the experiment and return the results mapping (schema in the module docstring)."""
-    from mairl import experts
-    from mairl.experiments.demonstrate import record_demonstrations
-    from mairl.experiments.evaluation import evaluate_factories
-    from mairl.experiments.paper import fig2_section, fig3_section, fig4_comparisons
-    from mairl.experiments.rewards import learn_rewards
-    from mairl.experiments.rollout import LABELS, make_controller, make_env, progress_bar
-    from mairl.experiments.rollout import run_controller as run_one
-    from mairl.experiments.training import build_learner
-    from mairl.irl import PerAgentSolveError
-    from mairl.report import findings
+    from mairl.parallel import get_executor
 
     cfg = config
     timer = _Timer()
@@ -184,9 +177,48 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
         "backend": cfg.backend,
         "env_options": cfg.env_options,
     }
-    irl_kw: dict[str, Any] = {"lam": cfg.lam, "eps": cfg.eps, "theta_max": cfg.theta_max,
-              "executor": cfg.executor}  # fmt: skip
     n_max = max(cfg.examples)
+    # one executor for every per-agent IRL map (a process pool or Ray session started once;
+    # with the CLI's Ray session already running, the executor joins it)
+    runner = get_executor(cfg.executor)
+    irl_kw: dict[str, Any] = {"lam": cfg.lam, "eps": cfg.eps, "theta_max": cfg.theta_max,
+              "executor": runner}  # fmt: skip
+    try:
+        return _run(cfg, timer, irl_kw, progress=progress, seeds=(demo_seeds, eval_seeds,
+                    pre_seeds), env_kw=env_kw, n_max=n_max)  # fmt: skip
+    finally:
+        runner.close()
+
+
+def _without_models(rewards: Any) -> Any:
+    """The rewards without their ``(M, A, N, N)`` models (215 MB on a 32 x 32 grid), for
+    runs whose models are no longer needed (only ``theta`` is read later)."""
+    m, n = rewards.theta.shape
+    return dataclasses.replace(rewards, transitions=np.zeros((m, 0, n, n)))
+
+
+def _run(
+    cfg: ReproduceConfig,
+    timer: _Timer,
+    irl_kw: dict[str, Any],
+    *,
+    progress: bool,
+    seeds: tuple[list[int], list[int], list[int]],
+    env_kw: dict[str, Any],
+    n_max: int,
+) -> dict[str, Any]:
+    from mairl import experts
+    from mairl.experiments.demonstrate import record_demonstrations
+    from mairl.experiments.evaluation import evaluate_factories
+    from mairl.experiments.paper import fig2_section, fig3_section, fig4_comparisons
+    from mairl.experiments.rewards import learn_rewards
+    from mairl.experiments.rollout import LABELS, make_controller, make_env, progress_bar
+    from mairl.experiments.rollout import run_controller as run_one
+    from mairl.experiments.training import build_learner
+    from mairl.irl import PerAgentSolveError
+    from mairl.report import findings
+
+    demo_seeds, eval_seeds, pre_seeds = seeds
 
     with timer.stage("demonstrations"):
         demos = [
@@ -204,6 +236,8 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
                 demos, tables, examples=cfg.examples, irl_options=irl_kw,
                 tick=lambda: bar.update(1), keep=n_max,
             )  # fmt: skip
+        # seed 0's models are saved with the outputs; the others are not read again
+        l1_full = [l1_full[0], *(_without_models(r) for r in l1_full[1:])]
 
     with timer.stage("fig2_regularizers"):
         by_reg: dict[str, list[Any]] = {}
@@ -217,7 +251,8 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
                 by_reg[reg] = []
                 for k, d in enumerate(demos):
                     try:
-                        by_reg[reg].append(learn_rewards(d, regularizer=reg, **irl_kw))
+                        learned = learn_rewards(d, regularizer=reg, **irl_kw)
+                        by_reg[reg].append(_without_models(learned))
                     except PerAgentSolveError as exc:
                         # neither HiGHS nor Clarabel solved it: leave this seed out, and say so
                         reasons = {str(a): m for a, m in exc.failures.items()}
@@ -233,12 +268,13 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
     with timer.stage("pretrain_true_reward"):
         true_learners = []
         with progress_bar(cfg.pretraining * cfg.seeds, desc="pretrain", enabled=progress) as bar:
+            env = make_env(seed=pre_seeds[0], horizon=max(1, cfg.pretraining), **env_kw)
             for s in pre_seeds:
                 learner = build_learner(agents=agents, rewards=None,
                                         temperature=cfg.temperature,
                                         reward_scale=cfg.reward_scale, seed=s)  # fmt: skip
                 if cfg.pretraining:
-                    env = make_env(seed=s, horizon=cfg.pretraining, **env_kw)
+                    # reset(seed=s) inside: the same start as a fresh env with seed s
                     run_one(env, learner, steps=cfg.pretraining, seed=s, bar=bar)
                 true_learners.append(learner)
     states = [learner.controller.state_dict() for learner in true_learners]

@@ -250,10 +250,14 @@ class FactoredController:
 
     def greedy_policy(self) -> dict[str, np.ndarray]:
         """agent -> ``(N,)`` greedy local policy."""
-        return {
-            a: np.array([int(np.argmax(self.action_values(i, s))) for s in range(self.n_states)])
-            for i, a in enumerate(self.agents)
-        }
+        table = self.greedy_table()
+        return {a: table[i] for i, a in enumerate(self.agents)}
+
+    def greedy_table(self) -> np.ndarray:
+        """``(G, N)`` greedy local policies, one compiled pass (lowest action on ties)."""
+        out = np.empty((len(self.agents), self.n_states), dtype=np.int64)
+        scalar.f_greedy(*self._model(), np.empty(2 * self.n_actions), out)
+        return out
 
     @property
     def gain(self) -> np.ndarray:

@@ -373,3 +373,12 @@ def f_observe_batch(
 def h1_act(s, mode, param, u, succ, cnt, nsucc, total, rew, h, q):
     h1_q(0, s, succ, cnt, nsucc, total, rew, h, q)
     return select_action(q[: rew.shape[2]], mode, param, u)
+
+
+@njit(cache=True)
+def f_greedy(succ, cnt, nsucc, total, rew, h, q, out):
+    """``out[g, s]`` = the greedy action of agent g in state s (lowest index on ties),
+    for every agent and state: ``out`` (G, N) int64."""
+    for g in range(out.shape[0]):
+        for s in range(out.shape[1]):
+            out[g, s] = h1_q(g, s, succ, cnt, nsucc, total, rew, h, q)
