@@ -15,8 +15,10 @@ import mairl.data.atomic as atomic
 from mairl.data import (
     Demonstrations,
     concat,
+    from_arrays,
     from_columns,
     read_demonstrations,
+    validate_table,
     write_demonstrations,
     write_json,
 )
@@ -266,3 +268,75 @@ def test_write_json_handles_numpy_and_refuses_nan(tmp_path):
     with pytest.raises(ValueError):
         write_json(tmp_path / "n.json", {"a": float("nan")})
     assert not (tmp_path / "n.json").exists()
+
+
+def test_integer_codes_and_compact_dtypes_round_trip(tmp_path):
+    demos = _sample(n_steps=300, agents=("S10", "S2", "S1"))
+    assert demos.agent_names == ("S1", "S2", "S10")  # codes follow natural order
+    assert demos.agent_index.dtype == np.uint8 and demos.state.dtype == np.uint8
+    assert demos.step.dtype == np.int16 and demos.counts.dtype == np.uint8
+    np.testing.assert_array_equal(demos.agent, np.array(demos.agent_names)[demos.agent_index])
+    np.testing.assert_array_equal(demos.is_expert, demos.source == "expert")
+    for suffix in (".parquet", ".csv"):
+        path = write_demonstrations(tmp_path / f"d{suffix}", demos)
+        back = read_demonstrations(path)
+        _assert_same(demos, back)
+        assert back.agent_names == demos.agent_names
+        np.testing.assert_array_equal(back.agent_index, demos.agent_index)
+    # the file keeps the documented int64 / string columns
+    schema = pq.read_schema(tmp_path / "d.parquet")
+    assert schema.field("state").type == pa.int64() and schema.field("agent").type == pa.string()
+
+
+def test_reads_a_plain_string_table_and_strips_names():
+    table = pa.table({
+        "episode": [0, 0, 0], "step": [0, 0, 1], "agent": [" S1", "S1 ", "S2"],
+        "state": [1, 2, 3], "action": [0, 1, 2], "next_state": [3, 2, 1],
+        "source": ["expert", "exploration ", "expert"],
+    })  # fmt: skip
+    with pytest.raises(ValidationError, match=r"row 1: duplicate \(episode, agent, step\)"):
+        validate_table(table)
+    table = table.set_column(1, "step", pa.array([0, 1, 1]))
+    demos = validate_table(table)
+    assert demos.agents == ("S1", "S2")
+    np.testing.assert_array_equal(demos.agent_index, [0, 0, 1])
+    np.testing.assert_array_equal(demos.source_index, [0, 1, 0])
+
+
+def test_from_arrays_equals_from_columns():
+    demos = _sample(n_steps=4, agents=("S1", "S3", "S2"))
+    names = ("S3", "S1", "S2")  # any code table: re-coded into natural order
+    codes = np.array([names.index(a) for a in demos.agent])
+    fast = from_arrays(
+        episode=demos.episode, step=demos.step, agent_index=codes, agent_names=names,
+        state=demos.state, action=demos.action, next_state=demos.next_state,
+        expert=demos.is_expert, counts=demos.counts,
+    )  # fmt: skip
+    _assert_same(fast, demos)
+    with pytest.raises(ValidationError, match="column 'state'"):
+        from_arrays(episode=[0], step=[0], agent_index=[0], agent_names=["a"], state=[81],
+                    action=[0], next_state=[0], expert=[True])  # fmt: skip
+
+
+def test_concat_merges_agent_code_tables():
+    a = _sample(n_steps=3, agents=("S1", "S3"))
+    b = _sample(n_steps=3, agents=("S2",))
+    merged = concat([a, b])
+    assert merged.agent_names == ("S1", "S2", "S3")
+    assert list(merged.agent) == list(a.agent) + list(b.agent)
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(0, 8))
+def test_first_does_not_depend_on_row_order(seed, n):
+    demos = _sample(n_steps=5, agents=("S1", "S2", "S3"), seed=seed)
+    shuffled = demos._take(np.random.default_rng(seed).permutation(len(demos)))
+    for source in (None, "expert"):
+        want, got = demos.first(n, source=source), shuffled.first(n, source=source)
+        key = lambda d: sorted(zip(d.episode, d.step, d.agent, d.state, strict=True))  # noqa: E731
+        assert key(got) == key(want)
+        for name in demos.agents:
+            part = want.select(agent=name)
+            full = demos.select(agent=name) if source is None else demos.select(
+                agent=name, source=source)  # fmt: skip
+            assert len(part) == min(n, len(full))

@@ -1,0 +1,169 @@
+"""The reproduction's array paths against the dict/PettingZoo paths they replace.
+
+Each test runs the same thing twice, once through the fast path and once through the
+slow one, and requires *identical* output (same actions, tuples, measures, learner state),
+so a fast path that drifts from the dict API's semantics fails here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import mairl.experiments.rollout as rollout
+from mairl import experts
+from mairl.data import concat, from_columns
+from mairl.experiments.demonstrate import record_demonstrations
+from mairl.experiments.evaluation import evaluate_factories
+from mairl.experiments.paper import expert_visits
+from mairl.experiments.rewards import _models_one_by_one, estimate_agent_models, learn_rewards
+from mairl.experiments.training import aligned_steps, build_learner
+
+GRID = (2, 3)
+
+
+@pytest.fixture(scope="module")
+def demos():
+    return record_demonstrations(grid=GRID, steps=250, seed=3, epsilon=0.3)
+
+
+@pytest.fixture(scope="module")
+def rewards(demos):
+    return learn_rewards(demos, lam=0.1)
+
+
+def _controllers(demos, rewards):
+    agents = list(demos.agents)
+    return {
+        "expert": lambda: rollout.make_controller("expert", grid=GRID),
+        "noisy-expert": lambda: experts.EpsilonNoisy(
+            rollout.make_controller("expert", grid=GRID), 0.3, seed=5
+        ),
+        "fixed-time": lambda: experts.FixedTimeController(7, offsets={"S2": 3}),
+        "max-pressure": lambda: experts.MaxPressureController(min_green=5),
+        "random": lambda: experts.RandomController(seed=9),
+        "learner": lambda: build_learner(agents=agents, rewards=rewards, seed=4, warm_start=demos),
+        "greedy": lambda: build_learner(agents=agents, rewards=rewards, selection="greedy", seed=4),
+        "true-reward": lambda: build_learner(agents=agents, rewards=None, seed=4),
+    }
+
+
+@pytest.mark.parametrize("horizon", [None, 37])  # 37: episodes end and reset mid-run
+def test_array_run_equals_dict_run_for_every_builtin_controller(demos, rewards, horizon):
+    opts = {} if horizon is None else {"horizon": horizon}
+    for name, make in _controllers(demos, rewards).items():
+        runs = []
+        for fast in (False, True):
+            controller = make()
+            env = rollout.make_env(grid=GRID, seed=11, horizon=120, env_options=opts)
+            rec = rollout.run_controller(env, controller, steps=120, seed=11,
+                                         record_tuples=True, fast=fast)  # fmt: skip
+            runs.append((rec, controller))
+        (slow, c_slow), (fast, c_fast) = runs
+        assert rollout._array_form(env, c_fast) is not None, name
+        for key in ("waiting", "in_network", "throughput", "agent_waiting"):
+            np.testing.assert_array_equal(getattr(fast, key), getattr(slow, key), err_msg=name)
+        assert (fast.travel_time, fast.delay) == (slow.travel_time, slow.delay), name
+        for key, value in slow.tuples.items():
+            np.testing.assert_array_equal(fast.tuples[key], value, err_msg=f"{name} {key}")
+        if horizon:
+            assert fast.tuples["episode"].max() == 3
+        inner = getattr(c_fast, "controller", None)
+        if hasattr(inner, "state_dict"):  # the learners end in the same state
+            (a_fast, m_fast), (a_slow, m_slow) = inner.state_dict(), c_slow.controller.state_dict()
+            assert m_fast == m_slow, name
+            for key in a_slow:
+                np.testing.assert_array_equal(a_fast[key], a_slow[key], err_msg=f"{name} {key}")
+        if name == "noisy-expert":
+            assert c_fast.last_random == c_slow.last_random
+            assert slow.tuples["random"].any() and not slow.tuples["random"].all()
+
+
+def test_a_user_controller_takes_the_dict_path():
+    class Always2:
+        def reset(self, *, seed=None):
+            pass
+
+        def act(self, observations, infos):
+            return dict.fromkeys(observations, 2)
+
+    env = rollout.make_env(grid=GRID, seed=0, horizon=10)
+    assert rollout._array_form(env, Always2()) is None
+    rec = rollout.run_controller(env, Always2(), steps=10, seed=0, record_tuples=True)
+    assert (rec.tuples["action"] == 2).all()
+
+
+def test_fast_demonstrations_equal_the_pettingzoo_path(monkeypatch):
+    kwargs = {"grid": GRID, "steps": 90, "episodes": 2, "exploration_steps": 30, "seed": 7}
+    fast = record_demonstrations(**kwargs)
+    monkeypatch.setattr(rollout, "_array_form", lambda env, controller: None)
+    slow = record_demonstrations(**kwargs)
+    for name in ("episode", "step", "agent_index", "state", "action", "next_state",
+                 "source_index", "counts"):  # fmt: skip
+        np.testing.assert_array_equal(getattr(fast, name), getattr(slow, name), err_msg=name)
+    assert fast.agent_names == slow.agent_names == ("S1", "S2", "S3", "S4", "S5", "S6")
+    assert fast.state.dtype == np.uint8 and len(fast) == (2 * 90 + 30) * 6
+
+
+def test_fast_evaluation_equals_the_dict_api(demos, rewards, monkeypatch):
+    factories = {name: (name, lambda seed, make=make: make())
+                 for name, make in _controllers(demos, rewards).items()}  # fmt: skip
+    kwargs = {"grid": GRID, "steps": 60, "seeds": (1, 2), "window": 10}
+    fast = evaluate_factories(factories, **kwargs)
+    monkeypatch.setattr(rollout, "_array_form", lambda env, controller: None)
+    slow = evaluate_factories(factories, **kwargs)
+    assert fast == slow
+
+
+def test_batched_models_equal_the_per_agent_estimator(demos):
+    for part in (demos, demos.first(40), demos.first(12)):  # few tuples: many unseen pairs
+        batched = estimate_agent_models(part, chunk=4)
+        single = _models_one_by_one(part, prior=0.0, unseen="pool")
+        assert list(batched) == list(single)
+        for agent, arrays in single.items():
+            for got, want in zip(batched[agent], arrays, strict=True):
+                assert got.dtype == want.dtype
+                np.testing.assert_array_equal(got, want, err_msg=agent)
+
+
+def test_expert_visits_count_expert_rows(demos):
+    visits = expert_visits(demos)
+    for k, agent in enumerate(demos.agents):
+        s, _, _ = demos.tuples(agent, source="expert")
+        np.testing.assert_array_equal(visits[k], np.bincount(s, minlength=demos.n_states))
+
+
+def test_aligned_steps_match_per_agent_keys():
+    rng = np.random.default_rng(0)
+    rows = [(e, t, a) for e in range(2) for t in range(5) for a in ("S1", "S2")]
+    rows.remove((1, 2, "S2"))  # a step one agent lacks is dropped for all
+    order = rng.permutation(len(rows))  # not in time order
+    rows = [rows[i] for i in order]
+    n = len(rows)
+    demos = from_columns(
+        episode=[r[0] for r in rows], step=[r[1] for r in rows], agent=[r[2] for r in rows],
+        state=rng.integers(0, 81, n), action=rng.integers(0, 4, n),
+        next_state=rng.integers(0, 81, n), source=["expert"] * n,
+    )  # fmt: skip
+    s, a, s2 = aligned_steps(demos, ["S2", "S1"])
+    keys = [(e, t) for e in range(2) for t in range(5) if (e, t) != (1, 2)]
+    assert s.shape == (len(keys), 2)
+    for j, agent in enumerate(["S2", "S1"]):
+        part = demos.select(agent=agent)
+        pairs = zip(part.episode.tolist(), part.step.tolist(), strict=True)
+        lookup = {pair: i for i, pair in enumerate(pairs)}
+        idx = [lookup[k] for k in keys]
+        np.testing.assert_array_equal(s[:, j], part.state[idx])
+        np.testing.assert_array_equal(a[:, j], part.action[idx])
+        np.testing.assert_array_equal(s2[:, j], part.next_state[idx])
+    ordered = concat([demos.select(agent="S1"), demos.select(agent="S2")])
+    np.testing.assert_array_equal(aligned_steps(ordered, ["S2", "S1"])[0], s)
+
+
+def test_greedy_table_is_the_argmax_of_the_action_values(demos, rewards):
+    learner = build_learner(agents=list(demos.agents), rewards=rewards, warm_start=demos)
+    ctrl = learner.controller
+    table = ctrl.greedy_table()
+    for g in range(len(ctrl.agents)):
+        want = [int(np.argmax(ctrl.action_values(g, s))) for s in range(ctrl.n_states)]
+        np.testing.assert_array_equal(table[g], want)
