@@ -10,6 +10,7 @@ from PIL import Image
 
 import mairl.plotting
 from mairl.cli import main
+from mairl.errors import SolverError
 from mairl.experiments.reproduce import ReproduceConfig, check_results, run, write_outputs
 
 FILES = ["results.json", "fig2_rewards.png", "fig3_match.png", "fig4_vehicles.png",
@@ -152,14 +153,15 @@ def test_without_matplotlib_the_report_is_still_written(tmp_path, monkeypatch, c
 def test_failed_programs_without_a_second_solver_are_reported(monkeypatch):
     import mairl.irl
 
-    real = mairl.irl.solve_per_agent
+    real = mairl.irl.solve
 
-    def failing(problems, **kwargs):
+    def failing(P, policy, **kwargs):
+        # each agent's program fails on the worker (the serial executor runs it here)
         if kwargs.get("regularizer") != "l2":
-            return real(problems, **kwargs)
-        raise mairl.irl.PerAgentSolveError({}, {a: "SolverError: Solve error" for a in problems})
+            return real(P, policy, **kwargs)
+        raise SolverError("Solve error")
 
-    monkeypatch.setattr(mairl.irl, "solve_per_agent", failing)
+    monkeypatch.setattr(mairl.irl, "solve", failing)
     results = run(_tiny())
     fig2 = results["fig2"]
     assert "l2" not in fig2["regularizers"] and "linf" in fig2["regularizers"]

@@ -112,22 +112,27 @@ def fig3_section(
     """Policy match vs number of examples (L1 rewards) for every seed.
 
     Returns the section and, per seed, the rewards learned from ``keep`` examples
-    (default the largest count), reused by Figures 2 and 4.
+    (default the largest count), reused by Figures 2 and 4 (with their models for the
+    first seed only: the others' are not read again, and weigh 215 MB on a 32 x 32 grid).
     """
     keep = max(examples) if keep is None else keep
     from mairl.experiments.training import build_learner
 
     per_seed, per_agent, kept, n_visited, converged = [], [], [], [], []
     h_seed = []
-    for demos in demos_by_seed:
+    for k_seed, demos in enumerate(demos_by_seed):
         agents = demos.agents
         tables = np.stack([np.asarray(expert_tables[a]) for a in agents])
         visited = expert_visits(demos) > 0
         n_visited.append(int(visited.sum()))
         row, row_agents, h_row = [], [], []
         for n in examples:
-            rewards = learn_rewards(demos, regularizer="l1", examples=n, **irl_options)
-            policies, conv = learner_policies(rewards)
+            # planned on the workers; only seed 0's kept models are read again (saved)
+            rewards = learn_rewards(demos, regularizer="l1", examples=n, plan=True,
+                                    keep_models=n == keep and k_seed == 0,
+                                    **irl_options)  # fmt: skip
+            policies = rewards.planned_policy
+            conv = rewards.meta["planned_converged_share"]
             converged.append(conv)
             frac, by_agent = match_fraction(policies, tables, visited)
             # the H-learner itself, warm-started from the same n tuples: its greedy policy

@@ -52,8 +52,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from mairl.errors import ValidationError
 
 SCHEMA = "mairl.reproduce/1"
@@ -190,13 +188,6 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
         runner.close()
 
 
-def _without_models(rewards: Any) -> Any:
-    """The rewards without their ``(M, A, N, N)`` models (215 MB on a 32 x 32 grid), for
-    runs whose models are no longer needed (only ``theta`` is read later)."""
-    m, n = rewards.theta.shape
-    return dataclasses.replace(rewards, transitions=np.zeros((m, 0, n, n)))
-
-
 def _run(
     cfg: ReproduceConfig,
     timer: _Timer,
@@ -236,8 +227,6 @@ def _run(
                 demos, tables, examples=cfg.examples, irl_options=irl_kw,
                 tick=lambda: bar.update(1), keep=n_max,
             )  # fmt: skip
-        # seed 0's models are saved with the outputs; the others are not read again
-        l1_full = [l1_full[0], *(_without_models(r) for r in l1_full[1:])]
 
     with timer.stage("fig2_regularizers"):
         by_reg: dict[str, list[Any]] = {}
@@ -251,8 +240,9 @@ def _run(
                 by_reg[reg] = []
                 for k, d in enumerate(demos):
                     try:
-                        learned = learn_rewards(d, regularizer=reg, **irl_kw)
-                        by_reg[reg].append(_without_models(learned))
+                        by_reg[reg].append(
+                            learn_rewards(d, regularizer=reg, keep_models=False, **irl_kw)
+                        )
                     except PerAgentSolveError as exc:
                         # neither HiGHS nor Clarabel solved it: leave this seed out, and say so
                         reasons = {str(a): m for a, m in exc.failures.items()}

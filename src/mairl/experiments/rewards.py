@@ -30,7 +30,9 @@ class LearnedRewards:
 
     ``theta`` ``(M, N)``: learned average-adjusted reward; ``expert_policy`` ``(M, N)``
     (``-1`` = never seen); ``transitions`` ``(M, A, N, N)``: the estimated models;
-    ``visits`` ``(M, N, A)``: tuples per (state, action); ``objective`` ``(M,)``.
+    ``visits`` ``(M, N, A)``: tuples per (state, action); ``objective`` ``(M,)``;
+    ``planned_policy`` ``(M, N)`` (when learned with ``plan=True``): the optimal policy of
+    each learned reward under its estimated model.
     """
 
     agents: tuple[str, ...]
@@ -40,6 +42,7 @@ class LearnedRewards:
     visits: np.ndarray
     objective: np.ndarray
     meta: dict[str, Any] = field(default_factory=dict)
+    planned_policy: np.ndarray | None = None
 
     def of(self, agent: str) -> np.ndarray:
         """``(N,)`` reward of one agent."""
@@ -54,66 +57,32 @@ def estimate_agent_models(
     """agent -> ``(P (A, N, N), expert policy (N,), visits (N, A))`` from the demonstrations.
 
     Equal to :func:`mairl.mdp.estimate_transitions` and :func:`mairl.mdp.expert_policy`
-    per agent (bit for bit; tested), but for the default ``unseen="pool"``, ``prior=0``
-    computed for ``chunk`` agents at a time with one ``bincount`` instead of sparse
-    matrices per agent (the per-agent route cost ~5 ms an agent). The models are views
-    into one ``(M, A, N, N)`` array.
+    per agent (bit for bit; tested); for the default ``unseen="pool"``, ``prior=0``
+    computed ``chunk`` agents at a time (:func:`mairl.parallel.irl_tasks.estimate_models`).
     """
+    from mairl.parallel.irl_tasks import chunk_items, estimate_models
+
     agents = demos.agents
-    for agent in agents:
-        if demos.rows_of(agent, source="expert").size == 0:
-            raise ValidationError(f"agent {agent!r} has no expert rows (source == 'expert')")
+    rows = [demos.rows_of(a) for a in agents]
+    _check_expert_rows(demos, rows, agents)
     if prior != 0.0 or unseen != "pool":
         return _models_one_by_one(demos, prior=prior, unseen=unseen)
-    n, na = demos.n_states, demos.n_actions
-    P = np.empty((len(agents), na, n, n))
-    visits = np.empty((len(agents), n, na), dtype=np.int64)
-    policy = np.empty((len(agents), n), dtype=np.int64)
-    order, bounds = demos._grouped
-    codes = [demos.agent_names.index(a) for a in agents]
-    for lo in range(0, len(agents), chunk):
-        part = codes[lo : lo + chunk]
-        rows = np.concatenate([order[bounds[c] : bounds[c + 1]] for c in part])
-        local = np.repeat(np.arange(len(part)), [bounds[c + 1] - bounds[c] for c in part])
-        _estimate_chunk(demos, rows, local, P[lo : lo + chunk], visits[lo : lo + chunk],
-                        policy[lo : lo + chunk])  # fmt: skip
-    return {a: (P[i], policy[i], visits[i]) for i, a in enumerate(agents)}
+    out = {}
+    for item in chunk_items(demos, rows, agents, chunk=chunk):
+        g = len(item["names"])
+        local = np.repeat(np.arange(g), item["sizes"])
+        P, visits, policy = estimate_models(
+            item["s"], item["a"], item["s2"], item["expert"], local, n_agents=g,
+            n_states=demos.n_states, n_actions=demos.n_actions,
+        )  # fmt: skip
+        out.update({a: (P[k], policy[k], visits[k]) for k, a in enumerate(item["names"])})
+    return out
 
 
-def _estimate_chunk(
-    demos: Demonstrations,
-    rows: np.ndarray,
-    local: np.ndarray,
-    P: np.ndarray,
-    visits: np.ndarray,
-    policy: np.ndarray,
-) -> None:
-    """Fill ``P`` (g, A, N, N), ``visits`` (g, N, A), ``policy`` (g, N) of g agents whose
-    rows are ``rows`` (agent ``local[k]`` owns ``rows[k]``)."""
-    g, na, n = P.shape[0], P.shape[1], P.shape[2]
-    s = demos.state[rows].astype(np.int64)
-    a = demos.action[rows].astype(np.int64)
-    s2 = demos.next_state[rows].astype(np.int64)
-    flat = ((local * na + a) * n + s) * n + s2
-    counts = np.bincount(flat, minlength=g * na * n * n).reshape(g, na, n, n).astype(np.float64)
-    tried = counts.sum(axis=3)  # (g, A, N), exact integers
-    visits[:] = tried.transpose(0, 2, 1).astype(np.int64)
-    # ML rows: count * (1 / visits), the same product the sparse estimator forms
-    recip = np.divide(1.0, tried, out=np.zeros_like(tried), where=tried > 0)
-    np.multiply(counts, recip[..., None], out=P)
-    # unseen (s, a): the pooled distribution of s over the actions seen; a self-loop if none
-    pooled = counts.sum(axis=1)  # (g, N, N)
-    tot = pooled.sum(axis=2)
-    fill = pooled * np.divide(1.0, tot, out=np.zeros_like(tot), where=tot > 0)[..., None]
-    gi, si = np.nonzero(tot == 0)
-    fill[gi, si, si] = 1.0
-    gm, am, sm = np.nonzero(tried == 0)
-    P[gm, am, sm] = fill[gm, sm]
-    expert = demos.source_index[rows] == 0
-    freq = np.bincount((local[expert] * n + s[expert]) * na + a[expert], minlength=g * n * na)
-    freq = freq.reshape(g, n, na)
-    policy[:] = np.argmax(freq, axis=2)  # the first maximum, as expert_policy
-    policy[freq.sum(axis=2) == 0] = -1
+def _check_expert_rows(demos: Demonstrations, rows: list[np.ndarray], agents: Any) -> None:
+    for agent, r in zip(agents, rows, strict=True):
+        if not np.any(demos.source_index[r] == 0):
+            raise ValidationError(f"agent {agent!r} has no expert rows (source == 'expert')")
 
 
 def _models_one_by_one(
@@ -134,6 +103,14 @@ def _models_one_by_one(
     return out
 
 
+def _agent_rows(demos: Demonstrations, examples: int | None) -> list[np.ndarray]:
+    """Per agent (``demos.agents`` order) its rows, or, for a table in (episode, step)
+    order (as recorded), its first ``examples`` rows: what :meth:`Demonstrations.first`
+    keeps, without copying the table."""
+    rows = [demos.rows_of(a) for a in demos.agents]
+    return rows if examples is None else [r[:examples] for r in rows]
+
+
 def learn_rewards(
     demos: Demonstrations,
     *,
@@ -146,6 +123,9 @@ def learn_rewards(
     unseen: str = "pool",
     executor: Any = "serial",
     solver: str | None = None,
+    keep_models: bool = True,
+    plan: bool = False,
+    chunk: int = 32,
 ) -> LearnedRewards:
     """Estimate models and solve the per-agent IRL programs.
 
@@ -153,79 +133,98 @@ def learn_rewards(
     and step order, both sources) before estimating; ``None`` uses all.
     ``meta["solver"]`` records which backend solved each agent's program (HiGHS, or
     Clarabel where HiGHS failed; see :func:`mairl.irl.solve`). A program no solver
-    could solve raises :class:`mairl.irl.PerAgentSolveError`.
+    could solve raises :class:`mairl.irl.PerAgentSolveError` (naming the agents; the
+    others' results in ``.results``).
 
     ``solver``: ``None`` picks per regulariser: Clarabel for ``l2`` (its interior point
     method solves the 81-state QP in ~5 ms where HiGHS' QP solver takes ~150 ms, to the
     same optimum within 1e-5), HiGHS otherwise. ``executor``: a name or an open
-    :class:`mairl.parallel.Executor` (kept open, so many calls share one pool).
+    :class:`mairl.parallel.Executor` (kept open, so many calls share one pool); each task
+    estimates and solves ``chunk`` agents (:mod:`mairl.parallel.irl_tasks`).
+    ``keep_models=False`` leaves ``transitions`` empty ``(M, 0, N, N)`` (215 MB fewer on a
+    32 x 32 grid); ``plan=True`` also plans each agent's policy on the learned reward
+    (:func:`mairl.experiments.paper.plan_policy`) into ``planned_policy``.
     """
-    from mairl.irl import solve_per_agent
+    from mairl.irl import PerAgentSolveError
+    from mairl.parallel import Executor, TaskFailures, get_executor
+    from mairl.parallel.irl_tasks import chunk_items, solve_chunk
 
-    if examples is not None:
+    if examples is not None and not demos._time_ordered:
         demos = demos.first(examples)
-    models = estimate_agent_models(demos, prior=prior, unseen=unseen)
+    rows = _agent_rows(demos, examples)
+    agents = demos.agents
+    _check_expert_rows(demos, rows, agents)
     if solver is None:
         solver = "clarabel" if regularizer == "l2" else "highs"
     options: dict[str, Any] = {
         "regularizer": regularizer, "lam": lam, "eps": eps, "theta_max": theta_max,
         "solver": solver,
     }  # fmt: skip
-    problems: dict[Any, tuple[np.ndarray, np.ndarray]] = {
-        agent: (P, pi) for agent, (P, pi, _) in models.items()
-    }
-    results = solve_per_agent(problems, executor=executor, **options)
-    agents = tuple(models)
+    shared = {"solve": options, "n_states": demos.n_states, "n_actions": demos.n_actions,
+              "prior": float(prior), "unseen": unseen, "keep_models": keep_models,
+              "plan": plan}  # fmt: skip
+    items = chunk_items(demos, rows, agents, chunk=chunk)
+    owned = not isinstance(executor, Executor)
+    runner = get_executor("serial" if len(items) <= 1 else executor) if owned else executor
+    chunk_errors: dict[Any, str] = {}
+    try:
+        outs = runner.map(solve_chunk, items, shared=shared, names=list(range(len(items))))
+    except TaskFailures as exc:
+        outs, chunk_errors = exc.results, dict(exc.failures)
+    finally:
+        if owned:
+            runner.close()
+    results, failures, planned, converged = {}, {}, [], []
+    for k, (item, out) in enumerate(zip(items, outs, strict=True)):
+        if out is None:  # the whole task failed (e.g. the estimate): every agent of it
+            failures.update(dict.fromkeys(item["names"], chunk_errors.get(k, "task failed")))
+            continue
+        for name, (res, err, plan_k, conv) in zip(item["names"], out["results"], strict=True):
+            if err is not None:
+                failures[name] = err
+            else:
+                results[name] = res
+                planned.append(plan_k)
+                converged.append(conv)
+    if failures:
+        raise PerAgentSolveError(results, failures)
+    n = demos.n_states
     meta = {
         "schema": SCHEMA,
         "agents": list(agents),
-        "n_states": demos.n_states,
+        "n_states": n,
         "n_actions": demos.n_actions,
         "regularizer": regularizer,
         "lam": lam,
         "eps": eps,
         "theta_max": theta_max,
         "examples": examples,
-        "tuples_per_agent": _rows_per_agent(demos, agents),
-        "expert_tuples_per_agent": _rows_per_agent(demos, agents, expert=True),
+        "tuples_per_agent": {a: int(r.size) for a, r in zip(agents, rows, strict=True)},
+        "expert_tuples_per_agent": {
+            a: int(np.count_nonzero(demos.source_index[r] == 0))
+            for a, r in zip(agents, rows, strict=True)
+        },
         "prior": prior,
         "unseen": unseen,
         "status": {a: results[a].status for a in agents},
         "solve_seconds": {a: results[a].solve_time for a in agents},
         "solver": {a: results[a].solver for a in agents},
     }
+    if plan:
+        meta["planned_converged_share"] = float(np.mean(converged))
+    models = (
+        np.concatenate([o["P"] for o in outs]) if keep_models else np.zeros((len(agents), 0, n, n))
+    )
     return LearnedRewards(
         agents=agents,
         theta=np.stack([results[a].theta for a in agents]),
-        expert_policy=_stacked([models[a][1] for a in agents]),
-        transitions=_stacked([models[a][0] for a in agents]),
-        visits=_stacked([models[a][2] for a in agents]),
+        expert_policy=np.concatenate([o["policy"] for o in outs]),
+        transitions=models,
+        visits=np.concatenate([o["visits"] for o in outs]),
         objective=np.array([results[a].objective for a in agents]),
         meta=meta,
+        planned_policy=np.stack(planned) if plan else None,
     )
-
-
-def _stacked(parts: list[np.ndarray]) -> np.ndarray:
-    """``np.stack(parts)``, without a copy when the parts are consecutive views of one array
-    (as :func:`estimate_agent_models` returns them; the models of a 32 x 32 grid are 215 MB)."""
-    base = parts[0].base
-    if (
-        base is not None
-        and all(p.base is base for p in parts)
-        and base.shape == (len(parts), *parts[0].shape)
-        and all(p.ctypes.data == base[i].ctypes.data for i, p in enumerate(parts))
-    ):
-        return base
-    return np.stack(parts)
-
-
-def _rows_per_agent(
-    demos: Demonstrations, agents: tuple[str, ...], *, expert: bool = False
-) -> dict[str, int]:
-    """How many rows (expert rows) each agent has: one bincount over the agent codes."""
-    codes = demos.agent_index[demos.is_expert] if expert else demos.agent_index
-    found = np.bincount(codes, minlength=len(demos.agent_names))
-    return {a: int(found[demos.agent_names.index(a)]) for a in agents}
 
 
 def _paths(path: str | os.PathLike[str]) -> tuple[Path, Path]:
