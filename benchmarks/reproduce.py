@@ -1,8 +1,17 @@
-"""Time ``mairl reproduce`` (quick and full settings) and the main stages.
+"""Time and peak memory of ``mairl reproduce`` per grid size, settings and executor.
 
-Usage: ``PYTHONPATH=src python benchmarks/reproduce.py [--skip-full]``. Prints a
-table and writes ``benchmarks/results/reproduce.json`` (atomically). Each run is
-a fresh process, so import and JIT-cache loading are included in the wall time.
+Usage::
+
+    PYTHONPATH=src python benchmarks/reproduce.py [--grids 2x2,8x8,16x16,32x32]
+        [--modes quick,full] [--executor ray] [--small-executor serial]
+
+Each run is a fresh ``python -m mairl.cli reproduce`` process (imports, JIT-cache loading
+and Ray start-up included in the wall time). Memory: ``main_peak_mib`` is the peak RSS of
+the main process (``ru_maxrss``); ``tree_peak_mib`` the largest sum of RSS over the main
+process and all its descendants (Ray's raylet, GCS and workers), sampled every 0.25 s
+(shared object-store pages count once per process mapping them, so it is an upper bound).
+Per-stage seconds come from ``results.json`` (``timing.stages``). Prints a table and
+writes ``benchmarks/results/reproduce.json`` atomically.
 """
 
 from __future__ import annotations
@@ -10,75 +19,118 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+TARGET = ROOT / "benchmarks" / "results" / "reproduce.json"
+PAGE = os.sysconf("SC_PAGE_SIZE")
 
 
-def _run(args: list[str]) -> dict[str, object]:
+def _tree_rss(root: int) -> int:
+    """Bytes of RSS of ``root`` and every descendant (read from /proc)."""
+    parent: dict[int, int] = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as fh:
+                    fields = fh.read().rsplit(")", 1)[1].split()
+                parent[int(entry)] = int(fields[1])
+            except (OSError, IndexError, ValueError):
+                continue
+    tree, frontier = {root}, [root]
+    while frontier:
+        pid = frontier.pop()
+        kids = [c for c, p in parent.items() if p == pid and c not in tree]
+        tree.update(kids)
+        frontier.extend(kids)
+    total = 0
+    for pid in tree:
+        try:
+            with open(f"/proc/{pid}/statm") as fh:
+                total += int(fh.read().split()[1]) * PAGE
+        except (OSError, IndexError, ValueError):
+            continue
+    return total
+
+
+def _run(grid: str, mode: str, executor: str) -> dict[str, object]:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "out"
         env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+        args = ["--grid", grid, "--executor", executor] + (["--quick"] if mode == "quick" else [])
+        cmd = [sys.executable, "-m", "mairl.cli", "reproduce", "--no-progress", "--out",
+               str(out), *args]  # fmt: skip
         t0 = time.perf_counter()
-        cpu0 = os.times()
-        subprocess.run(
-            [sys.executable, "-m", "mairl.cli", "reproduce", "--no-progress", "--out", str(out),
-             *args],
-            check=True, env=env, stdout=subprocess.DEVNULL,
-        )  # fmt: skip
+        proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL)
+        peak = [0]
+
+        def sample() -> None:
+            while proc.poll() is None:
+                peak[0] = max(peak[0], _tree_rss(proc.pid))
+                time.sleep(0.25)
+
+        sampler = threading.Thread(target=sample, daemon=True)
+        sampler.start()
+        code = proc.wait()
         wall = time.perf_counter() - t0
-        cpu1 = os.times()
+        sampler.join()
+        if code != 0:
+            raise SystemExit(f"reproduce {' '.join(args)} failed with exit code {code}")
         results = json.loads((out / "results.json").read_text())
     ctrl = results["fig4"]["controllers"]
     return {
-        "args": args,
-        "wall_seconds": round(wall, 2),
-        "cpu_seconds": round(
-            (cpu1.children_user - cpu0.children_user)
-            + (cpu1.children_system - cpu0.children_system),
-            2,
-        ),
+        "grid": grid,
+        "mode": mode,
+        "executor": executor,
+        "agents": int(grid.split("x")[0]) * int(grid.split("x")[1]),
+        "wall_seconds": round(wall, 1),
         "internal_seconds": results["timing"]["total_seconds"],
         "stages": results["timing"]["stages"],
-        "examples": results["fig3"]["examples"],
+        "tree_peak_mib": round(peak[0] / 2**20),
+        "config": {k: results["config"][k] for k in ("seeds", "examples", "eval_steps")},
         "match_mean": results["fig3"]["match_mean"],
-        "match_low": results["fig3"]["match_low"],
-        "match_high": results["fig3"]["match_high"],
-        "waiting": {n: [c["waiting_mean"], *c["waiting_ci"]] for n, c in ctrl.items()},
-        "learner_vs_expert": results["comparisons"].get("learner_vs_expert"),
+        "waiting": {n: c["waiting_mean"] for n, c in ctrl.items()},
     }
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--skip-full", action="store_true", help="time --quick only")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--grids", default="2x2,8x8,16x16,32x32")
+    parser.add_argument("--modes", default="quick,full")
+    parser.add_argument("--executor", default="ray", help="executor for grids above 2x2")
+    parser.add_argument("--small-executor", default="serial", help="executor for 2x2")
     opts = parser.parse_args()
-    runs = {"quick": _run(["--quick"])}
-    if not opts.skip_full:
-        runs["full"] = _run([])
-    print(f"{'run':<8}{'wall s':>9}{'cpu s':>9}{'internal s':>12}  stages")
-    for name, r in runs.items():
-        stages = ", ".join(f"{k} {v:.1f}" for k, v in r["stages"].items())
-        print(f"{name:<8}{r['wall_seconds']:>9.1f}{r['cpu_seconds']:>9.1f}"
-              f"{r['internal_seconds']:>12.1f}  {stages}")  # fmt: skip
-    for name, r in runs.items():
-        print(f"\n{name}: policy match by examples")
-        for n, m, lo, hi in zip(r["examples"], r["match_mean"], r["match_low"], r["match_high"],
-                                strict=True):  # fmt: skip
-            print(f"  {n:>6}: {m:.3f} [{lo:.3f}, {hi:.3f}]")
-        print(f"{name}: mean vehicles waiting [95% CI]")
-        for c, (m, lo, hi) in r["waiting"].items():
-            print(f"  {c:<14}{m:8.2f} [{lo:.2f}, {hi:.2f}]")
-    target = ROOT / "benchmarks" / "results" / "reproduce.json"
-    target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = target.with_name(f".{target.name}.tmp")
-    tmp.write_text(json.dumps({"machine_cores": os.cpu_count(), "runs": runs}, indent=2) + "\n")
-    os.replace(tmp, target)
-    print(f"\nwritten {target}")
+    runs = []
+    for grid in opts.grids.split(","):
+        for mode in opts.modes.split(","):
+            executor = opts.small_executor if grid == "2x2" else opts.executor
+            before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+            run = _run(grid, mode, executor)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+            # ru_maxrss of children is a running maximum: exact for the largest run so far
+            run["main_peak_mib"] = round(after / 1024) if after > before else None
+            runs.append(run)
+            print(f"{grid:>6} {mode:<6} {executor:<7} {run['wall_seconds']:>7.1f} s  "
+                  f"tree peak {run['tree_peak_mib']} MiB", flush=True)  # fmt: skip
+    stages = list(runs[0]["stages"])
+    head = f"{'grid':>6} {'agents':>6} {'mode':<6} {'executor':<8}{'wall s':>8}{'peak MiB':>9}"
+    print("\n" + head + "".join(f"{s[:12]:>13}" for s in stages))
+    for r in runs:
+        print(f"{r['grid']:>6} {r['agents']:>6} {r['mode']:<6} {r['executor']:<8}"
+              f"{r['wall_seconds']:>8.1f}{r['tree_peak_mib']:>9}"
+              + "".join(f"{r['stages'].get(s, 0):>13.1f}" for s in stages))  # fmt: skip
+    TARGET.parent.mkdir(parents=True, exist_ok=True)
+    tmp = TARGET.with_name(f".{TARGET.name}.tmp")
+    payload = {"machine_cores": os.cpu_count(), "runs": runs}
+    tmp.write_text(json.dumps(payload, indent=2) + "\n")
+    os.replace(tmp, TARGET)
+    print(f"\nwritten {TARGET}")
 
 
 if __name__ == "__main__":

@@ -168,3 +168,13 @@ def test_failed_programs_without_a_second_solver_are_reported(monkeypatch):
     assert [f["regularizer"] for f in fig2["failed"]] == ["l2", "l2"]
     assert any("left out of Figure 2" in f for f in results["findings"])
     json.dumps({k: v for k, v in results.items() if not k.startswith("_")}, allow_nan=False)
+
+
+def test_the_process_executor_gives_the_serial_results():
+    # demonstrations, IRL, planning and pre-training run as pool tasks: the same numbers
+    cfg = _tiny().replace(seeds=2)
+    serial = run(cfg)
+    pooled = run(cfg.replace(executor="process"))
+    for key in ("fig2", "fig3", "fig4", "comparisons", "findings"):
+        assert pooled[key] == serial[key], key
+    np.testing.assert_array_equal(pooled["_rewards_seed0"].theta, serial["_rewards_seed0"].theta)

@@ -63,3 +63,15 @@ def test_ray_demonstrations_equal_serial(ray_executor) -> None:
     want = SerialExecutor().map(_demo_episode, items, shared=shared)
     for g, w in zip(got, want, strict=True):
         np.testing.assert_array_equal(g, w)
+
+
+def test_ray_learn_rewards_equals_serial(ray_executor) -> None:
+    from mairl.experiments.demonstrate import record_demonstrations
+    from mairl.experiments.rewards import learn_rewards
+
+    demos = record_demonstrations(grid=(2, 3), steps=200, seed=2)
+    kwargs = {"lam": 0.1, "plan": True, "chunk": 2}
+    got = learn_rewards(demos, executor=ray_executor, **kwargs)
+    want = learn_rewards(demos, **kwargs)
+    for name in ("theta", "expert_policy", "transitions", "visits", "planned_policy"):
+        np.testing.assert_array_equal(getattr(got, name), getattr(want, name), err_msg=name)

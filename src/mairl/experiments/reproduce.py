@@ -188,6 +188,27 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
         runner.close()
 
 
+def _record_seed(seed: int, kw: dict[str, Any]) -> Any:
+    """One seed's demonstrations (an executor task)."""
+    from mairl.experiments.demonstrate import record_demonstrations
+
+    return record_demonstrations(seed=seed, **kw)
+
+
+def _pretrain_seed(seed: int, kw: dict[str, Any], *, bar: Any = None) -> Any:
+    """H-learning on the true reward for ``kw["steps"]`` steps from seed ``seed`` (an
+    executor task); returns the learner's ``state_dict()``."""
+    from mairl.experiments.rollout import make_env, run_controller
+    from mairl.experiments.training import build_learner
+
+    learner = build_learner(agents=kw["agents"], rewards=None, temperature=kw["temperature"],
+                            reward_scale=kw["reward_scale"], seed=seed)  # fmt: skip
+    if kw["steps"]:
+        env = make_env(seed=seed, horizon=kw["steps"], **kw["env_kw"])
+        run_controller(env, learner, steps=kw["steps"], seed=seed, bar=bar)
+    return learner.controller.state_dict()
+
+
 def _run(
     cfg: ReproduceConfig,
     timer: _Timer,
@@ -203,21 +224,21 @@ def _run(
     from mairl.experiments.evaluation import evaluate_factories
     from mairl.experiments.paper import fig2_section, fig3_section, fig4_comparisons
     from mairl.experiments.rewards import learn_rewards
-    from mairl.experiments.rollout import LABELS, make_controller, make_env, progress_bar
-    from mairl.experiments.rollout import run_controller as run_one
+    from mairl.experiments.rollout import LABELS, make_controller, progress_bar
     from mairl.experiments.training import build_learner
     from mairl.irl import PerAgentSolveError
     from mairl.report import findings
 
     demo_seeds, eval_seeds, pre_seeds = seeds
 
+    runner = irl_kw["executor"]
     with timer.stage("demonstrations"):
-        demos = [
-            record_demonstrations(
-                steps=n_max, epsilon=cfg.epsilon, seed=s, progress=progress, **env_kw
-            )
-            for s in demo_seeds
-        ]
+        demo_kw = {"steps": n_max, "epsilon": cfg.epsilon, **env_kw}
+        if runner.name == "serial":
+            demos = [record_demonstrations(seed=s, progress=progress, **demo_kw)
+                     for s in demo_seeds]  # fmt: skip
+        else:  # one seed per task; the seed fixes the run, so the tables are the same
+            demos = runner.map(_record_seed, demo_seeds, shared=demo_kw)
     tables = experts.DecisionListController(experts.paper_experts(*cfg.grid)).policy_tables()
 
     with timer.stage("fig3_irl_and_match"):
@@ -256,18 +277,14 @@ def _run(
 
     agents = list(demos[0].agents)
     with timer.stage("pretrain_true_reward"):
-        true_learners = []
-        with progress_bar(cfg.pretraining * cfg.seeds, desc="pretrain", enabled=progress) as bar:
-            env = make_env(seed=pre_seeds[0], horizon=max(1, cfg.pretraining), **env_kw)
-            for s in pre_seeds:
-                learner = build_learner(agents=agents, rewards=None,
-                                        temperature=cfg.temperature,
-                                        reward_scale=cfg.reward_scale, seed=s)  # fmt: skip
-                if cfg.pretraining:
-                    # reset(seed=s) inside: the same start as a fresh env with seed s
-                    run_one(env, learner, steps=cfg.pretraining, seed=s, bar=bar)
-                true_learners.append(learner)
-    states = [learner.controller.state_dict() for learner in true_learners]
+        pre_kw = {"agents": agents, "temperature": cfg.temperature, "env_kw": env_kw,
+                  "reward_scale": cfg.reward_scale, "steps": cfg.pretraining}  # fmt: skip
+        if runner.name == "serial":
+            with progress_bar(cfg.pretraining * cfg.seeds, desc="pretrain",
+                              enabled=progress) as bar:  # fmt: skip
+                states = [_pretrain_seed(s, pre_kw, bar=bar) for s in pre_seeds]
+        else:  # one seed per task, as above
+            states = runner.map(_pretrain_seed, pre_seeds, shared=pre_kw)
 
     def learner_factory(seed: int) -> Any:
         k = eval_seeds.index(seed)

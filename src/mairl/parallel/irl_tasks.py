@@ -15,6 +15,8 @@ from typing import Any
 
 import numpy as np
 
+from mairl.errors import ValidationError
+
 
 def estimate_models(
     s: np.ndarray,
@@ -38,6 +40,12 @@ def estimate_models(
     g, na, n = int(n_agents), int(n_actions), int(n_states)
     s, a, s2 = (np.asarray(x, dtype=np.int64) for x in (s, a, s2))
     loc = np.asarray(local, dtype=np.int64)
+    for name, arr, high in (("states", s, n), ("actions", a, na), ("next_states", s2, n)):
+        if arr.size and (arr.min() < 0 or arr.max() >= high):
+            raise ValidationError(
+                f"{name} must be in 0..{high - 1}; got values {arr.min()}..{arr.max()} "
+                f"(shape {arr.shape})"
+            )
     flat = ((loc * na + a) * n + s) * n + s2
     counts = np.bincount(flat, minlength=g * na * n * n).reshape(g, na, n, n).astype(np.float64)
     tried = counts.sum(axis=3)  # (g, A, N), exact integers
