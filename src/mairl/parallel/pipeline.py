@@ -20,6 +20,8 @@ from typing import Any
 import numpy as np
 
 from mairl.errors import ValidationError
+from mairl.parallel.arrays import make_sim as _make_sim
+from mairl.parallel.arrays import table_actions
 from mairl.parallel.executors import Executor, TaskFailures, get_executor
 
 N_LOCAL_STATES, N_PHASES = 81, 4
@@ -27,14 +29,6 @@ N_LOCAL_STATES, N_PHASES = 81, 4
 
 def _int_seed(ss: np.random.SeedSequence) -> int:
     return int(ss.generate_state(1, np.uint32)[0])
-
-
-def _make_sim(rows: int, cols: int, sim_options: dict[str, Any], seed: int) -> Any:
-    from mairl.envs.traffic import TrafficSim, make_config
-
-    sim = TrafficSim(make_config(rows=rows, cols=cols, **sim_options), seed=seed)
-    sim.reset(seed=seed)
-    return sim
 
 
 def _demo_episode(item: tuple[int, int, int], shared: dict[str, Any]) -> np.ndarray:
@@ -48,13 +42,12 @@ def _demo_episode(item: tuple[int, int, int], shared: dict[str, Any]) -> np.ndar
     tables = shared["expert"]
     g = tables.shape[0]
     rng = np.random.default_rng(noise_seed)
-    agent_ix = np.arange(g)
     for _ in range(shared["warmup"]):
-        sim.step(tables[agent_ix, sim.obs_index[0]])
+        sim.step(table_actions(tables, sim.obs_index[0]))
     out = np.zeros((2, steps + 1, g), dtype=np.uint8)
     out[0, 0] = sim.obs_index[0]
     for t in range(steps):
-        act = tables[agent_ix, sim.obs_index[0]]
+        act = table_actions(tables, sim.obs_index[0])
         # Both draws every step, so the noise stream does not depend on the expert.
         noisy = rng.random(g) < shared["epsilon"]
         rand = rng.integers(0, N_PHASES, g)
@@ -90,10 +83,9 @@ def _evaluate_run(item: tuple[str, int], shared: dict[str, Any]) -> dict[str, fl
     name, seed = item
     sim = _make_sim(shared["rows"], shared["cols"], shared["sim_options"], seed)
     tables = shared["policies"][name]
-    agent_ix = np.arange(tables.shape[0])
     waiting = np.empty(shared["steps"])
     for t in range(shared["steps"]):
-        sim.step(tables[agent_ix, sim.obs_index[0]])
+        sim.step(table_actions(tables, sim.obs_index[0]))
         waiting[t] = sim.measures()["waiting"]
     m = sim.measures()
     return {
