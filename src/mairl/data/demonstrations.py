@@ -138,6 +138,15 @@ class Demonstrations:
         de, ds = np.diff(e), np.diff(s)
         return bool(np.all((de > 0) | ((de == 0) & (ds >= 0))))
 
+    @cached_property
+    def _rank_in_agent(self) -> np.ndarray:
+        """``(T,)`` each row's position among its agent's rows, in table order."""
+        order, bounds = self._grouped
+        rank = np.empty(len(self), dtype=np.int32 if len(self) < 2**31 else np.int64)
+        sizes = np.diff(bounds)
+        rank[order] = np.arange(order.size) - np.repeat(bounds[:-1], sizes)
+        return rank
+
     def _code(self, agent: str) -> int | None:
         try:
             return self.agent_names.index(str(agent))
@@ -178,14 +187,18 @@ class Demonstrations:
             raise ValidationError(f"n must be >= 0; got {n}")
         if source is not None and source not in SOURCES:
             raise ValidationError(f"source must be one of {SOURCES}; got {source!r}")
+        if source is None and self._time_ordered:
+            # table order is time order: each row's rank within its agent, built once
+            rank = self._rank_in_agent
+            if n > rank.max():
+                return self  # every row is kept: no copy (the table is immutable)
+            return self._take(np.flatnonzero(rank < n))
         if source is None:
             rows = np.arange(len(self))
         else:
             rows = np.flatnonzero(self.source_index == SOURCES.index(source))
         codes = self.agent_index[rows]
         sizes = np.bincount(codes, minlength=len(self.agent_names))
-        if source is None and n >= sizes.max():
-            return self  # every row is kept: no copy (the table is immutable)
         if self._time_ordered:
             # table order is time order: one stable grouping gives each row's rank
             order = np.argsort(codes, kind="stable")
