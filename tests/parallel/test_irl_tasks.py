@@ -80,3 +80,19 @@ def test_a_malformed_chunk_fails_only_its_agents(demos):
     assert list(info.value.failures) == [0]
     assert "actions must be in 0..3" in info.value.failures[0]
     assert info.value.results[1]["results"][0][0].theta.shape == (81,)
+
+
+def test_l2_falls_back_to_highs_when_clarabel_fails(demos, monkeypatch):
+    real = mairl.irl.solve
+
+    def clarabel_fails(P, policy, **kwargs):
+        if kwargs.get("solver") == "clarabel":
+            raise SolverError("status 'AlmostSolved'")
+        return real(P, policy, **kwargs)
+
+    monkeypatch.setattr(mairl.irl, "solve", clarabel_fails)
+    got = learn_rewards(demos.first(60), regularizer="l2", lam=0.1)
+    assert all(s.startswith("highs (after Clarabel:") for s in got.meta["solver"].values())
+    monkeypatch.setattr(mairl.irl, "solve", real)
+    want = learn_rewards(demos.first(60), regularizer="l2", lam=0.1)
+    np.testing.assert_allclose(got.theta, want.theta, atol=1e-4)

@@ -107,7 +107,7 @@ def solve_chunk(item: dict[str, Any], shared: dict[str, Any]) -> dict[str, Any]:
     out = []
     for k, _name in enumerate(item["names"]):
         try:
-            res = solve(P[k], policy[k], **shared["solve"])
+            res = _solve_with_fallback(solve, P[k], policy[k], shared["solve"])
         except Exception as exc:  # reported under the agent's name, the others kept
             out.append((None, f"{type(exc).__name__}: {exc}", None, False))
             continue
@@ -121,6 +121,22 @@ def solve_chunk(item: dict[str, Any], shared: dict[str, Any]) -> dict[str, Any]:
         "results": out, "policy": policy, "visits": visits,
         "P": P if shared["keep_models"] else None,
     }  # fmt: skip
+
+
+def _solve_with_fallback(solve: Any, P: np.ndarray, policy: np.ndarray, options: dict) -> Any:
+    """``solve`` with ``options``; when Clarabel was asked for first and fails, HiGHS
+    (which itself falls back to Clarabel the other way round)."""
+    from dataclasses import replace
+
+    from mairl.errors import SolverError
+
+    try:
+        return solve(P, policy, **options)
+    except SolverError as exc:
+        if options.get("solver") != "clarabel":
+            raise
+        res = solve(P, policy, **{**options, "solver": "highs"})
+        return replace(res, solver=f"{res.solver} (after Clarabel: {exc})")
 
 
 def _one_by_one(
