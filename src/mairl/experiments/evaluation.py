@@ -122,13 +122,8 @@ def evaluate_factories(
         raise ValidationError("seeds must not be empty")
     if window > steps:
         raise ValidationError(f"window ({window}) must not exceed steps ({steps})")
-    n_win = steps // window
-    result: dict[str, Any] = {
-        "grid": list(grid), "steps": steps, "window": window, "seeds": list(seeds),
-        "n_seeds": len(seeds), "time": ((np.arange(n_win) + 0.5) * window).tolist(),
-        "controllers": {},
-    }  # fmt: skip
     records: dict[str, list[Any]] = {}
+    labels: dict[str, str] = {}
     total = steps * len(seeds) * len(factories)
     # one env for every run: reset(seed=seed) restores exactly the state a fresh env with
     # that seed starts from, and building the network of a big grid is not free
@@ -139,17 +134,38 @@ def evaluate_factories(
             runs = []
             for seed in seeds:
                 runs.append(run_controller(env, factory(seed), steps=steps, seed=seed, bar=bar))
-            series = window_average(np.stack([r.waiting for r in runs]), window=window)
-            band = mean_ci(series)
-            entry = {"label": label, **_summaries([r.summary() for r in runs])}
-            entry["series_mean"] = band["mean"].tolist()
-            entry["series_low"] = band["low"].tolist()
-            entry["series_high"] = band["high"].tolist()
-            entry["series_per_seed"] = series.tolist()
-            result["controllers"][name] = entry
-            records[name] = runs
+            records[name], labels[name] = runs, label
+    result = summarize_runs(records, labels, grid=grid, steps=steps, seeds=seeds, window=window)
     if keep_records:
         result["records"] = records
+    return result
+
+
+def summarize_runs(
+    records: Mapping[str, Sequence[Any]],
+    labels: Mapping[str, str],
+    *,
+    grid: tuple[int, int],
+    steps: int,
+    seeds: Sequence[int],
+    window: int,
+) -> dict[str, Any]:
+    """The result schema (module docstring) from ``name -> [RunRecord per seed]``."""
+    n_win = steps // window
+    result: dict[str, Any] = {
+        "grid": list(grid), "steps": steps, "window": window, "seeds": list(seeds),
+        "n_seeds": len(seeds), "time": ((np.arange(n_win) + 0.5) * window).tolist(),
+        "controllers": {},
+    }  # fmt: skip
+    for name, runs in records.items():
+        series = window_average(np.stack([r.waiting for r in runs]), window=window)
+        band = mean_ci(series)
+        entry = {"label": labels[name], **_summaries([r.summary() for r in runs])}
+        entry["series_mean"] = band["mean"].tolist()
+        entry["series_low"] = band["low"].tolist()
+        entry["series_high"] = band["high"].tolist()
+        entry["series_per_seed"] = series.tolist()
+        result["controllers"][name] = entry
     return result
 
 

@@ -209,6 +209,55 @@ def _pretrain_seed(seed: int, kw: dict[str, Any], *, bar: Any = None) -> Any:
     return learner.controller.state_dict()
 
 
+def _compact_steps(steps: tuple[Any, Any, Any]) -> Any:
+    """Aligned ``(T, G)`` warm-start steps as one small-dtype ``(3, T, G)`` array to ship."""
+    import numpy as np
+
+    stacked = np.stack(steps)
+    return stacked.astype(np.uint8) if stacked.max(initial=0) < 256 else stacked
+
+
+_ENV_CACHE: dict[str, Any] = {}
+
+
+def _fig4_run(item: tuple[str, int, Any], kw: dict[str, Any]) -> Any:
+    """One Figure 4 run (an executor task): build controller ``name`` for ``seed``, run it
+    for ``kw["steps"]`` steps, return the :class:`RunRecord` (without per-agent series)."""
+    from mairl import experts
+    from mairl.experiments.rollout import make_controller, make_env, run_controller
+    from mairl.experiments.training import build_learner
+
+    name, seed, data = item
+    if name == "expert":
+        controller = make_controller("expert", grid=kw["grid"])
+    elif name == "fixed-time":
+        controller = make_controller("fixed-time", green_time=kw["green_time"])
+    elif name == "max-pressure":
+        controller = experts.MaxPressureController(min_green=kw["min_green"])
+    elif name in ("learner", "learner-greedy"):
+        # warm-started from the seed's demonstrations (aligned steps replayed), learning on
+        rewards, steps = data
+        options = {"temperature": kw["temperature"]} if name == "learner" else {
+            "selection": "greedy"}  # fmt: skip
+        controller = build_learner(agents=kw["agents"], rewards=rewards, seed=seed, **options)
+        controller.controller.update_batch(steps[0], steps[1], None, steps[2])
+    elif name == "true-reward":
+        # a fresh copy of the pre-trained learner, so each seed starts from the same state
+        controller = build_learner(agents=kw["agents"], rewards=None, seed=seed,
+                                   temperature=kw["temperature"],
+                                   reward_scale=kw["reward_scale"])  # fmt: skip
+        controller.controller.load_state_dict(*data)
+    else:
+        raise ValidationError(f"unknown Figure 4 controller {name!r}")
+    # one env per worker: reset(seed) restores a fresh env's start, the network is reused
+    key = repr((kw["grid"], kw["env_kw"], kw["steps"]))
+    if key not in _ENV_CACHE:
+        _ENV_CACHE.clear()
+        _ENV_CACHE[key] = make_env(seed=seed, horizon=kw["steps"], **kw["env_kw"])
+    record = run_controller(_ENV_CACHE[key], controller, steps=kw["steps"], seed=seed)
+    return dataclasses.replace(record, agent_waiting=record.agent_waiting[:, :0])
+
+
 def _run(
     cfg: ReproduceConfig,
     timer: _Timer,
@@ -221,11 +270,11 @@ def _run(
 ) -> dict[str, Any]:
     from mairl import experts
     from mairl.experiments.demonstrate import record_demonstrations
-    from mairl.experiments.evaluation import evaluate_factories
+    from mairl.experiments.evaluation import summarize_runs
     from mairl.experiments.paper import fig2_section, fig3_section, fig4_comparisons
     from mairl.experiments.rewards import learn_rewards
-    from mairl.experiments.rollout import LABELS, make_controller, progress_bar
-    from mairl.experiments.training import build_learner
+    from mairl.experiments.rollout import LABELS, progress_bar
+    from mairl.experiments.training import aligned_steps
     from mairl.irl import PerAgentSolveError
     from mairl.report import findings
 
@@ -286,44 +335,38 @@ def _run(
         else:  # one seed per task, as above
             states = runner.map(_pretrain_seed, pre_seeds, shared=pre_kw)
 
-    def learner_factory(seed: int) -> Any:
-        k = eval_seeds.index(seed)
-        return build_learner(agents=agents, rewards=l1_full[k], temperature=cfg.temperature,
-                             seed=seed, warm_start=demos[k])  # fmt: skip
-
-    def greedy_factory(seed: int) -> Any:
-        # the same learner acting greedily: separates the reward from the exploration
-        k = eval_seeds.index(seed)
-        return build_learner(agents=agents, rewards=l1_full[k], selection="greedy", seed=seed,
-                             warm_start=demos[k])  # fmt: skip
-
-    def true_factory(seed: int) -> Any:
-        # a fresh copy of the pre-trained learner, so each seed starts from the same state
-        k = eval_seeds.index(seed)
-        learner = build_learner(agents=agents, rewards=None, temperature=cfg.temperature,
-                                reward_scale=cfg.reward_scale, seed=seed)  # fmt: skip
-        learner.controller.load_state_dict(*states[k])
-        return learner
-
-    factories = {
-        "expert": (LABELS["expert"], lambda s: make_controller("expert", grid=cfg.grid)),
-        "learner": (LABELS["learner"], learner_factory),
-        "learner-greedy": (LABELS["learner-greedy"], greedy_factory),
-        "fixed-time": (
-            f"fixed-time ({cfg.green_time}-step greens)",
-            lambda s: make_controller("fixed-time", green_time=cfg.green_time),
-        ),
-        "max-pressure": (
-            f"max-pressure (min green {cfg.min_green})",
-            lambda s: experts.MaxPressureController(min_green=cfg.min_green),
-        ),
-        "true-reward": (LABELS["true-reward"], true_factory),
-    }
+    labels = {
+        "expert": LABELS["expert"], "learner": LABELS["learner"],
+        "learner-greedy": LABELS["learner-greedy"],
+        "fixed-time": f"fixed-time ({cfg.green_time}-step greens)",
+        "max-pressure": f"max-pressure (min green {cfg.min_green})",
+        "true-reward": LABELS["true-reward"],
+    }  # fmt: skip
     with timer.stage("fig4_evaluation"):
-        fig4 = evaluate_factories(
-            factories, steps=cfg.eval_steps, seeds=eval_seeds, window=cfg.window,
-            progress=progress, **env_kw,
-        )  # fmt: skip
+        # one task per (controller, seed); each carries only its seed's data: the learners'
+        # rewards and warm-start steps, the pre-trained learner's state
+        warm = [_compact_steps(aligned_steps(d, agents)) for d in demos]
+        lean = [dataclasses.replace(r, transitions=r.transitions[:, :0]) for r in l1_full]
+        items = []
+        for name in FIG4_ORDER:
+            for k, seed in enumerate(eval_seeds):
+                data = {"learner": (lean[k], warm[k]), "learner-greedy": (lean[k], warm[k]),
+                        "true-reward": states[k]}.get(name)  # fmt: skip
+                items.append((name, seed, data))
+        fig4_kw = {"agents": agents, "grid": cfg.grid, "env_kw": env_kw, "steps": cfg.eval_steps,
+                   "temperature": cfg.temperature, "reward_scale": cfg.reward_scale,
+                   "green_time": cfg.green_time, "min_green": cfg.min_green}  # fmt: skip
+        with progress_bar(len(items), desc="evaluate", enabled=progress) as bar:
+            if runner.name == "serial":
+                runs = []
+                for item in items:
+                    runs.append(_fig4_run(item, fig4_kw))
+                    bar.update(1)
+            else:
+                runs = runner.map(_fig4_run, items, shared=fig4_kw)
+        by_name = {n: runs[i * cfg.seeds : (i + 1) * cfg.seeds] for i, n in enumerate(FIG4_ORDER)}
+        fig4 = summarize_runs(by_name, labels, grid=cfg.grid, steps=cfg.eval_steps,
+                              seeds=eval_seeds, window=cfg.window)  # fmt: skip
 
     results: dict[str, Any] = {
         "schema": SCHEMA,
