@@ -167,3 +167,16 @@ def test_greedy_table_is_the_argmax_of_the_action_values(demos, rewards):
     for g in range(len(ctrl.agents)):
         want = [int(np.argmax(ctrl.action_values(g, s))) for s in range(ctrl.n_states)]
         np.testing.assert_array_equal(table[g], want)
+
+
+def test_chunked_warm_greedy_tables_equal_one_learner(demos, rewards):
+    from mairl.parallel import SerialExecutor
+    from mairl.parallel.irl_tasks import warm_greedy_tables
+
+    agents = list(demos.agents)
+    part = demos.first(120)
+    learner = build_learner(agents=agents, rewards=rewards, selection="greedy", warm_start=part)
+    want = learner.greedy_policy()
+    got = warm_greedy_tables(SerialExecutor(), agents, rewards.theta, aligned_steps(part, agents),
+                             n_states=81, n_actions=4, chunk=4)  # fmt: skip
+    np.testing.assert_array_equal(got, np.stack([want[a] for a in agents]))

@@ -115,8 +115,13 @@ def fig3_section(
     (default the largest count), reused by Figures 2 and 4 (with their models for the
     first seed only: the others' are not read again, and weigh 215 MB on a 32 x 32 grid).
     """
+    from mairl.experiments.training import aligned_steps
+    from mairl.parallel import Executor, get_executor
+    from mairl.parallel.irl_tasks import warm_greedy_tables
+
     keep = max(examples) if keep is None else keep
-    from mairl.experiments.training import build_learner
+    given = irl_options.get("executor", "serial")
+    runner = given if isinstance(given, Executor) else get_executor("serial")
 
     per_seed, per_agent, kept, n_visited, converged = [], [], [], [], []
     h_seed = []
@@ -136,11 +141,12 @@ def fig3_section(
             converged.append(conv)
             frac, by_agent = match_fraction(policies, tables, visited)
             # the H-learner itself, warm-started from the same n tuples: its greedy policy
-            learner = build_learner(agents=list(agents), rewards=rewards, selection="greedy",
-                                    warm_start=demos.first(n))  # fmt: skip
-            greedy = learner.greedy_policy()
-            h_row.append(match_fraction(np.stack([greedy[a] for a in agents]), tables,
-                                        visited)[0])  # fmt: skip
+            # (per agent chunk on the executor: each agent's learner reads its own tuples)
+            greedy = warm_greedy_tables(
+                runner, list(agents), rewards.theta, aligned_steps(demos.first(n), agents),
+                n_states=demos.n_states, n_actions=demos.n_actions,
+            )  # fmt: skip
+            h_row.append(match_fraction(greedy, tables, visited)[0])
             row.append(frac)
             row_agents.append(by_agent)
             if n == keep:

@@ -157,3 +157,48 @@ def _one_by_one(
         visits.append(np.asarray(est.visits))
         policies.append(expert_policy(s[ex], a[ex], n_states=n, n_actions=na))
     return np.stack(Ps), np.stack(visits), np.stack(policies)
+
+
+def greedy_chunk(item: tuple[list[str], np.ndarray, np.ndarray], shared: dict[str, Any]):
+    """Greedy tables ``(g, N)`` of H-learners on rewards ``theta`` (g, N) warm-started by
+    replaying ``steps`` ``(3, T, g)`` (state, action, next state) of g agents.
+
+    Each agent's H-learner only reads its own tuples, so a chunk's tables equal those of one
+    controller over every agent (tested).
+    """
+    from mairl.rl import FactoredController
+
+    names, theta, steps = item
+    ctrl = FactoredController(
+        names, n_states=shared["n_states"], n_actions=shared["n_actions"],
+        theta={a: theta[i] for i, a in enumerate(names)}, weights=np.ones(len(names)),
+        selection="greedy",
+    )  # fmt: skip
+    ctrl.update_batch(steps[0], steps[1], None, steps[2])
+    return ctrl.greedy_table()
+
+
+def warm_greedy_tables(
+    executor: Any,
+    agents: Sequence[str],
+    theta: np.ndarray,
+    steps: tuple[np.ndarray, np.ndarray, np.ndarray],
+    *,
+    n_states: int,
+    n_actions: int,
+    chunk: int = 64,
+) -> np.ndarray:
+    """``(G, N)`` greedy tables of the H-learners of ``agents`` on ``theta`` (G, N),
+    warm-started from the aligned joint steps ``steps`` (each ``(T, G)``), computed in
+    chunks of agents on ``executor``."""
+    stacked = np.stack(steps)
+    if stacked.max(initial=0) < 256:
+        stacked = stacked.astype(np.uint8)  # ship a third of the bytes
+    items = [
+        (list(agents[lo : lo + chunk]), theta[lo : lo + chunk],
+         np.ascontiguousarray(stacked[:, :, lo : lo + chunk]))
+        for lo in range(0, len(agents), chunk)
+    ]  # fmt: skip
+    tables = executor.map(greedy_chunk, items, shared={"n_states": n_states,
+                                                       "n_actions": n_actions})  # fmt: skip
+    return np.concatenate(tables)
