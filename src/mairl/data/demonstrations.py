@@ -142,8 +142,8 @@ class Demonstrations:
     def _rank_in_agent(self) -> np.ndarray:
         """``(T,)`` each row's position among its agent's rows, in table order."""
         order, bounds = self._grouped
-        rank = np.empty(len(self), dtype=np.int32 if len(self) < 2**31 else np.int64)
         sizes = np.diff(bounds)
+        rank = np.empty(len(self), dtype=compact_int(sizes, None).dtype)
         rank[order] = np.arange(order.size) - np.repeat(bounds[:-1], sizes)
         return rank
 

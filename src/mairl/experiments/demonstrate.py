@@ -20,7 +20,9 @@ from mairl.errors import ValidationError
 from mairl.experiments.rollout import make_env, progress_bar, run_controller
 
 
-def _to_demos(record: Any, *, episode_offset: int, all_exploration: bool) -> Demonstrations:
+def _to_demos(
+    record: Any, *, episode_offset: int, all_exploration: bool, counts: bool = True
+) -> Demonstrations:
     """A run's ``(T, M)`` tuple arrays -> table rows (step-major: every agent of step 0,
     then of step 1, ...), without a Python object per row."""
     tup = record.tuples
@@ -35,7 +37,7 @@ def _to_demos(record: Any, *, episode_offset: int, all_exploration: bool) -> Dem
         action=tup["action"].ravel(),
         next_state=tup["next_state"].ravel(),
         expert=~explore.ravel(),
-        counts=tup["counts"].reshape(t * m, -1),
+        counts=tup["counts"].reshape(t * m, -1) if counts else None,
     )
 
 
@@ -50,11 +52,13 @@ def record_demonstrations(
     backend: str = "builtin",
     env_options: Mapping[str, Any] | None = None,
     progress: bool = False,
+    counts: bool = True,
 ) -> Demonstrations:
     """Demonstrations of the paper's experts: ``episodes`` runs of ``steps`` steps each.
 
     Episode ``e`` uses seed ``seed + e`` (env and noise); the optional random run
-    uses ``seed + episodes``. Returns ``episodes * steps * M`` (+ exploration) rows.
+    uses ``seed + episodes``. Returns ``episodes * steps * M`` (+ exploration) rows;
+    ``counts=False`` leaves out the raw count columns (a third of the memory).
     """
     from mairl import experts
 
@@ -73,14 +77,16 @@ def record_demonstrations(
             noisy = experts.EpsilonNoisy(expert, epsilon, seed=base + e)
             rec = run_controller(env, noisy, steps=steps, seed=base + e, record_tuples=True,
                                  bar=bar)  # fmt: skip
-            parts.append(_to_demos(rec, episode_offset=e, all_exploration=False))
+            parts.append(_to_demos(rec, episode_offset=e, all_exploration=False, counts=counts))
         if exploration_steps:
             s = base + episodes
             env = make_env(grid=grid, seed=s, backend=backend, env_options=env_options,
                            horizon=exploration_steps)  # fmt: skip
             rec = run_controller(env, experts.RandomController(seed=s), steps=exploration_steps,
                                  seed=s, record_tuples=True, bar=bar)  # fmt: skip
-            parts.append(_to_demos(rec, episode_offset=episodes, all_exploration=True))
+            parts.append(
+                _to_demos(rec, episode_offset=episodes, all_exploration=True, counts=counts)
+            )
     demos = parts[0] if len(parts) == 1 else concat(parts)
     demos.extra.update({"grid": list(grid), "epsilon": epsilon, "seed": seed})
     return demos

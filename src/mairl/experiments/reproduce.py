@@ -188,11 +188,11 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
         runner.close()
 
 
-def _record_seed(seed: int, kw: dict[str, Any]) -> Any:
-    """One seed's demonstrations (an executor task)."""
+def _record_seed(item: tuple[int, bool], kw: dict[str, Any]) -> Any:
+    """One seed's demonstrations (an executor task): ``item`` = (seed, with counts)."""
     from mairl.experiments.demonstrate import record_demonstrations
 
-    return record_demonstrations(seed=seed, **kw)
+    return record_demonstrations(seed=item[0], counts=item[1], **kw)
 
 
 def _pretrain_seed(seed: int, kw: dict[str, Any], *, bar: Any = None) -> Any:
@@ -282,12 +282,14 @@ def _run(
 
     runner = irl_kw["executor"]
     with timer.stage("demonstrations"):
+        # raw counts only for seed 0, the table written out (a third of each table's bytes)
         demo_kw = {"steps": n_max, "epsilon": cfg.epsilon, **env_kw}
         if runner.name == "serial":
-            demos = [record_demonstrations(seed=s, progress=progress, **demo_kw)
-                     for s in demo_seeds]  # fmt: skip
+            demos = [record_demonstrations(seed=s, progress=progress, counts=k == 0, **demo_kw)
+                     for k, s in enumerate(demo_seeds)]  # fmt: skip
         else:  # one seed per task; the seed fixes the run, so the tables are the same
-            demos = runner.map(_record_seed, demo_seeds, shared=demo_kw)
+            items = [(s, k == 0) for k, s in enumerate(demo_seeds)]
+            demos = runner.map(_record_seed, items, shared=demo_kw)
     tables = experts.DecisionListController(experts.paper_experts(*cfg.grid)).policy_tables()
 
     with timer.stage("fig3_irl_and_match"):

@@ -117,7 +117,8 @@ class OnlineLearner:
 def aligned_steps(
     demos: Demonstrations, agents: Sequence[str]
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Joint steps of ``agents``: ``(state, action, next_state)``, each ``(T, G)`` int64.
+    """Joint steps of ``agents``: ``(state, action, next_state)``, each ``(T, G)`` (in the
+    table's compact integer dtypes; cast before arithmetic).
 
     Rows are aligned by (episode, step); steps some agent lacks are dropped; steps come
     in (episode, step) order. One pass over the table (no per-agent key sets).
@@ -143,7 +144,7 @@ def aligned_steps(
     rows[slot, col[mine]] = mine
     rows = rows[np.all(rows >= 0, axis=1)]
     return tuple(  # type: ignore[return-value]
-        getattr(demos, name)[rows].astype(np.int64) for name in ("state", "action", "next_state")
+        getattr(demos, name)[rows] for name in ("state", "action", "next_state")
     )
 
 
