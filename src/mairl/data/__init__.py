@@ -11,11 +11,9 @@ from mairl.data.demonstrations import (
     concat,
     from_arrays,
     from_columns,
-    read_csv,
-    read_demonstrations,
     validate_table,
-    write_demonstrations,
 )
+from mairl.data.files import read_csv, read_demonstrations, write_demonstrations
 
 __all__ = [
     "REQUIRED_COLUMNS",

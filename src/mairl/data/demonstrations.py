@@ -34,16 +34,13 @@ already returns ``int64``). The file format is unchanged (int64 and string colum
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
 
-from mairl.data.atomic import atomic_path
 from mairl.data.columns import (
     agent_key,
     check_unique_keys,
@@ -471,70 +468,3 @@ def validate_table(
     )  # fmt: skip
     check_unique_keys(demos, line_offset)
     return demos
-
-
-# --- files ------------------------------------------------------------------------------
-
-
-def write_demonstrations(path: str | os.PathLike[str], demos: Demonstrations) -> Path:
-    """Write ``demos`` to ``path`` atomically: Parquet, or CSV if the name ends in ``.csv``."""
-    target = Path(path)
-    table = demos.to_table()
-    with atomic_path(target) as tmp:
-        if target.suffix.lower() == ".csv":
-            import pyarrow.csv as pacsv
-
-            pacsv.write_csv(table, tmp)
-        else:
-            import pyarrow.parquet as pq
-
-            pq.write_table(table, tmp)
-    return target
-
-
-def read_demonstrations(
-    path: str | os.PathLike[str], *, n_states: int | None = None, n_actions: int | None = None
-) -> Demonstrations:
-    """Read and validate a Parquet or CSV (``.csv``) demonstration file.
-
-    Raises ``ValidationError`` for an empty, unreadable or invalid file, naming the
-    first bad row and column; ``FileNotFoundError`` if ``path`` does not exist.
-    """
-    source = Path(path)
-    if not source.exists():
-        raise FileNotFoundError(f"demonstration file not found: {source}")
-    if source.stat().st_size == 0:
-        raise ValidationError(f"{source} is empty")
-    if source.suffix.lower() == ".csv":
-        return read_csv(source, n_states=n_states, n_actions=n_actions)
-    import pyarrow.parquet as pq
-
-    try:
-        table = pq.read_table(source)
-    except (pa.ArrowInvalid, OSError) as exc:
-        raise ValidationError(f"{source} is not a readable Parquet file: {exc}") from exc
-    try:
-        return validate_table(table, n_states=n_states, n_actions=n_actions)
-    except ValidationError as exc:
-        raise ValidationError(f"{source}: {exc}") from exc
-
-
-def read_csv(
-    path: str | os.PathLike[str], *, n_states: int | None = None, n_actions: int | None = None
-) -> Demonstrations:
-    """Import a CSV log with a header row in the schema above (see module docstring)."""
-    import pyarrow.csv as pacsv
-
-    source = Path(path)
-    if source.stat().st_size == 0:
-        raise ValidationError(f"{source} is empty")
-    # agent and source stay text even when they look numeric
-    convert = pacsv.ConvertOptions(column_types={"agent": pa.string(), "source": pa.string()})
-    try:
-        table = pacsv.read_csv(source, convert_options=convert)
-    except pa.ArrowInvalid as exc:
-        raise ValidationError(f"{source} is not a readable CSV file: {exc}") from exc
-    try:
-        return validate_table(table, n_states=n_states, n_actions=n_actions, line_offset=2)
-    except ValidationError as exc:
-        raise ValidationError(f"{source}: {exc}") from exc

@@ -17,6 +17,13 @@ evaluation seed ``seed + 1000 + k``, pre-training seed ``seed + 2000 + k``):
    (pre-trained online for ``pretrain_steps`` steps, the same amount of experience
    as the learner's demonstrations by default).
 
+Execution: one executor (``config.executor``: ``serial``, ``process`` or ``ray``, joining
+the CLI's Ray session) serves the whole run: demonstrations and pre-training one task per
+seed, IRL (estimate, solve, plan) and Figure 3's warm-started learners a chunk of agents
+per task, Figure 4 one task per controller and seed. Every task is fixed by its seed and
+inputs, so the results do not depend on the executor. Simulations use the array forms of
+the controllers (:mod:`mairl.parallel.arrays`), equal to the dict API's runs.
+
 ``results.json`` schema (``mairl.reproduce/1``)::
 
     schema, config (every option), seeds {demonstration, evaluation, pretraining},
