@@ -334,6 +334,10 @@ def _run(
         fig2["failed"] = failed
 
     agents = list(demos[0].agents)
+    # Figure 4 replays the aligned steps (3 bytes an agent-step): the tables of seeds 1..S
+    # are not needed again (seed 0's is written out), so they go now, caches and all
+    warm = [_compact_steps(aligned_steps(d, agents)) for d in demos]
+    demos = demos[:1]
     with timer.stage("pretrain_true_reward"):
         pre_kw = {"agents": agents, "temperature": cfg.temperature, "env_kw": env_kw,
                   "reward_scale": cfg.reward_scale, "steps": cfg.pretraining}  # fmt: skip
@@ -354,7 +358,6 @@ def _run(
     with timer.stage("fig4_evaluation"):
         # one task per (controller, seed); each carries only its seed's data: the learners'
         # rewards and warm-start steps, the pre-trained learner's state
-        warm = [_compact_steps(aligned_steps(d, agents)) for d in demos]
         lean = [dataclasses.replace(r, transitions=r.transitions[:, :0]) for r in l1_full]
         items = []
         for name in FIG4_ORDER:
