@@ -136,7 +136,7 @@ def fig3_section(
             rewards = learn_rewards(demos, regularizer="l1", examples=n, plan=True,
                                     keep_models=n == keep and k_seed == 0,
                                     **irl_options)  # fmt: skip
-            policies = rewards.planned_policy
+            policies = np.asarray(rewards.planned_policy)
             conv = rewards.meta["planned_converged_share"]
             converged.append(conv)
             frac, by_agent = match_fraction(policies, tables, visited)

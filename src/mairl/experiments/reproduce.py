@@ -359,23 +359,23 @@ def _run(
         # one task per (controller, seed); each carries only its seed's data: the learners'
         # rewards and warm-start steps, the pre-trained learner's state
         lean = [dataclasses.replace(r, transitions=r.transitions[:, :0]) for r in l1_full]
-        items = []
+        runs_in: list[tuple[str, int, Any]] = []
         for name in FIG4_ORDER:
             for k, seed in enumerate(eval_seeds):
                 data = {"learner": (lean[k], warm[k]), "learner-greedy": (lean[k], warm[k]),
                         "true-reward": states[k]}.get(name)  # fmt: skip
-                items.append((name, seed, data))
+                runs_in.append((name, seed, data))
         fig4_kw = {"agents": agents, "grid": cfg.grid, "env_kw": env_kw, "steps": cfg.eval_steps,
                    "temperature": cfg.temperature, "reward_scale": cfg.reward_scale,
                    "green_time": cfg.green_time, "min_green": cfg.min_green}  # fmt: skip
-        with progress_bar(len(items), desc="evaluate", enabled=progress) as bar:
+        with progress_bar(len(runs_in), desc="evaluate", enabled=progress) as bar:
             if runner.name == "serial":
                 runs = []
-                for item in items:
-                    runs.append(_fig4_run(item, fig4_kw))
+                for run_in in runs_in:
+                    runs.append(_fig4_run(run_in, fig4_kw))
                     bar.update(1)
             else:
-                runs = runner.map(_fig4_run, items, shared=fig4_kw)
+                runs = runner.map(_fig4_run, runs_in, shared=fig4_kw)
         by_name = {n: runs[i * cfg.seeds : (i + 1) * cfg.seeds] for i, n in enumerate(FIG4_ORDER)}
         fig4 = summarize_runs(by_name, labels, grid=cfg.grid, steps=cfg.eval_steps,
                               seeds=eval_seeds, window=cfg.window)  # fmt: skip

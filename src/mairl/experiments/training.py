@@ -143,9 +143,7 @@ def aligned_steps(
     rows = np.full((n_keys, len(codes)), -1, dtype=np.int64)
     rows[slot, col[mine]] = mine
     rows = rows[np.all(rows >= 0, axis=1)]
-    return tuple(  # type: ignore[return-value]
-        getattr(demos, name)[rows] for name in ("state", "action", "next_state")
-    )
+    return demos.state[rows], demos.action[rows], demos.next_state[rows]
 
 
 def build_learner(

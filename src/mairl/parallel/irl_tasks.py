@@ -104,7 +104,7 @@ def solve_chunk(item: dict[str, Any], shared: dict[str, Any]) -> dict[str, Any]:
         )  # fmt: skip
     else:
         P, visits, policy = _one_by_one(item, local, shared)
-    out = []
+    out: list[tuple[Any, str | None, np.ndarray | None, bool]] = []
     for k, _name in enumerate(item["names"]):
         try:
             res = _solve_with_fallback(solve, P[k], policy[k], shared["solve"])
