@@ -75,3 +75,15 @@ def test_ray_learn_rewards_equals_serial(ray_executor) -> None:
     want = learn_rewards(demos, **kwargs)
     for name in ("theta", "expert_policy", "transitions", "visits", "planned_policy"):
         np.testing.assert_array_equal(getattr(got, name), getattr(want, name), err_msg=name)
+
+
+def test_ray_reproduction_equals_serial(ray_executor) -> None:
+    from mairl.experiments.reproduce import ReproduceConfig, run
+
+    cfg = ReproduceConfig.preset(quick=True, seeds=2, examples=(60, 120), eval_steps=40)
+    cfg = cfg.replace(window=10, pretrain_steps=20, grid=(2, 3))
+    serial = run(cfg)
+    on_ray = run(cfg.replace(executor="ray"))  # joins the running Ray session
+    for key in ("fig2", "fig3", "fig4", "comparisons", "findings"):
+        assert on_ray[key] == serial[key], key
+    assert ray.is_initialized()  # the reproduction did not shut down a session it joined
