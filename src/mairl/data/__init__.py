@@ -9,12 +9,11 @@ from mairl.data.demonstrations import (
     SOURCES,
     Demonstrations,
     concat,
+    from_arrays,
     from_columns,
-    read_csv,
-    read_demonstrations,
     validate_table,
-    write_demonstrations,
 )
+from mairl.data.files import read_csv, read_demonstrations, write_demonstrations
 
 __all__ = [
     "REQUIRED_COLUMNS",
@@ -22,6 +21,7 @@ __all__ = [
     "Demonstrations",
     "atomic_path",
     "concat",
+    "from_arrays",
     "from_columns",
     "read_csv",
     "read_demonstrations",

@@ -15,25 +15,29 @@ from typing import Any
 
 import numpy as np
 
-from mairl.data import Demonstrations, concat, from_columns
+from mairl.data import Demonstrations, concat, from_arrays
 from mairl.errors import ValidationError
 from mairl.experiments.rollout import make_env, progress_bar, run_controller
 
 
-def _to_demos(record: Any, *, episode_offset: int, all_exploration: bool) -> Demonstrations:
+def _to_demos(
+    record: Any, *, episode_offset: int, all_exploration: bool, counts: bool = True
+) -> Demonstrations:
+    """A run's ``(T, M)`` tuple arrays -> table rows (step-major: every agent of step 0,
+    then of step 1, ...), without a Python object per row."""
     tup = record.tuples
     t, m = tup["state"].shape
-    agents = np.array(record.agents, dtype=object)
     explore = np.ones((t, m), bool) if all_exploration else tup["random"]
-    return from_columns(
+    return from_arrays(
         episode=np.repeat(tup["episode"] + episode_offset, m),
         step=np.repeat(tup["step"], m),
-        agent=np.tile(agents, t),
+        agent_index=np.tile(np.arange(m, dtype=np.int32), t),
+        agent_names=record.agents,
         state=tup["state"].ravel(),
         action=tup["action"].ravel(),
         next_state=tup["next_state"].ravel(),
-        source=np.where(explore.ravel(), "exploration", "expert"),
-        counts=tup["counts"].reshape(t * m, -1),
+        expert=~explore.ravel(),
+        counts=tup["counts"].reshape(t * m, -1) if counts else None,
     )
 
 
@@ -48,11 +52,13 @@ def record_demonstrations(
     backend: str = "builtin",
     env_options: Mapping[str, Any] | None = None,
     progress: bool = False,
+    counts: bool = True,
 ) -> Demonstrations:
     """Demonstrations of the paper's experts: ``episodes`` runs of ``steps`` steps each.
 
     Episode ``e`` uses seed ``seed + e`` (env and noise); the optional random run
-    uses ``seed + episodes``. Returns ``episodes * steps * M`` (+ exploration) rows.
+    uses ``seed + episodes``. Returns ``episodes * steps * M`` (+ exploration) rows;
+    ``counts=False`` leaves out the raw count columns (a third of the memory).
     """
     from mairl import experts
 
@@ -71,14 +77,16 @@ def record_demonstrations(
             noisy = experts.EpsilonNoisy(expert, epsilon, seed=base + e)
             rec = run_controller(env, noisy, steps=steps, seed=base + e, record_tuples=True,
                                  bar=bar)  # fmt: skip
-            parts.append(_to_demos(rec, episode_offset=e, all_exploration=False))
+            parts.append(_to_demos(rec, episode_offset=e, all_exploration=False, counts=counts))
         if exploration_steps:
             s = base + episodes
             env = make_env(grid=grid, seed=s, backend=backend, env_options=env_options,
                            horizon=exploration_steps)  # fmt: skip
             rec = run_controller(env, experts.RandomController(seed=s), steps=exploration_steps,
                                  seed=s, record_tuples=True, bar=bar)  # fmt: skip
-            parts.append(_to_demos(rec, episode_offset=episodes, all_exploration=True))
-    demos = concat(parts)
+            parts.append(
+                _to_demos(rec, episode_offset=episodes, all_exploration=True, counts=counts)
+            )
+    demos = parts[0] if len(parts) == 1 else concat(parts)
     demos.extra.update({"grid": list(grid), "epsilon": epsilon, "seed": seed})
     return demos

@@ -85,6 +85,16 @@ def match_fraction(
     return float(agree.sum() / max(1, visited.sum())), per_agent
 
 
+def expert_visits(demos: Demonstrations) -> np.ndarray:
+    """``(M, N)`` expert rows per (agent, state), agents in ``demos.agents`` order."""
+    position = np.full(len(demos.agent_names), -1, dtype=np.int64)
+    position[[demos.agent_names.index(a) for a in demos.agents]] = np.arange(len(demos.agents))
+    expert = demos.is_expert
+    flat = position[demos.agent_index[expert]] * demos.n_states + demos.state[expert]
+    counts = np.bincount(flat, minlength=len(demos.agents) * demos.n_states)
+    return counts.reshape(len(demos.agents), demos.n_states)
+
+
 def _ci_pair(values: Sequence[float]) -> tuple[float, list[float]]:
     ci = mean_ci(values)
     return float(ci["mean"]), [float(ci["low"]), float(ci["high"])]
@@ -102,33 +112,41 @@ def fig3_section(
     """Policy match vs number of examples (L1 rewards) for every seed.
 
     Returns the section and, per seed, the rewards learned from ``keep`` examples
-    (default the largest count), reused by Figures 2 and 4.
+    (default the largest count), reused by Figures 2 and 4 (with their models for the
+    first seed only: the others' are not read again, and weigh 215 MB on a 32 x 32 grid).
     """
+    from mairl.experiments.training import aligned_steps
+    from mairl.parallel import Executor, get_executor
+    from mairl.parallel.irl_tasks import warm_greedy_tables
+
     keep = max(examples) if keep is None else keep
-    from mairl.experiments.training import build_learner
+    given = irl_options.get("executor", "serial")
+    runner = given if isinstance(given, Executor) else get_executor("serial")
 
     per_seed, per_agent, kept, n_visited, converged = [], [], [], [], []
     h_seed = []
-    for demos in demos_by_seed:
+    for k_seed, demos in enumerate(demos_by_seed):
         agents = demos.agents
         tables = np.stack([np.asarray(expert_tables[a]) for a in agents])
-        full = demos.select(source="expert")
-        visited = np.zeros_like(tables, dtype=bool)
-        for k, a in enumerate(agents):
-            visited[k, np.unique(full.select(agent=a).state)] = True
+        visited = expert_visits(demos) > 0
         n_visited.append(int(visited.sum()))
         row, row_agents, h_row = [], [], []
         for n in examples:
-            rewards = learn_rewards(demos, regularizer="l1", examples=n, **irl_options)
-            policies, conv = learner_policies(rewards)
+            # planned on the workers; only seed 0's kept models are read again (saved)
+            rewards = learn_rewards(demos, regularizer="l1", examples=n, plan=True,
+                                    keep_models=n == keep and k_seed == 0,
+                                    **irl_options)  # fmt: skip
+            policies = np.asarray(rewards.planned_policy)
+            conv = rewards.meta["planned_converged_share"]
             converged.append(conv)
             frac, by_agent = match_fraction(policies, tables, visited)
             # the H-learner itself, warm-started from the same n tuples: its greedy policy
-            learner = build_learner(agents=list(agents), rewards=rewards, selection="greedy",
-                                    warm_start=demos.first(n))  # fmt: skip
-            greedy = learner.greedy_policy()
-            h_row.append(match_fraction(np.stack([greedy[a] for a in agents]), tables,
-                                        visited)[0])  # fmt: skip
+            # (per agent chunk on the executor: each agent's learner reads its own tuples)
+            greedy = warm_greedy_tables(
+                runner, list(agents), rewards.theta, aligned_steps(demos.first(n), agents),
+                n_states=demos.n_states, n_actions=demos.n_actions,
+            )  # fmt: skip
+            h_row.append(match_fraction(greedy, tables, visited)[0])
             row.append(frac)
             row_agents.append(by_agent)
             if n == keep:

@@ -17,6 +17,13 @@ evaluation seed ``seed + 1000 + k``, pre-training seed ``seed + 2000 + k``):
    (pre-trained online for ``pretrain_steps`` steps, the same amount of experience
    as the learner's demonstrations by default).
 
+Execution: one executor (``config.executor``: ``serial``, ``process`` or ``ray``, joining
+the CLI's Ray session) serves the whole run: demonstrations and pre-training one task per
+seed, IRL (estimate, solve, plan) and Figure 3's warm-started learners a chunk of agents
+per task, Figure 4 one task per controller and seed. Every task is fixed by its seed and
+inputs, so the results do not depend on the executor. Simulations use the array forms of
+the controllers (:mod:`mairl.parallel.arrays`), equal to the dict API's runs.
+
 ``results.json`` schema (``mairl.reproduce/1``)::
 
     schema, config (every option), seeds {demonstration, evaluation, pretraining},
@@ -162,16 +169,7 @@ class _Timer:
 
 def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
     """Run the experiment and return the results mapping (schema in the module docstring)."""
-    from mairl import experts
-    from mairl.experiments.demonstrate import record_demonstrations
-    from mairl.experiments.evaluation import evaluate_factories
-    from mairl.experiments.paper import fig2_section, fig3_section, fig4_comparisons
-    from mairl.experiments.rewards import learn_rewards
-    from mairl.experiments.rollout import LABELS, make_controller, make_env, progress_bar
-    from mairl.experiments.rollout import run_controller as run_one
-    from mairl.experiments.training import build_learner
-    from mairl.irl import PerAgentSolveError
-    from mairl.report import findings
+    from mairl.parallel import get_executor
 
     cfg = config
     timer = _Timer()
@@ -184,17 +182,121 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
         "backend": cfg.backend,
         "env_options": cfg.env_options,
     }
-    irl_kw: dict[str, Any] = {"lam": cfg.lam, "eps": cfg.eps, "theta_max": cfg.theta_max,
-              "executor": cfg.executor}  # fmt: skip
     n_max = max(cfg.examples)
+    # one executor for every per-agent IRL map (a process pool or Ray session started once;
+    # with the CLI's Ray session already running, the executor joins it)
+    runner = get_executor(cfg.executor)
+    irl_kw: dict[str, Any] = {"lam": cfg.lam, "eps": cfg.eps, "theta_max": cfg.theta_max,
+              "executor": runner}  # fmt: skip
+    try:
+        return _run(cfg, timer, irl_kw, progress=progress, seeds=(demo_seeds, eval_seeds,
+                    pre_seeds), env_kw=env_kw, n_max=n_max)  # fmt: skip
+    finally:
+        runner.close()
 
+
+def _record_seed(item: tuple[int, bool], kw: dict[str, Any]) -> Any:
+    """One seed's demonstrations (an executor task): ``item`` = (seed, with counts)."""
+    from mairl.experiments.demonstrate import record_demonstrations
+
+    return record_demonstrations(seed=item[0], counts=item[1], **kw)
+
+
+def _pretrain_seed(seed: int, kw: dict[str, Any], *, bar: Any = None) -> Any:
+    """H-learning on the true reward for ``kw["steps"]`` steps from seed ``seed`` (an
+    executor task); returns the learner's ``state_dict()``."""
+    from mairl.experiments.rollout import make_env, run_controller
+    from mairl.experiments.training import build_learner
+
+    learner = build_learner(agents=kw["agents"], rewards=None, temperature=kw["temperature"],
+                            reward_scale=kw["reward_scale"], seed=seed)  # fmt: skip
+    if kw["steps"]:
+        env = make_env(seed=seed, horizon=kw["steps"], **kw["env_kw"])
+        run_controller(env, learner, steps=kw["steps"], seed=seed, bar=bar)
+    return learner.controller.state_dict()
+
+
+def _compact_steps(steps: tuple[Any, Any, Any]) -> Any:
+    """Aligned ``(T, G)`` warm-start steps as one small-dtype ``(3, T, G)`` array to ship."""
+    import numpy as np
+
+    stacked = np.stack(steps)
+    return stacked.astype(np.uint8) if stacked.max(initial=0) < 256 else stacked
+
+
+_ENV_CACHE: dict[str, Any] = {}
+
+
+def _fig4_run(item: tuple[str, int, Any], kw: dict[str, Any]) -> Any:
+    """One Figure 4 run (an executor task): build controller ``name`` for ``seed``, run it
+    for ``kw["steps"]`` steps, return the :class:`RunRecord` (without per-agent series)."""
+    from mairl import experts
+    from mairl.experiments.rollout import make_controller, make_env, run_controller
+    from mairl.experiments.training import build_learner
+
+    name, seed, data = item
+    if name == "expert":
+        controller = make_controller("expert", grid=kw["grid"])
+    elif name == "fixed-time":
+        controller = make_controller("fixed-time", green_time=kw["green_time"])
+    elif name == "max-pressure":
+        controller = experts.MaxPressureController(min_green=kw["min_green"])
+    elif name in ("learner", "learner-greedy"):
+        # warm-started from the seed's demonstrations (aligned steps replayed), learning on
+        rewards, steps = data
+        options = {"temperature": kw["temperature"]} if name == "learner" else {
+            "selection": "greedy"}  # fmt: skip
+        controller = build_learner(agents=kw["agents"], rewards=rewards, seed=seed, **options)
+        controller.controller.update_batch(steps[0], steps[1], None, steps[2])
+    elif name == "true-reward":
+        # a fresh copy of the pre-trained learner, so each seed starts from the same state
+        controller = build_learner(agents=kw["agents"], rewards=None, seed=seed,
+                                   temperature=kw["temperature"],
+                                   reward_scale=kw["reward_scale"])  # fmt: skip
+        controller.controller.load_state_dict(*data)
+    else:
+        raise ValidationError(f"unknown Figure 4 controller {name!r}")
+    # one env per worker: reset(seed) restores a fresh env's start, the network is reused
+    key = repr((kw["grid"], kw["env_kw"], kw["steps"]))
+    if key not in _ENV_CACHE:
+        _ENV_CACHE.clear()
+        _ENV_CACHE[key] = make_env(seed=seed, horizon=kw["steps"], **kw["env_kw"])
+    record = run_controller(_ENV_CACHE[key], controller, steps=kw["steps"], seed=seed)
+    return dataclasses.replace(record, agent_waiting=record.agent_waiting[:, :0])
+
+
+def _run(
+    cfg: ReproduceConfig,
+    timer: _Timer,
+    irl_kw: dict[str, Any],
+    *,
+    progress: bool,
+    seeds: tuple[list[int], list[int], list[int]],
+    env_kw: dict[str, Any],
+    n_max: int,
+) -> dict[str, Any]:
+    from mairl import experts
+    from mairl.experiments.demonstrate import record_demonstrations
+    from mairl.experiments.evaluation import summarize_runs
+    from mairl.experiments.paper import fig2_section, fig3_section, fig4_comparisons
+    from mairl.experiments.rewards import learn_rewards
+    from mairl.experiments.rollout import LABELS, progress_bar
+    from mairl.experiments.training import aligned_steps
+    from mairl.irl import PerAgentSolveError
+    from mairl.report import findings
+
+    demo_seeds, eval_seeds, pre_seeds = seeds
+
+    runner = irl_kw["executor"]
     with timer.stage("demonstrations"):
-        demos = [
-            record_demonstrations(
-                steps=n_max, epsilon=cfg.epsilon, seed=s, progress=progress, **env_kw
-            )
-            for s in demo_seeds
-        ]
+        # raw counts only for seed 0, the table written out (a third of each table's bytes)
+        demo_kw = {"steps": n_max, "epsilon": cfg.epsilon, **env_kw}
+        if runner.name == "serial":
+            demos = [record_demonstrations(seed=s, progress=progress, counts=k == 0, **demo_kw)
+                     for k, s in enumerate(demo_seeds)]  # fmt: skip
+        else:  # one seed per task; the seed fixes the run, so the tables are the same
+            items = [(s, k == 0) for k, s in enumerate(demo_seeds)]
+            demos = runner.map(_record_seed, items, shared=demo_kw)
     tables = experts.DecisionListController(experts.paper_experts(*cfg.grid)).policy_tables()
 
     with timer.stage("fig3_irl_and_match"):
@@ -217,7 +319,9 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
                 by_reg[reg] = []
                 for k, d in enumerate(demos):
                     try:
-                        by_reg[reg].append(learn_rewards(d, regularizer=reg, **irl_kw))
+                        by_reg[reg].append(
+                            learn_rewards(d, regularizer=reg, keep_models=False, **irl_kw)
+                        )
                     except PerAgentSolveError as exc:
                         # neither HiGHS nor Clarabel solved it: leave this seed out, and say so
                         reasons = {str(a): m for a, m in exc.failures.items()}
@@ -230,57 +334,51 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
         fig2["failed"] = failed
 
     agents = list(demos[0].agents)
+    # Figure 4 replays the aligned steps (3 bytes an agent-step): the tables of seeds 1..S
+    # are not needed again (seed 0's is written out), so they go now, caches and all
+    warm = [_compact_steps(aligned_steps(d, agents)) for d in demos]
+    demos = demos[:1]
     with timer.stage("pretrain_true_reward"):
-        true_learners = []
-        with progress_bar(cfg.pretraining * cfg.seeds, desc="pretrain", enabled=progress) as bar:
-            for s in pre_seeds:
-                learner = build_learner(agents=agents, rewards=None,
-                                        temperature=cfg.temperature,
-                                        reward_scale=cfg.reward_scale, seed=s)  # fmt: skip
-                if cfg.pretraining:
-                    env = make_env(seed=s, horizon=cfg.pretraining, **env_kw)
-                    run_one(env, learner, steps=cfg.pretraining, seed=s, bar=bar)
-                true_learners.append(learner)
-    states = [learner.controller.state_dict() for learner in true_learners]
+        pre_kw = {"agents": agents, "temperature": cfg.temperature, "env_kw": env_kw,
+                  "reward_scale": cfg.reward_scale, "steps": cfg.pretraining}  # fmt: skip
+        if runner.name == "serial":
+            with progress_bar(cfg.pretraining * cfg.seeds, desc="pretrain",
+                              enabled=progress) as bar:  # fmt: skip
+                states = [_pretrain_seed(s, pre_kw, bar=bar) for s in pre_seeds]
+        else:  # one seed per task, as above
+            states = runner.map(_pretrain_seed, pre_seeds, shared=pre_kw)
 
-    def learner_factory(seed: int) -> Any:
-        k = eval_seeds.index(seed)
-        return build_learner(agents=agents, rewards=l1_full[k], temperature=cfg.temperature,
-                             seed=seed, warm_start=demos[k])  # fmt: skip
-
-    def greedy_factory(seed: int) -> Any:
-        # the same learner acting greedily: separates the reward from the exploration
-        k = eval_seeds.index(seed)
-        return build_learner(agents=agents, rewards=l1_full[k], selection="greedy", seed=seed,
-                             warm_start=demos[k])  # fmt: skip
-
-    def true_factory(seed: int) -> Any:
-        # a fresh copy of the pre-trained learner, so each seed starts from the same state
-        k = eval_seeds.index(seed)
-        learner = build_learner(agents=agents, rewards=None, temperature=cfg.temperature,
-                                reward_scale=cfg.reward_scale, seed=seed)  # fmt: skip
-        learner.controller.load_state_dict(*states[k])
-        return learner
-
-    factories = {
-        "expert": (LABELS["expert"], lambda s: make_controller("expert", grid=cfg.grid)),
-        "learner": (LABELS["learner"], learner_factory),
-        "learner-greedy": (LABELS["learner-greedy"], greedy_factory),
-        "fixed-time": (
-            f"fixed-time ({cfg.green_time}-step greens)",
-            lambda s: make_controller("fixed-time", green_time=cfg.green_time),
-        ),
-        "max-pressure": (
-            f"max-pressure (min green {cfg.min_green})",
-            lambda s: experts.MaxPressureController(min_green=cfg.min_green),
-        ),
-        "true-reward": (LABELS["true-reward"], true_factory),
-    }
+    labels = {
+        "expert": LABELS["expert"], "learner": LABELS["learner"],
+        "learner-greedy": LABELS["learner-greedy"],
+        "fixed-time": f"fixed-time ({cfg.green_time}-step greens)",
+        "max-pressure": f"max-pressure (min green {cfg.min_green})",
+        "true-reward": LABELS["true-reward"],
+    }  # fmt: skip
     with timer.stage("fig4_evaluation"):
-        fig4 = evaluate_factories(
-            factories, steps=cfg.eval_steps, seeds=eval_seeds, window=cfg.window,
-            progress=progress, **env_kw,
-        )  # fmt: skip
+        # one task per (controller, seed); each carries only its seed's data: the learners'
+        # rewards and warm-start steps, the pre-trained learner's state
+        lean = [dataclasses.replace(r, transitions=r.transitions[:, :0]) for r in l1_full]
+        runs_in: list[tuple[str, int, Any]] = []
+        for name in FIG4_ORDER:
+            for k, seed in enumerate(eval_seeds):
+                data = {"learner": (lean[k], warm[k]), "learner-greedy": (lean[k], warm[k]),
+                        "true-reward": states[k]}.get(name)  # fmt: skip
+                runs_in.append((name, seed, data))
+        fig4_kw = {"agents": agents, "grid": cfg.grid, "env_kw": env_kw, "steps": cfg.eval_steps,
+                   "temperature": cfg.temperature, "reward_scale": cfg.reward_scale,
+                   "green_time": cfg.green_time, "min_green": cfg.min_green}  # fmt: skip
+        with progress_bar(len(runs_in), desc="evaluate", enabled=progress) as bar:
+            if runner.name == "serial":
+                runs = []
+                for run_in in runs_in:
+                    runs.append(_fig4_run(run_in, fig4_kw))
+                    bar.update(1)
+            else:
+                runs = runner.map(_fig4_run, runs_in, shared=fig4_kw)
+        by_name = {n: runs[i * cfg.seeds : (i + 1) * cfg.seeds] for i, n in enumerate(FIG4_ORDER)}
+        fig4 = summarize_runs(by_name, labels, grid=cfg.grid, steps=cfg.eval_steps,
+                              seeds=eval_seeds, window=cfg.window)  # fmt: skip
 
     results: dict[str, Any] = {
         "schema": SCHEMA,
