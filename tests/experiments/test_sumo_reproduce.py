@@ -8,7 +8,7 @@ import scipy.sparse as sp
 
 from mairl.errors import ValidationError
 from mairl.experiments.paper import plan_policy
-from mairl.experiments.sumo_reproduce import SumoReproduceConfig, plan_policy_sparse
+from mairl.experiments.sumo_reproduce import SumoReproduceConfig
 
 
 @pytest.mark.parametrize("seed", range(8))
@@ -19,7 +19,7 @@ def test_sparse_planner_equals_the_dense_one(seed):
     P, _ = random_mdp(30, 3, seed=seed, branching=4)  # sparse rows, like an estimated model
     theta = rng.normal(size=30)
     dense, ok = plan_policy(P, theta)
-    sparse, ok_sparse = plan_policy_sparse([sp.csr_matrix(m) for m in P], theta)
+    sparse, ok_sparse = plan_policy([sp.csr_matrix(m) for m in P], theta)
     assert ok and ok_sparse
     np.testing.assert_array_equal(sparse, dense)
 
@@ -31,7 +31,7 @@ def test_sparse_planner_follows_the_reward_on_a_chain():
     right = sp.csr_matrix((np.ones(n), (np.arange(n), np.minimum(np.arange(n) + 1, n - 1))))
     theta = np.zeros(n)
     theta[-1] = 1.0
-    policy, ok = plan_policy_sparse([stay, right], theta)
+    policy, ok = plan_policy([stay, right], theta)
     assert ok and policy[:-1].tolist() == [1] * (n - 1)
 
 

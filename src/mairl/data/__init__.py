@@ -3,7 +3,14 @@
 See :mod:`mairl.data.demonstrations` for the table schema.
 """
 
-from mairl.data.atomic import atomic_path, write_bytes, write_json, write_npz, write_text
+from mairl.data.atomic import (
+    atomic_path,
+    read_npz,
+    write_bytes,
+    write_json,
+    write_npz,
+    write_text,
+)
 from mairl.data.demonstrations import (
     REQUIRED_COLUMNS,
     SOURCES,
@@ -25,6 +32,7 @@ __all__ = [
     "from_columns",
     "read_csv",
     "read_demonstrations",
+    "read_npz",
     "validate_table",
     "write_bytes",
     "write_demonstrations",

@@ -78,6 +78,20 @@ def write_json(path: str | os.PathLike[str], obj: Any) -> Path:
     return write_text(path, to_json(obj))
 
 
+def read_npz(path: str | os.PathLike[str], *, what: str) -> dict[str, np.ndarray]:
+    """Every array of an ``.npz`` (no pickles); errors name ``what`` the file should hold."""
+    from mairl.errors import ValidationError
+
+    target = Path(path)
+    if not target.is_file():
+        raise FileNotFoundError(f"{what} file not found: {target}")
+    try:
+        with np.load(target, allow_pickle=False) as data:
+            return {k: data[k] for k in data.files}
+    except (OSError, ValueError) as exc:
+        raise ValidationError(f"{target} is not a {what} .npz file: {exc}") from exc
+
+
 def write_npz(path: str | os.PathLike[str], arrays: Mapping[str, np.ndarray]) -> Path:
     """Write a compressed ``.npz`` with the given named arrays atomically."""
     with atomic_path(path) as tmp:

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from mairl.data import Demonstrations, write_json, write_npz
+from mairl.data import Demonstrations, read_npz, write_json, write_npz
 from mairl.errors import ValidationError
 
 SCHEMA = "mairl.rewards/1"
@@ -255,13 +255,7 @@ def save_rewards(path: str | os.PathLike[str], rewards: LearnedRewards) -> tuple
 def load_rewards(path: str | os.PathLike[str]) -> LearnedRewards:
     """Read rewards written by :func:`save_rewards` (the ``.json`` file is optional)."""
     npz, meta_path = _paths(path)
-    if not npz.exists():
-        raise FileNotFoundError(f"rewards file not found: {npz}")
-    try:
-        with np.load(npz, allow_pickle=False) as data:
-            arrays = {k: data[k] for k in data.files}
-    except (OSError, ValueError) as exc:
-        raise ValidationError(f"{npz} is not a rewards .npz file: {exc}") from exc
+    arrays = read_npz(npz, what="rewards")
     missing = {"agents", "theta"} - set(arrays)
     if missing:
         raise ValidationError(f"{npz} lacks array(s) {sorted(missing)}")

@@ -7,7 +7,7 @@ For each of ``seeds`` seeds ``k`` (one task per seed on the chosen executor):
    share a run);
 2. Figure 3: L1 rewards from the first ``n`` decisions per light for each ``n`` in
    ``examples``; the match of the learned reward's optimal policy (on the estimated
-   model, :func:`plan_policy_sparse`) with the expert's decision list
+   model, :func:`mairl.experiments.paper.plan_policy`) with the expert's decision list
    over the states the expert visited;
 3. Figure 2: rewards from the largest count under every regulariser (range, sparsity);
 4. training: per-light H-learning on the L1 rewards at ``temperature``, warm-started
@@ -129,39 +129,14 @@ def _visited(demos: Any) -> dict[str, np.ndarray]:
     return {a: np.unique(demos.states[a][~demos.random[a]]) for a in demos.n_actions}
 
 
-def plan_policy_sparse(
-    P: Sequence[Any], theta: np.ndarray, *, gamma: float = 0.999, max_iter: int = 200
-) -> tuple[np.ndarray, bool]:
-    """:func:`mairl.experiments.paper.plan_policy` on a sparse model (``A`` CSR ``(N, N)``
-    matrices): discounted policy iteration with ``gamma`` near 1 (Blackwell optimal),
-    sparse LU solves, so lights with many phases (3^8 states) plan in well under a second.
-    Returns ``(policy (N,), converged)``; ties keep the current (lowest) action."""
-    import scipy.sparse as sp
-    from scipy.sparse.linalg import spsolve
-
-    n_actions, n = len(P), P[0].shape[0]
-    stacked = sp.vstack([sp.csr_matrix(m) for m in P]).tocsr()  # row a * N + s
-    r = np.asarray(theta, dtype=np.float64)
-    rows = np.arange(n)
-    eye = sp.identity(n, format="csc")
-    policy = np.zeros(n, dtype=np.int64)
-    for _ in range(max_iter):
-        v = spsolve((eye - gamma * stacked[policy * n + rows]).tocsc(), r)
-        q = r[:, None] + gamma * (stacked @ v).reshape(n_actions, n).T
-        best = np.argmax(q, axis=1)
-        improve = q[rows, best] > q[rows, policy] + 1e-10 * (1.0 + np.abs(q[rows, policy]))
-        if not improve.any():
-            return policy, True
-        policy = np.where(improve, best, policy)
-    return policy, False
-
-
 def plan_match(rewards: Any, demos: Any, visited: Mapping[str, np.ndarray]) -> float:
     """Share of visited (light, state) pairs where the learned reward's optimal policy
     on the estimated model is the expert's phase (pooled over lights)."""
+    from mairl.experiments.paper import plan_policy
+
     agree = total = 0
     for agent, P in rewards.transitions.items():
-        policy, _ = plan_policy_sparse(P, rewards.theta[agent])
+        policy, _ = plan_policy(P, rewards.theta[agent])
         states = visited[agent]
         agree += int((policy[states] == demos.expert_tables[agent][states]).sum())
         total += states.size

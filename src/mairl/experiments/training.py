@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from mairl.data import Demonstrations, write_json, write_npz
+from mairl.data import Demonstrations, read_npz, write_json, write_npz
 from mairl.errors import ValidationError
 
 SCHEMA = "mairl.learner/1"
@@ -250,8 +250,7 @@ def load_learner(path: str | os.PathLike[str]) -> OnlineLearner:
     meta = json.loads(meta_path.read_text())
     if meta.get("schema") != SCHEMA:
         raise ValidationError(f"{meta_path} is not a mairl learner (schema {meta.get('schema')!r})")
-    with np.load(npz, allow_pickle=False) as data:
-        arrays = {k: data[k] for k in data.files}
+    arrays = read_npz(npz, what="learner")
     opts = meta["options"]
     agents = list(meta["agents"])
     theta = None

@@ -27,7 +27,7 @@ from mairl.errors import ValidationError
 from mairl.mdp.model import validate_reward
 from mairl.rl import kernels as _kernels
 from mairl.rl import scalar_kernels as _scalar
-from mairl.rl.hlearning import check_weights, restore_model_state
+from mairl.rl.hlearning import check_weights, model_state_arrays, restore_model_state
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import TABLE_KEYS, empty_tables, tables_from_transitions
 
@@ -281,16 +281,7 @@ class FactoredController:
         self._w = check_weights(weights, len(self.agents), positive=True)
 
     def state_dict(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
-        arrays = {k: v.copy() for k, v in self._t.items()}
-        arrays.update(
-            rew=self._rew.copy(),
-            visits=self._visits.copy(),
-            h=self._h.copy(),
-            rho=self._rho.copy(),
-            w=self._w.copy(),
-            scal=self._scal.copy(),
-            flags=self._flags.copy(),
-        )
+        arrays = model_state_arrays(self)
         meta = {
             "class": type(self).__name__,
             "agents": self.agents,

@@ -37,6 +37,22 @@ from mairl.rl.tables import (
 STATE_KEYS = (*TABLE_KEYS, "rew", "visits", "h", "rho", "w", "scal", "flags")
 
 
+def model_state_arrays(learner: Any) -> dict[str, np.ndarray]:
+    """Copies of the arrays of :data:`STATE_KEYS` of an H-learner or factored controller
+    (what :func:`restore_model_state` reads back)."""
+    arrays = {k: v.copy() for k, v in learner._t.items()}
+    arrays.update(
+        rew=learner._rew.copy(),
+        visits=learner._visits.copy(),
+        h=learner._h.copy(),
+        rho=learner._rho.copy(),
+        w=learner._w.copy(),
+        scal=learner._scal.copy(),
+        flags=learner._flags.copy(),
+    )
+    return arrays
+
+
 def restore_model_state(learner: Any, arrays: dict[str, np.ndarray], meta: dict[str, Any]) -> None:
     """Copy the arrays of :data:`STATE_KEYS`, the step count and the RNG state of a
     checkpoint into an H-learner or factored controller (shape already checked)."""
@@ -286,16 +302,7 @@ class VectorHLearner:
     # ---- checkpoints -----------------------------------------------------------
     def state_dict(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         """``(arrays, metadata)``: everything needed to resume, JSON-safe metadata."""
-        arrays = {k: v.copy() for k, v in self._t.items()}
-        arrays.update(
-            rew=self._rew.copy(),
-            visits=self._visits.copy(),
-            h=self._h.copy(),
-            rho=self._rho.copy(),
-            w=self._w.copy(),
-            scal=self._scal.copy(),
-            flags=self._flags.copy(),
-        )
+        arrays = model_state_arrays(self)
         meta = {
             "class": type(self).__name__,
             "shape": [self.n_states, self.n_actions, self.n_rewards],

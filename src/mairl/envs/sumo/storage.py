@@ -39,17 +39,12 @@ def write_arrays(path: str | os.PathLike[str], kind: str, meta: dict[str, Any],
 
 def read_arrays(path: str | os.PathLike[str], kind: str) -> tuple[dict[str, Any], dict]:
     """``(meta, arrays)`` of a file written by :func:`write_arrays` with this ``kind``."""
-    target = Path(path)
-    if not target.is_file():
-        raise FileNotFoundError(f"file not found: {str(target)!r}")
-    try:
-        with np.load(target, allow_pickle=False) as data:
-            arrays = {k: data[k] for k in data.files}
-    except (OSError, ValueError) as exc:
-        raise ValidationError(f"{str(target)!r} is not an .npz file: {exc}") from exc
+    from mairl.data import read_npz
+
+    arrays = read_npz(path, what=kind)
     found = str(arrays.pop("kind", "")) or "unknown"
     if found != kind:
-        raise ValidationError(f"{str(target)!r} holds {found!r}, not {kind!r}")
+        raise ValidationError(f"{str(Path(path))!r} holds {found!r}, not {kind!r}")
     meta = json.loads(str(arrays.pop("meta")))
     return meta, arrays
 
