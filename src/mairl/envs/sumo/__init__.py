@@ -11,9 +11,30 @@ Needs the ``sumo`` extra (``pip install 'mairl[sumo]'``); importing this package
 not import or start SUMO.
 """
 
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
 from mairl.envs.sumo.backend import SumoError, SumoNotInstalledError, sumo_home
-from mairl.envs.sumo.env import SumoTrafficEnv
-from mairl.envs.sumo.scenarios import Scenario, get_scenario, scenario_names
+
+# Loaded on first use (PEP 562), so that reading a file with `mairl.envs.sumo.storage` or the
+# codec does not pull in the env and its scipy / network parsing.
+_LAZY = {
+    "SumoTrafficEnv": "env",
+    "Scenario": "scenarios",
+    "get_scenario": "scenarios",
+    "scenario_names": "scenarios",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        value = getattr(importlib.import_module(f"{__name__}.{_LAZY[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "Scenario",
