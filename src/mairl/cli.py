@@ -416,13 +416,9 @@ def build_parser() -> argparse.ArgumentParser:
         "action was drawn are marked source=exploration.",
     )
     _add_common(demo)
-    demo.add_argument(
-        "--steps",
-        type=positive_int,
-        default=None,
-        help="steps per episode = tuples per agent (default 16000); with "
-        "--backend sumo simulated seconds per episode (default the scenario's)",
-    )
+    _opt(demo, "--steps", positive_int, None, "steps per episode = tuples per agent "
+         "(default 16000); with --backend sumo simulated seconds per episode "
+         "(default the scenario's)")  # fmt: skip
     _opt(demo, "--episodes", positive_int, 1, "episodes")
     _opt(demo, "--epsilon", _probability, 0.2, "probability of a random action per agent/step")
     _opt(demo, "--exploration-steps", nonnegative_int, 0, "extra steps of a random controller")
@@ -467,13 +463,8 @@ def build_parser() -> argparse.ArgumentParser:
     _opt(train, "--rewards", None, None, "rewards .npz from mairl irl", metavar="FILE")
     train.add_argument("--true-reward", action="store_true",
                        help="use the environment's reward (minus vehicles waiting)")  # fmt: skip
-    train.add_argument(
-        "--steps",
-        type=positive_int,
-        default=None,
-        help="training steps (default 20000); with --backend sumo simulated "
-        "seconds per episode (default the scenario's)",
-    )
+    _opt(train, "--steps", positive_int, None, "training steps (default 20000); with --backend "
+         "sumo simulated seconds per episode (default the scenario's)")  # fmt: skip
     _opt(train, "--episodes", positive_int, 2, "--backend sumo: training episodes")
     _opt(train, "--act-temperature", positive_float, None, "--backend sumo: temperature "
          "the saved learner acts with (default --temperature)")  # fmt: skip
