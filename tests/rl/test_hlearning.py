@@ -192,19 +192,18 @@ def test_set_weights_changes_choice() -> None:
     assert learner.act(0) == 1
 
 
-def test_scalar_fast_path_equals_generic_kernel() -> None:
-    """HLearner runs the scalar kernels; a weight of 2 forces the generic vector kernels."""
+def test_scalar_learner_equals_one_component_vector_learner() -> None:
+    """HLearner is the vector learner with one component of weight 1: same kernels, same numbers."""
     rng = np.random.default_rng(8)
     s, a = rng.integers(0, N, 3000), rng.integers(0, A, 3000)
     s2, r = rng.integers(0, N, 3000), rng.normal(size=3000)
-    fast = HLearner(N, A, capacity=2)
-    generic = VectorHLearner(N, A, 1, weights=[2.0], capacity=2)
-    assert fast._scalar() and not generic._scalar()
-    fast.update_batch(s, a, r, s2)
-    generic.update_batch(s, a, r, s2)
-    np.testing.assert_array_equal(fast.bias, generic.bias[:, 0])
-    assert fast.gain == generic.gain[0]
-    np.testing.assert_array_equal(fast.model(), generic.model())
+    scalar = HLearner(N, A, capacity=2)
+    vector = VectorHLearner(N, A, 1, weights=[1.0], capacity=2)
+    scalar.update_batch(s, a, r, s2)
+    vector.update_batch(s, a, r, s2)
+    np.testing.assert_array_equal(scalar.bias, vector.bias[:, 0])
+    assert scalar.gain == vector.gain[0]
+    np.testing.assert_array_equal(scalar.model(), vector.model())
 
 
 @settings(max_examples=40, deadline=None)

@@ -33,12 +33,12 @@ import numpy as np
 from mairl.data.sizes import AgentSizes
 from mairl.errors import ValidationError
 from mairl.mdp.model import validate_reward
-from mairl.rl import scalar_kernels as _scalar
+from mairl.rl import kernels as _kernels
 from mairl.rl.hlearning import check_weights, model_state_arrays, restore_model_state
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import TABLE_KEYS, empty_tables, tables_from_transitions
 
-scalar: Any = _scalar  # Numba dispatchers: untyped for mypy
+kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 
 TIE_BREAKS = ("lowest", "random", "policy")
 
@@ -65,13 +65,16 @@ class _Group:
     rng: Any = None  # restore_model_state sets the controller's RNG state through it
 
     def model(self) -> tuple[np.ndarray, ...]:
+        """What the action values need: succ, cnt, nsucc, total, rew, h and the (unit)
+        component weights."""
         t = self._t
-        return t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew, self._h
+        return t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew, self._h, _ones(self._rho)
 
     def learning(self) -> tuple[np.ndarray, ...]:
+        """What an update needs, in the kernels' argument order (one reward per agent)."""
         t = self._t
         return (t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew, self._visits, self._h,
-                self._rho, self._scal, self._flags)  # fmt: skip
+                self._rho[:, None], _ones(self._rho), self._scal, self._flags)  # fmt: skip
 
     def grow(self) -> None:
         cap = self._t["succ"].shape[3]
@@ -246,8 +249,8 @@ class FactoredController(AgentSizes):
         out = np.empty(len(self.agents), dtype=np.int64)
         for grp in self._groups:
             part = np.empty(grp.idx.size, dtype=np.int64)
-            scalar.f_act(o[grp.idx], u[grp.idx], self.selection.code, param, grp._w,
-                         *grp.model(), grp._q, part)  # fmt: skip
+            kernels.act(o[grp.idx], u[grp.idx], self.selection.code, param, grp._w,
+                        *grp.model(), grp._q, part)  # fmt: skip
             out[grp.idx] = part
         if self.tie_break != "lowest" and self.selection.mode == "greedy":
             self._break_ties(o, out)
@@ -290,14 +293,14 @@ class FactoredController(AgentSizes):
             gi = grp.idx
             part = np.empty(gi.size, dtype=np.int64)
             rr = r[gi] if has_r else grp._rho  # type: ignore[index]
-            done = scalar.f_step(obs[gi], actions[gi], rr, next_obs[gi], has_r, u[gi],
-                                 self.selection.code, param, grp._w, *grp.learning(), grp._q,
-                                 part)  # fmt: skip
+            done = kernels.step(obs[gi], actions[gi], rr[:, None], next_obs[gi], has_r, u[gi],
+                                self.selection.code, param, grp._w, *grp.learning(), grp._q,
+                                part)  # fmt: skip
             if done < gi.size:  # a successor list was full: grow, finish, then act
                 grp.grow()
                 self._observe_group(grp, obs[gi], actions[gi], rr, next_obs[gi], has_r, done)
-                scalar.f_act(next_obs[gi], u[gi], self.selection.code, param, grp._w,
-                             *grp.model(), grp._q, part)  # fmt: skip
+                kernels.act(next_obs[gi], u[gi], self.selection.code, param, grp._w,
+                            *grp.model(), grp._q, part)  # fmt: skip
             out[gi] = part
         self.steps += 1
         return out
@@ -334,8 +337,8 @@ class FactoredController(AgentSizes):
             k = cols.size
             pos, end = 0, og.size
             while True:
-                pos = scalar.f_observe_batch(og, ag, rg, ng, rewards is not None,
-                                             *grp.learning(), pos // k, pos % k)  # fmt: skip
+                pos = kernels.observe_batch(og, ag, rg[..., None], ng, rewards is not None,
+                                            *grp.learning(), pos // k, pos % k)  # fmt: skip
                 if pos >= end:
                     break
                 grp.grow()
@@ -393,7 +396,7 @@ class FactoredController(AgentSizes):
         """``(A_i,)`` unweighted ``r_i(s, a) + sum p_i h_i`` of one agent."""
         grp, k = self._locate(agent)
         q = np.empty(2 * grp.na)
-        scalar.h1_q(k, int(state), *grp.model(), q)
+        kernels.values(k, int(state), *grp.model(), q)
         return q[: grp.na].copy()
 
     def greedy_policy(self) -> dict[str, np.ndarray]:
@@ -401,7 +404,7 @@ class FactoredController(AgentSizes):
         out = {}
         for grp in self._groups:
             table = np.empty((grp.idx.size, grp.n), dtype=np.int64)
-            scalar.f_greedy(*grp.model(), np.empty(2 * grp.na), table)
+            kernels.greedy(*grp.model(), table)
             out.update({self.agents[i]: table[k] for k, i in enumerate(grp.idx)})
         return {a: out[a] for a in self.agents}
 
@@ -520,7 +523,7 @@ class FactoredController(AgentSizes):
     def _observe_group(self, grp, o, a, r, nx, has_r: bool, start: int) -> None:
         k = start
         while True:
-            k = scalar.f_observe(o, a, r, nx, has_r, *grp.learning(), grp._q, k)
+            k = kernels.observe(o, a, r[:, None], nx, has_r, *grp.learning(), grp._q, k)
             if k >= grp.idx.size:
                 return
             grp.grow()
@@ -577,6 +580,11 @@ class FactoredController(AgentSizes):
         if r.shape != (g,) or not np.all(np.isfinite(r)):
             raise ValidationError(f"rewards must be {g} finite numbers; got {r.tolist()}")
         return r / self.reward_scale if self.reward_scale != 1.0 else r
+
+
+def _ones(rho: np.ndarray) -> np.ndarray:
+    """Unit component weights ``(G, 1)``: each agent has one reward."""
+    return np.ones((rho.shape[0], 1))
 
 
 def _pad(arr: np.ndarray, width: int) -> np.ndarray:

@@ -23,7 +23,6 @@ import numpy as np
 
 from mairl.errors import ValidationError
 from mairl.rl import kernels as _kernels
-from mairl.rl import scalar_kernels as _scalar
 from mairl.rl.selection import learner_rng, make_selection
 from mairl.rl.tables import (
     TABLE_KEYS,
@@ -69,7 +68,9 @@ def restore_model_state(learner: Any, arrays: dict[str, np.ndarray], meta: dict[
 
 
 kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
-scalar: Any = _scalar
+
+
+_ONE = np.ones(1)  # the selection weight of a single learner
 
 
 def check_weights(weights: object, n_rewards: int, *, positive: bool = False) -> np.ndarray:
@@ -155,9 +156,8 @@ class VectorHLearner:
         self._w = check_weights(np.full(m, 1.0 / m) if weights is None else weights, m)
         self._scal = np.array([float(gain_step), float(min_gain_step)])
         self._flags = np.array([transitions is None, reward is None], dtype=np.bool_)
-        self._ev = np.empty(m)
-        self._q = np.empty(a)
-        self._q2 = np.empty(2 * a)  # scratch of the scalar kernels
+        self._ev = np.zeros(m)  # the reward of an update with a given reward (unused)
+        self._q = np.empty(a * (1 + m))  # the kernels' scratch: values, then expectations
         self.steps = 0
         self._refresh_views()
 
@@ -165,23 +165,20 @@ class VectorHLearner:
     def action_values(self, state: int) -> np.ndarray:
         """``(A,)`` weighted right-hand sides ``w . (r^a(s) + sum p h)``."""
         s = check_index(state, self.n_states, "state")
-        q = np.empty(self.n_actions)
-        kernels.q_values(s, *self._model(), self._h, self._w, self._ev, q)
-        return q
+        q = np.empty(self.n_actions * (1 + self.n_rewards))
+        v = self._views
+        kernels.values(0, s, *v[:4], v[4], v[6], v[8], q)
+        return q[: self.n_actions]
 
     def act(self, state: int) -> int:
         """Choose an action in ``state`` (draws one uniform from the learner's RNG)."""
         s = check_index(state, self.n_states, "state")
         sel, u = self.selection, self.rng.random()
-        param = sel.param(self.steps)
-        if self._scalar():
-            v = self._views
-            return int(scalar.h1_act(s, sel.code, param, u, *v[:5], v[6], self._q2))
-        return int(
-            kernels.h_act(
-                s, sel.code, param, u, *self._model(), self._h, self._w, self._ev, self._q
-            )
-        )
+        v = self._views
+        out = np.empty(1, dtype=np.int64)
+        kernels.act(np.array([s]), np.array([u]), sel.code, sel.param(self.steps), _ONE,
+                    *v[:4], v[4], v[6], v[8], self._q, out)  # fmt: skip
+        return int(out[0])
 
     def update(self, state: int, action: int, reward: object, next_state: int) -> None:
         """Learn from one transition; ``reward`` (M,) may be None when rewards are given."""
@@ -189,32 +186,7 @@ class VectorHLearner:
         a = check_index(action, self.n_actions, "action")
         s2 = check_index(next_state, self.n_states, "next_state")
         r = self._reward_vector(reward)
-        has_r = reward is not None
-        while True:
-            if self._scalar():
-                status = scalar.h1_update(
-                    0, s, a, float(r[0]), s2, has_r, *self._views, self._q2, False
-                )
-            else:
-                status = kernels.h_update(
-                    s,
-                    a,
-                    r,
-                    s2,
-                    has_r,
-                    *self._model(),
-                    self._visits,
-                    self._h,
-                    self._rho,
-                    self._w,
-                    self._scal,
-                    self._flags,
-                    self._ev,
-                    self._q,
-                )
-            if status == kernels.OK:
-                break
-            self._grow()
+        self._observe(s, a, r, s2, reward is not None)
         self.steps += 1
 
     def update_batch(
@@ -239,29 +211,14 @@ class VectorHLearner:
                     f"got shape {np.asarray(rewards).shape}"
                 )
         has_r = rewards is not None
-        done = 0
-        while done < s.shape[0]:
-            if self._scalar():
-                done += scalar.h1_update_batch(
-                    s[done:], a[done:], r[done:, 0].copy(), s2[done:], has_r, *self._views
-                )
-            else:
-                done += kernels.h_update_batch(
-                    s[done:],
-                    a[done:],
-                    r[done:],
-                    s2[done:],
-                    has_r,
-                    *self._model(),
-                    self._visits,
-                    self._h,
-                    self._rho,
-                    self._w,
-                    self._scal,
-                    self._flags,
-                )
-            if done < s.shape[0]:
-                self._grow()
+        obs, acts, nxt = s[:, None], a[:, None], s2[:, None]
+        rs = r[:, None, :]
+        pos = 0
+        while True:
+            pos = kernels.observe_batch(obs, acts, rs, nxt, has_r, *self._views, pos, 0)
+            if pos >= s.shape[0]:
+                break
+            self._grow()
         self.steps += s.shape[0]
 
     def greedy_policy(self) -> np.ndarray:
@@ -289,6 +246,7 @@ class VectorHLearner:
     def set_weights(self, weights: object) -> None:
         """Change the weight vector (e.g. between episodes)."""
         self._w = check_weights(weights, self.n_rewards)
+        self._refresh_views()
 
     def model(self) -> np.ndarray:
         """The current transition model as dense ``(A, N, N)`` (untried pairs self-loop)."""
@@ -359,12 +317,15 @@ class VectorHLearner:
         t = self._t
         return t["succ"], t["cnt"], t["nsucc"], t["total"], self._rew
 
-    def _scalar(self) -> bool:
-        """One reward with unit weight: use the scalar kernels (same arithmetic)."""
-        return self.n_rewards == 1 and self._w[0] == 1.0
+    def _observe(self, s: int, a: int, r: np.ndarray, s2: int, has_r: bool) -> None:
+        """One update through the kernels (growing the successor lists when full)."""
+        obs, acts, nxt = np.array([s]), np.array([a]), np.array([s2])
+        # observe returns the one agent's index (0) when its successor list was full, else 1.
+        while kernels.observe(obs, acts, r[None], nxt, has_r, *self._views, self._q, 0) == 0:
+            self._grow()
 
     def _refresh_views(self) -> None:
-        # The scalar kernels take arrays with a leading agent axis of length 1.
+        # The kernels take arrays with a leading agent axis: this learner is one agent.
         t = self._t
         self._views = (
             t["succ"][None],
@@ -374,7 +335,8 @@ class VectorHLearner:
             self._rew[None],
             self._visits[None],
             self._h[None],
-            self._rho,
+            self._rho[None],
+            self._w[None],
             self._scal[None],
             self._flags,
         )
@@ -409,9 +371,7 @@ class HLearner(VectorHLearner):
             r = float(reward)  # type: ignore[arg-type]
             if not math.isfinite(r):
                 raise ValidationError(f"reward must be finite; got {reward!r}")
-        has_r = reward is not None
-        while scalar.h1_update(0, s, a, r, s2, has_r, *self._views, self._q2, False):
-            self._grow()
+        self._observe(s, a, np.array([r]), s2, reward is not None)
         self.steps += 1
 
     @property

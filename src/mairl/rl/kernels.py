@@ -1,24 +1,30 @@
-"""Numba kernels of the H-learners: action selection and the vector (M-reward) kernels.
+"""Numba kernels of the H-learners: one family, over a leading agent axis and M reward parts.
 
-The single-reward twins with an agent axis live in :mod:`mairl.rl.scalar_kernels`.
+Every learner runs these: :class:`~mairl.rl.factored.FactoredController` with G agents of
+one reward each, :class:`~mairl.rl.hlearning.VectorHLearner` as one agent with M reward
+components, :class:`~mairl.rl.hlearning.HLearner` as one agent with one (a single-agent
+call is the batched call with one agent).
 
-The learned transition model of a learner is kept as per-(s, a) successor
-lists so that ``sum_s' p(s'|s,a) h(s')`` costs O(branching), not O(N):
+The learned transition model of agent g is kept as per-(s, a) successor lists so that
+``sum_s' p(s'|s,a) h(s')`` costs O(branching), not O(N):
 
-- ``succ[s, a, k]`` (int32) the k-th distinct next state seen after (s, a),
-- ``cnt[s, a, k]`` (float64) its count (or its probability for a given model),
-- ``nsucc[s, a]`` (int32) how many entries are in use,
-- ``total[s, a]`` (float64) the sum of ``cnt[s, a, :]`` (0 = never tried).
+- ``succ[g, s, a, k]`` (int32) the k-th distinct next state seen after (s, a),
+- ``cnt[g, s, a, k]`` (float64) its count (or its probability for a given model),
+- ``nsucc[g, s, a]`` (int32) how many entries are in use,
+- ``total[g, s, a]`` (float64) the sum of ``cnt[g, s, a, :]`` (0 = never tried).
 
-A pair never tried is treated as a self-loop (its expected next bias is
-``h[s]``), with reward ``rew[s, a]`` (the initial or given reward). Rewards are
-``rew[s, a, m]`` for M reward components, biases ``h[s, m]``, gains ``rho[m]``.
-``scal = [alpha, min_alpha]`` holds the gain step size, decayed in place as
+A pair never tried is treated as a self-loop (its expected next bias is ``h[g, s]``),
+with reward ``rew[g, s, a]`` (the initial or given reward). Rewards are
+``rew[g, s, a, m]``, biases ``h[g, s, m]``, gains ``rho[g, m]``; the backup chooses the
+action maximising ``sum_m cw[g, m] (rew + E[h])`` (eqs. 4-6; ``cw`` the component
+weights). ``scal[g] = [alpha, min_alpha]`` holds the gain step size, decayed in place as
 ``alpha <- alpha / (1 + alpha)`` (Tadepalli & Ok 1998) on each greedy step.
-``flags = [learn_model, learn_reward]``.
+``flags = [learn_model, learn_reward]``. The scratch ``q`` has length ``A (1 + M)``:
+the action values, then the expectations ``E[h_m | s, b]`` at ``A + b M + m`` (reused
+within an update: only (s, a) changes).
 
-All randomness comes in as uniforms drawn by the caller from a
-``np.random.Generator``, so the kernels are deterministic.
+All randomness comes in as uniforms drawn by the caller from a ``np.random.Generator``,
+so the kernels are deterministic.
 """
 
 from __future__ import annotations
@@ -31,37 +37,32 @@ OK, NEEDS_GROWTH = 0, 1
 
 
 @njit(cache=True, inline="always")
-def _expected(s, b, succ, cnt, nsucc, total, h, ev):
-    """``ev[m] = sum_s' p(s'|s,b) h[s', m]`` (self-loop when (s, b) is untried)."""
-    n_comp = h.shape[1]
-    tot = total[s, b]
+def _expected(srow, crow, n, tot, hh, s):
+    # 1-D row views: much faster in Numba than 4-D indexing in the inner loop.
     if tot <= 0.0:
-        for m in range(n_comp):
-            ev[m] = h[s, m]
-        return
-    for m in range(n_comp):
-        ev[m] = 0.0
-    for k in range(nsucc[s, b]):
-        j = succ[s, b, k]
-        c = cnt[s, b, k]
-        for m in range(n_comp):
-            ev[m] += c * h[j, m]
-    for m in range(n_comp):
-        ev[m] /= tot
+        return hh[s]
+    acc = 0.0
+    for k in range(n):
+        acc += crow[k] * hh[srow[k]]
+    return acc / tot
 
 
-@njit(cache=True)
-def q_values(s, succ, cnt, nsucc, total, rew, h, w, ev, q):
-    """``q[b] = w . (rew[s, b] + E[h(s') | s, b])`` for every action b; returns argmax."""
-    n_actions = q.shape[0]
+@njit(cache=True, inline="always")
+def agent_values(g, s, succ, cnt, nsucc, total, rew, h, cw, q):
+    """``q[b] = sum_m cw[g, m] (rew + E[h_m])`` of agent g in state s, the expectations
+    after them; returns the argmax (lowest index on ties)."""
+    n_actions, n_comp = rew.shape[2], rew.shape[3]
     best = 0
     for b in range(n_actions):
-        _expected(s, b, succ, cnt, nsucc, total, h, ev)
+        srow, crow, n, tot = succ[g, s, b], cnt[g, s, b], nsucc[g, s, b], total[g, s, b]
         val = 0.0
-        for m in range(h.shape[1]):
-            val += w[m] * (rew[s, b, m] + ev[m])
+        for m in range(n_comp):
+            ev = _expected(srow, crow, n, tot, h[g, :, m], s)
+            q[n_actions + b * n_comp + m] = ev
+            part = cw[g, m] * (rew[g, s, b, m] + ev)
+            val = part if m == 0 else val + part
         q[b] = val
-        if val > q[best]:
+        if q[b] > q[best]:
             best = b
     return best
 
@@ -99,209 +100,173 @@ def select_action(q, mode, param, u):
     return best
 
 
-@njit(cache=True)
-def h_update(
-    s,
-    a,
-    r,
-    s2,
-    has_reward,
-    succ,
-    cnt,
-    nsucc,
-    total,
-    rew,
-    visits,
-    h,
-    rho,
-    w,
-    scal,
-    flags,
-    ev,
-    q,
-    have_q=False,
-):
-    """One vector H-learning step (eqs. 2-6) for the transition (s, a, r, s2).
+@njit(cache=True, inline="always")
+def agent_update(g, s, a, r, s2, has_reward, succ, cnt, nsucc, total, rew, visits, h, rho, cw,
+                 scal, flags, q, have_q):  # fmt: skip
+    """One H-learning step (eqs. 2-6) of agent g for the transition (s, a, r (M,), s2).
 
-    Order (Tadepalli & Ok): decide whether ``a`` was greedy under the current
-    values, update the model and reward averages, update the gain on greedy
-    steps, then back up ``h[s]`` through the action maximising ``w . q``.
-    ``have_q`` says ``q`` already holds the values of ``s`` (as after ``h_act``).
-    Returns ``NEEDS_GROWTH`` (changing nothing) if the successor list is full.
+    Order (Tadepalli & Ok): decide whether ``a`` was greedy under the current values,
+    update the model and reward averages, update the gain on greedy steps, then back up
+    ``h[g, s]`` through the action maximising the weighted values. ``have_q`` says ``q``
+    already holds the values of ``s`` (as after acting). Returns ``NEEDS_GROWTH``
+    (changing nothing) if the successor list is full.
     """
-    n_comp = h.shape[1]
+    n_actions, n_comp = rew.shape[2], rew.shape[3]
     if not have_q:
-        q_values(s, succ, cnt, nsucc, total, rew, h, w, ev, q)
+        agent_values(g, s, succ, cnt, nsucc, total, rew, h, cw, q)
     qmax = q[0]
-    for b in range(1, q.shape[0]):
+    for b in range(1, n_actions):
         qmax = max(qmax, q[b])
     greedy = q[a] >= qmax - 1e-12 * (1.0 + abs(qmax))
+    srow, crow = succ[g, s, a], cnt[g, s, a]
     if flags[0]:
+        n = nsucc[g, s, a]
         slot = -1
-        for k in range(nsucc[s, a]):
-            if succ[s, a, k] == s2:
+        for k in range(n):
+            if srow[k] == s2:
                 slot = k
                 break
         if slot < 0:
-            if nsucc[s, a] >= succ.shape[2]:
+            if n >= srow.shape[0]:
                 return NEEDS_GROWTH
-            slot = nsucc[s, a]
-            succ[s, a, slot] = s2
-            nsucc[s, a] += 1
-        cnt[s, a, slot] += 1.0
-        total[s, a] += 1.0
+            slot = n
+            srow[slot] = s2
+            nsucc[g, s, a] = n + 1
+        crow[slot] += 1.0
+        total[g, s, a] += 1.0
     if flags[1] and has_reward:
-        visits[s, a] += 1.0
-        inv = 1.0 / visits[s, a]
+        visits[g, s, a] += 1.0
         for m in range(n_comp):
-            rew[s, a, m] += (r[m] - rew[s, a, m]) * inv
+            rew[g, s, a, m] += (r[m] - rew[g, s, a, m]) * (1.0 / visits[g, s, a])
     if greedy:
-        alpha = scal[0]
+        alpha = scal[g, 0]
         for m in range(n_comp):
-            rho[m] = (1.0 - alpha) * rho[m] + alpha * (rew[s, a, m] - h[s, m] + h[s2, m])
-        scal[0] = max(alpha / (1.0 + alpha), scal[1])
-    # Only the model and reward of (s, a) changed, and h not yet: refresh q[a] alone.
-    _expected(s, a, succ, cnt, nsucc, total, h, ev)
+            rho[g, m] = (1.0 - alpha) * rho[g, m] + alpha * (rew[g, s, a, m] - h[g, s, m]
+                                                             + h[g, s2, m])  # fmt: skip
+        scal[g, 0] = max(alpha / (1.0 + alpha), scal[g, 1])
+    # Only (s, a) changed and h is not yet touched: the other expectations still hold.
     val = 0.0
     for m in range(n_comp):
-        val += w[m] * (rew[s, a, m] + ev[m])
+        ev = _expected(srow, crow, nsucc[g, s, a], total[g, s, a], h[g, :, m], s)
+        q[n_actions + a * n_comp + m] = ev
+        part = cw[g, m] * (rew[g, s, a, m] + ev)
+        val = part if m == 0 else val + part
     q[a] = val
     best = 0
-    for b in range(1, q.shape[0]):
+    for b in range(1, n_actions):
         if q[b] > q[best]:
             best = b
-    if best != a:
-        _expected(s, best, succ, cnt, nsucc, total, h, ev)
     for m in range(n_comp):
-        h[s, m] = rew[s, best, m] + ev[m] - rho[m]
+        h[g, s, m] = rew[g, s, best, m] + q[n_actions + best * n_comp + m] - rho[g, m]
     return OK
 
 
 @njit(cache=True)
-def h_update_batch(
-    states,
-    actions,
-    rewards,
-    next_states,
-    has_reward,
-    succ,
-    cnt,
-    nsucc,
-    total,
-    rew,
-    visits,
-    h,
-    rho,
-    w,
-    scal,
-    flags,
-):
-    """Apply ``h_update`` to a batch; returns how many transitions were applied."""
-    ev = np.empty(h.shape[1])
-    q = np.empty(rew.shape[1])
-    for t in range(states.shape[0]):
-        status = h_update(
-            states[t],
-            actions[t],
-            rewards[t],
-            next_states[t],
-            has_reward,
-            succ,
-            cnt,
-            nsucc,
-            total,
-            rew,
-            visits,
-            h,
-            rho,
-            w,
-            scal,
-            flags,
-            ev,
-            q,
-        )
+def observe(obs, actions, rewards, next_obs, has_reward, succ, cnt, nsucc, total, rew, visits,
+            h, rho, cw, scal, flags, q, g0):  # fmt: skip
+    """Every agent's update for one joint transition (``rewards`` (G, M)), from agent g0.
+
+    Returns the agent whose successor list is full (nothing changed for it), or G.
+    """
+    for g in range(g0, obs.shape[0]):
+        status = agent_update(g, obs[g], actions[g], rewards[g], next_obs[g], has_reward, succ,
+                              cnt, nsucc, total, rew, visits, h, rho, cw, scal, flags, q,
+                              False)  # fmt: skip
         if status != OK:
-            return t
-    return states.shape[0]
+            return g
+    return obs.shape[0]
 
 
 @njit(cache=True)
-def h_act(s, mode, param, u, succ, cnt, nsucc, total, rew, h, w, ev, q):
-    q_values(s, succ, cnt, nsucc, total, rew, h, w, ev, q)
-    return select_action(q, mode, param, u)
+def act(obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, cw, q, out):
+    """Joint action = per-agent choice over ``w[g] * q_g`` (the split joint argmax)."""
+    n_actions = rew.shape[2]
+    for g in range(obs.shape[0]):
+        agent_values(g, obs[g], succ, cnt, nsucc, total, rew, h, cw, q)
+        for b in range(n_actions):
+            q[b] *= w[g]
+        out[g] = select_action(q[:n_actions], mode, param, u[g])
 
 
 @njit(cache=True)
-def h_run_tabular(
-    s,
-    u_act,
-    u_env,
-    mode,
-    params,
-    env_succ,
-    env_cum,
-    env_nsucc,
-    env_rew,
-    succ,
-    cnt,
-    nsucc,
-    total,
-    rew,
-    visits,
-    h,
-    rho,
-    w,
-    scal,
-    flags,
-    out_s,
-    out_a,
-    out_r,
-):
-    """Act, simulate a tabular MDP and learn, for ``len(u_act)`` steps.
+def step(obs, actions, rewards, next_obs, has_reward, u, mode, param, w, succ, cnt, nsucc,
+         total, rew, visits, h, rho, cw, scal, flags, q, out):  # fmt: skip
+    """``observe`` then ``act`` on ``next_obs``; returns ``observe``'s status.
+
+    When an agent's successor list is full, stops before acting (status < G).
+    """
+    done = observe(obs, actions, rewards, next_obs, has_reward, succ, cnt, nsucc, total, rew,
+                   visits, h, rho, cw, scal, flags, q, 0)  # fmt: skip
+    if done == obs.shape[0]:
+        act(next_obs, u, mode, param, w, succ, cnt, nsucc, total, rew, h, cw, q, out)
+    return done
+
+
+@njit(cache=True)
+def observe_batch(obs, actions, rewards, next_obs, has_reward, succ, cnt, nsucc, total, rew,
+                  visits, h, rho, cw, scal, flags, t0, g0):  # fmt: skip
+    """``observe`` over ``T`` joint transitions (``obs`` (T, G), ``rewards`` (T, G, M)), from
+    step t0 and agent g0. Returns the flat position ``t * G + g`` where a successor list was
+    full, or ``T * G``."""
+    q = np.empty(rew.shape[2] * (1 + rew.shape[3]))
+    n_agents = obs.shape[1]
+    for t in range(t0, obs.shape[0]):
+        for g in range(g0 if t == t0 else 0, n_agents):
+            status = agent_update(g, obs[t, g], actions[t, g], rewards[t, g], next_obs[t, g],
+                                  has_reward, succ, cnt, nsucc, total, rew, visits, h, rho, cw,
+                                  scal, flags, q, False)  # fmt: skip
+            if status != OK:
+                return t * n_agents + g
+    return obs.shape[0] * n_agents
+
+
+@njit(cache=True)
+def greedy(succ, cnt, nsucc, total, rew, h, cw, out):
+    """``out[g, s]`` = the greedy action of agent g in state s (lowest index on ties),
+    for every agent and state: ``out`` (G, N) int64."""
+    q = np.empty(rew.shape[2] * (1 + rew.shape[3]))
+    for g in range(out.shape[0]):
+        for s in range(out.shape[1]):
+            out[g, s] = agent_values(g, s, succ, cnt, nsucc, total, rew, h, cw, q)
+
+
+@njit(cache=True)
+def values(g, s, succ, cnt, nsucc, total, rew, h, cw, q):
+    """The action values of agent g in state s into ``q`` (a compiled entry point)."""
+    return agent_values(g, s, succ, cnt, nsucc, total, rew, h, cw, q)
+
+
+@njit(cache=True)
+def run_tabular(s, u_act, u_env, mode, params, env_succ, env_cum, env_nsucc, env_rew, succ,
+                cnt, nsucc, total, rew, visits, h, rho, cw, scal, flags, out_s, out_a,
+                out_r):  # fmt: skip
+    """Act, simulate a tabular MDP and learn (agent 0), for ``len(u_act)`` steps.
 
     The environment's rows are successor lists with cumulative probabilities
-    ``env_cum``; ``env_rew`` is ``(N, A, M)``. Records states, actions and the
-    weighted reward; returns ``(steps_done, state)`` (fewer steps if the model
-    needs more successor slots).
+    ``env_cum``; ``env_rew`` is ``(N, A, M)``. Records states, actions and the weighted
+    reward; returns ``(steps_done, state)`` (fewer steps if the model needs more
+    successor slots).
     """
-    ev = np.empty(h.shape[1])
-    q = np.empty(rew.shape[1])
+    n_actions = rew.shape[2]
+    q = np.empty(n_actions * (1 + rew.shape[3]))
     for t in range(u_act.shape[0]):
-        q_values(s, succ, cnt, nsucc, total, rew, h, w, ev, q)
-        a = select_action(q, mode, params[t], u_act[t])
+        agent_values(0, s, succ, cnt, nsucc, total, rew, h, cw, q)
+        a = select_action(q[:n_actions], mode, params[t], u_act[t])
         k = 0
         last = env_nsucc[s, a] - 1
         while k < last and u_env[t] >= env_cum[s, a, k]:
             k += 1
         s2 = env_succ[s, a, k]
-        status = h_update(
-            s,
-            a,
-            env_rew[s, a],
-            s2,
-            True,
-            succ,
-            cnt,
-            nsucc,
-            total,
-            rew,
-            visits,
-            h,
-            rho,
-            w,
-            scal,
-            flags,
-            ev,
-            q,
-            True,
-        )
+        status = agent_update(0, s, a, env_rew[s, a], s2, True, succ, cnt, nsucc, total, rew,
+                              visits, h, rho, cw, scal, flags, q, True)  # fmt: skip
         if status != OK:
             return t, s
         out_s[t] = s
         out_a[t] = a
         val = 0.0
-        for m in range(w.shape[0]):
-            val += w[m] * env_rew[s, a, m]
+        for m in range(cw.shape[1]):
+            part = cw[0, m] * env_rew[s, a, m]
+            val = part if m == 0 else val + part
         out_r[t] = val
         s = s2
     return u_act.shape[0], s

@@ -16,12 +16,10 @@ import numpy as np
 from mairl.errors import ValidationError
 from mairl.mdp.model import shape_of, validate_transitions
 from mairl.rl import kernels as _kernels
-from mairl.rl import scalar_kernels as _scalar
 from mairl.rl.hlearning import VectorHLearner
 from mairl.rl.tables import tables_from_transitions, validate_rewards
 
 kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
-scalar: Any = _scalar
 
 
 class TabularEnv(gym.Env):
@@ -129,7 +127,6 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
         "actions": np.empty(steps, np.int64),
         "rewards": np.empty(steps),
     }
-    env_rew1 = np.ascontiguousarray(env_rew[:, :, 0])
     done = 0
     while done < steps:
         count = steps - done
@@ -148,26 +145,7 @@ def run_compiled(learner: VectorHLearner, env: TabularEnv, steps: int) -> dict[s
             env._nsucc,
         )
         outs = (out["states"][done:], out["actions"][done:], out["rewards"][done:])
-        if learner._scalar():
-            ran, state = scalar.h1_run_tabular(*env_part, env_rew1, *learner._views, *outs)
-        else:
-            t = learner._t
-            ran, state = kernels.h_run_tabular(
-                *env_part,
-                env_rew,
-                t["succ"],
-                t["cnt"],
-                t["nsucc"],
-                t["total"],
-                learner._rew,
-                learner._visits,
-                learner._h,
-                learner._rho,
-                learner._w,
-                learner._scal,
-                learner._flags,
-                *outs,
-            )
+        ran, state = kernels.run_tabular(*env_part, env_rew, *learner._views, *outs)
         learner.rng.random(ran)
         env.rng.random(ran)
         learner.steps += ran
