@@ -1,4 +1,5 @@
-"""The agent-wise decomposition of eq. 17: one independent eq. 18 per agent."""
+"""The agent-wise decomposition of eq. 17: one independent problem per agent (eq. 18 by
+default, or average-reward maximum-entropy IRL with ``method="maxent"``)."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from mairl.errors import MairlError, ValidationError
+from mairl.irl.maxent import MaxEntIRLResult, solve_maxent
 from mairl.irl.solve import IRLResult, solve
 from mairl.parallel.executors import (
     EXECUTOR_NAMES,
@@ -19,16 +21,23 @@ from mairl.parallel.executors import (
     get_executor,
 )
 
+PER_AGENT_METHODS = ("lp", "maxent")
+
 
 class PerAgentSolveError(MairlError):
     """Some agents' programs failed.
 
     Attributes:
-        results: agent -> :class:`IRLResult` for the agents that succeeded.
+        results: agent -> result (:class:`IRLResult` or :class:`MaxEntIRLResult`) for the
+            agents that succeeded.
         failures: agent -> error message (exception type and text) for the others.
     """
 
-    def __init__(self, results: dict[Hashable, IRLResult], failures: dict[Hashable, str]) -> None:
+    def __init__(
+        self,
+        results: dict[Hashable, IRLResult | MaxEntIRLResult],
+        failures: dict[Hashable, str],
+    ) -> None:
         names = ", ".join(repr(a) for a in list(failures)[:5])
         more = f" and {len(failures) - 5} more" if len(failures) > 5 else ""
         first = next(iter(failures.values()))
@@ -40,11 +49,15 @@ class PerAgentSolveError(MairlError):
         self.failures = failures
 
 
-def _solve_one(item: tuple[Any, Any], kwargs: dict[str, Any]) -> IRLResult:
-    """One agent's program (a module-level function, so every executor can ship it)."""
-    P, policy = item
+def _solve_one(item: tuple[Any, Any], kwargs: dict[str, Any]) -> IRLResult | MaxEntIRLResult:
+    """One agent's problem (a module-level function, so every executor can ship it)."""
+    P, data = item
     model = P.expand() if isinstance(P, _StackedRows) else P
-    return solve(model, policy, **kwargs)
+    options = dict(kwargs)
+    if options.pop("method", "lp") == "maxent":
+        states, actions = data
+        return solve_maxent(model, states, actions, **options)
+    return solve(model, data, **options)
 
 
 @dataclass(frozen=True)
@@ -70,16 +83,21 @@ def _compact(P: Any) -> Any:
 def solve_per_agent(
     problems: Mapping[Hashable, tuple[object, object]],
     *,
+    method: str = "lp",
     executor: str | Executor = "serial",
     n_jobs: int | None = None,
     chunks_per_job: int = 4,
     ray_address: str | None = None,
     **solve_kwargs: Any,
-) -> dict[Hashable, IRLResult]:
-    """Solve eq. 18 for every agent: ``{agent: (P_i, policy_i)} -> {agent: IRLResult}``.
+) -> dict[Hashable, IRLResult | MaxEntIRLResult]:
+    """Solve every agent's problem: ``{agent: (P_i, data_i)} -> {agent: result}``.
 
     Args:
-        problems: agent name -> ``(P_i, policy_i)`` (each as accepted by :func:`solve`).
+        problems: agent name -> ``(P_i, policy_i)`` (each as accepted by :func:`solve`) for
+            ``method="lp"``; ``(P_i, (states_i, actions_i))`` (the demonstrated pairs, as
+            accepted by :func:`mairl.irl.solve_maxent`) for ``method="maxent"``.
+        method: ``"lp"`` (eq. 18, :class:`IRLResult`; the default) or ``"maxent"``
+            (average-reward maximum-entropy IRL, :class:`MaxEntIRLResult`).
         executor: ``"serial"`` (in this process, in order), ``"process"`` (a pool of
             ``n_jobs`` worker processes started with ``spawn``; the agents are split into
             about ``n_jobs * chunks_per_job`` chunks, one task each), ``"ray"`` (Ray tasks,
@@ -88,7 +106,8 @@ def solve_per_agent(
         n_jobs: pool size for ``"process"`` (default ``os.cpu_count()``) or the CPUs of a
             local Ray.
         solve_kwargs: keyword options passed to every :func:`solve` call
-            (``regularizer``, ``lam``, ``eps``, ``theta_max``, ``solver``, ``options``).
+            (``regularizer``, ``lam``, ``eps``, ``theta_max``, ``solver``, ``options``), or
+            to every :func:`mairl.irl.solve_maxent` call (``features``, ``l2``, ...).
 
     Returns:
         agent -> result, in the order of ``problems``.
@@ -96,6 +115,10 @@ def solve_per_agent(
     Raises:
         PerAgentSolveError: one or more agents failed; ``.results`` holds the others.
     """
+    if method not in PER_AGENT_METHODS:
+        raise ValidationError(
+            f"method must be one of {', '.join(PER_AGENT_METHODS)}; got {method!r}"
+        )
     if not isinstance(problems, Mapping):
         raise TypeError(
             f"problems must be a mapping agent -> (P, policy); got {type(problems).__name__}"
@@ -118,6 +141,10 @@ def solve_per_agent(
     for agent, pair in problems.items():
         if not isinstance(pair, tuple) or len(pair) != 2:
             raise ValidationError(f"problems[{agent!r}] must be a (P, policy) tuple")
+        if method == "maxent" and (not isinstance(pair[1], (tuple, list)) or len(pair[1]) != 2):
+            raise ValidationError(
+                f"problems[{agent!r}] must be a (P, (states, actions)) tuple for method='maxent'"
+            )
         agents.append(agent)
         items.append(pair)
 
@@ -135,7 +162,8 @@ def solve_per_agent(
     if runner.name != "serial":
         items = [(_compact(P), pol) for P, pol in items]
     try:
-        values = runner.map(_solve_one, items, shared=dict(solve_kwargs), names=agents)
+        shared = dict(solve_kwargs, method=method)
+        values = runner.map(_solve_one, items, shared=shared, names=agents)
     except TaskFailures as exc:
         results = {a: r for a, r in zip(agents, exc.results, strict=True) if a not in exc.failures}
         raise PerAgentSolveError(results, dict(exc.failures)) from None
