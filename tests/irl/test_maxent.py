@@ -16,8 +16,8 @@ from mairl.errors import ValidationError
 from mairl.irl import PerAgentSolveError, maxent_value_and_grad, solve_maxent, solve_per_agent
 from mairl.mdp import policy_iteration, random_mdp
 from mairl.mdp.planning import plan_policy
-from mairl.metrics import gain_gap
 from mairl.mdp.soft_average_reward import soft_policy_iteration
+from mairl.metrics import gain_gap
 
 
 def sparse(P: np.ndarray) -> list[sp.csr_matrix]:
@@ -58,11 +58,11 @@ def test_gradient_matches_finite_differences(seed: int, use_features: bool, l2: 
     np.testing.assert_allclose(grad, fd, rtol=1e-5, atol=1e-8)
 
 
-def estimated_model(seed: int, n_demos: int = 60):
+def estimated_model(seed: int, n_demos: int = 60, n_explore: int = 20):
     """An estimated 5 x 5 grid model from few tuples: unvisited states are self-loops."""
     mdp = gridworld(5, wind=0.3)
     expert = policy_iteration(mdp.P, mdp.reward).policy
-    data = make_demo_data(mdp.P, expert, n_demos, n_explore=20, seed=seed)
+    data = make_demo_data(mdp.P, expert, n_demos, n_explore=n_explore, seed=seed)
     return mdp, expert, data
 
 
@@ -86,27 +86,31 @@ def test_multichain_model_is_refused_when_asked() -> None:
 
 
 def test_restart_repair_on_estimated_models_still_recovers_the_expert() -> None:
-    # Unseen states restart from the demonstrated distribution; the learned reward's optimal
-    # policy on the true grid is (near) optimal there.
-    for seed in range(3):
-        mdp, expert, data = estimated_model(seed, n_demos=150)
+    # Unseen states (3 to 11 of 25 here) restart from the demonstrated distribution; the
+    # learned reward's optimal policy on the true grid is (near) optimal.
+    for seed in range(6):
+        mdp, _, data = estimated_model(seed, n_demos=200, n_explore=50)
         res = solve_maxent(data.model.P, data.expert.states, data.expert.actions)
         assert res.converged and res.opened.any()
         np.testing.assert_allclose(res.policy[res.opened], 1 / 4)  # no evidence: uniform
-        assert gain_gap(mdp.P, mdp.reward, policy_iteration(mdp.P, res.theta).policy) < 0.02
+        assert gain_gap(mdp.P, mdp.reward, policy_iteration(mdp.P, res.theta).policy) < 0.01
 
 
 def test_discounted_maxent_converges_to_it_as_the_discount_goes_to_one() -> None:
-    # Same data, same penalty: the fitted soft policies differ by O(1 - gamma).
+    # Same data, same penalty: the fitted soft policies differ by O(1 - gamma). (The baseline's
+    # soft value iteration stalls on its absolute tolerance beyond gamma ~ 0.995, so stop at
+    # 0.99; test_soft_average_reward checks the planning limit up to 0.9999.)
     P, _, s, a = soft_demos(3)
     ours = solve_maxent(P, s, a, l2=1e-2, gtol=1e-10)
+    discounts = np.array([0.9, 0.97, 0.99])
     gaps = []
-    for gamma in (0.9, 0.99, 0.999, 0.9999):
+    for gamma in discounts:
         disc = maxent_irl(P, s, a, gamma=gamma, l2=1e-2, gtol=1e-10)
         gaps.append(np.abs(disc.policy - ours.policy).max())
-    assert gaps[-1] < 1e-4
-    for big, small in zip(gaps, gaps[1:], strict=False):
-        assert small < 0.2 * big
+    assert gaps[-1] < 5e-3
+    ratios = np.array(gaps[1:]) / np.array(gaps[:-1])
+    expected = (1 - discounts[1:]) / (1 - discounts[:-1])
+    np.testing.assert_allclose(ratios, expected, rtol=0.3)
 
 
 @pytest.mark.parametrize("seed", range(8))

@@ -3,6 +3,8 @@ the variational definition, the discounted limit, temperature, and restart repai
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 import scipy.sparse as sp
@@ -160,7 +162,7 @@ def test_discounted_soft_policy_converges_to_the_average_one() -> None:
         errors.append(np.abs(np.exp(q - v[:, None]) - sol.policy).max())
         gains.append(abs((1 - gamma) * v.mean() - sol.gain))
     assert errors[-1] < 1e-4 and gains[-1] < 1e-3
-    for big, small in zip(errors, errors[1:], strict=False):
+    for big, small in itertools.pairwise(errors):
         assert small < 0.2 * big
 
 

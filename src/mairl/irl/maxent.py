@@ -134,7 +134,7 @@ class _Likelihood:
         """``(J(w), dJ/dw (K,))``; one soft solve and one transposed solve."""
         model = self.model
         reward = np.repeat((self.features @ weights)[:, None], model.n_actions, axis=1)
-        q, _, self.h, _ = soft_newton(
+        q, _, self.h, _, factor = soft_newton(
             model, reward, tol=self.soft_tol, max_iter=self.soft_max_iter, bias0=self.h
         )
         self.evaluations += 1
@@ -143,7 +143,8 @@ class _Likelihood:
         ll = float(np.sum(self.counts * log_pi)) / self.total
         resid = self.counts - self.u[:, None] * pi  # c_a - u pi_a, (N, A)
         g = sum(np.asarray(model.P[a].T @ resid[:, a]).ravel() for a in range(model.n_actions))
-        y = model.solve(pi, np.concatenate([g, [0.0, 0.0]]), transpose=True)[: model.n_states]
+        rhs = np.concatenate([g, [0.0, 0.0]])
+        y = model.solve_transposed(pi, rhs, near=factor)[: model.n_states]
         grad = self.features.T @ (y / self.total) - self.l2 * weights
         return ll - 0.5 * self.l2 * float(weights @ weights), grad
 
@@ -210,7 +211,7 @@ def solve_maxent(
     actions: object,
     *,
     features: np.ndarray | None = None,
-    l2: float = 1e-3,
+    l2: float = 1e-2,
     restart: object = "auto",
     max_iter: int = 500,
     gtol: float = 1e-7,
