@@ -3,6 +3,7 @@ the variational definition, the discounted limit, temperature, and restart repai
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 
 import numpy as np
@@ -264,7 +265,7 @@ def test_large_mostly_zero_dense_models_use_the_sparse_lu_with_the_same_answer()
     P = grid_transitions(13, wind=0.3, sparse=False)  # 169 states, 3% non-zero
     fast = SoftModel.create(P)
     assert fast.pattern is not None
-    plain = SoftModel(fast.P, fast.opened, fast.restart)
+    plain = dataclasses.replace(fast, pattern=None)  # dense LAPACK solves
     r = np.random.default_rng(2).normal(size=169)
     a, b = soft_policy_iteration(fast, r), soft_policy_iteration(plain, r)
     assert a.gain == pytest.approx(b.gain, rel=1e-12)

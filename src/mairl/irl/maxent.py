@@ -142,7 +142,7 @@ class _Likelihood:
         pi = np.exp(log_pi)
         ll = float(np.sum(self.counts * log_pi)) / self.total
         resid = self.counts - self.u[:, None] * pi  # c_a - u pi_a, (N, A)
-        g = sum(np.asarray(model.P[a].T @ resid[:, a]).ravel() for a in range(model.n_actions))
+        g = model.transposed_next(resid)
         rhs = np.concatenate([g, [0.0, 0.0]])
         y = model.solve_transposed(pi, rhs, near=factor)[: model.n_states]
         grad = self.features.T @ (y / self.total) - self.l2 * weights

@@ -124,8 +124,11 @@ def _solution(
 
 # Halvings of a policy step toward the last evaluable policy before giving up.
 MAX_SAFEGUARD_HALVINGS = 60
-# A chord step (reusing the last LU) is kept while it shrinks the residual at least this much.
+# A chord step (reusing the last LU) is kept while it shrinks the residual at least this much;
+# it is tried only where an LU costs more than a back-substitution plus the Python around it
+# (sparse LU, or dense with at least CHORD_MIN_STATES states).
 CHORD_RATE = 0.25
+CHORD_MIN_STATES = 100
 
 
 def _factor_safely(
@@ -173,6 +176,7 @@ def soft_newton(
     q = reward + model.expected_next(h)
     v = logsumexp_rows(q)
     safe = np.full((n, model.n_actions), 1.0 / model.n_actions)
+    chords = model.pattern is not None or n >= CHORD_MIN_STATES
     factor, x, residual, use_chord, previous = None, None, None, False, np.inf
     for it in range(1, max_iter + 1):
         chorded = use_chord
@@ -195,8 +199,8 @@ def soft_newton(
             return q, rho, h, it, factor
         # try the chord after every Newton step and keep it while it contracts well; a chord
         # step that does not is undone (it may undo the Newton step's progress in gain)
-        use_chord = not chorded or size <= CHORD_RATE * previous
-        if not use_chord:
+        use_chord = chords and (not chorded or size <= CHORD_RATE * previous)
+        if chorded and not use_chord:
             x, q, v, residual, size = kept
         previous = size
     raise SolverError(

@@ -13,17 +13,16 @@ chain on the repaired model is unichain, e.g. for every full-support policy.
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.linalg import lapack
 
 from mairl.errors import SolverError, ValidationError
 from mairl.mdp.average_reward import _recurrent_classes
-from mairl.mdp.model import Transitions, expected_next, is_sparse, shape_of, validate_transitions
+from mairl.mdp.model import Transitions, is_sparse, shape_of, validate_transitions
 
 
 def closed_classes(P: Transitions) -> tuple[np.ndarray, ...]:
@@ -40,28 +39,33 @@ def closed_classes(P: Transitions) -> tuple[np.ndarray, ...]:
 class PoissonFactor:
     """The LU of one policy's bordered system (dense or sparse), for solves with ``B`` and
     ``B^T``. ``policy``: the ``(N, A)`` policy it belongs to. Raises ``SolverError``
-    (status ``"singular"``) when the system is singular in floating point."""
+    (status ``"singular"``) when the system is singular in floating point. Dense systems
+    call LAPACK's ``getrf``/``getrs`` directly: on the small systems of IRL the wrappers'
+    overhead was most of the time."""
 
     def __init__(self, B: np.ndarray | sp.csc_matrix, policy: np.ndarray) -> None:
         self.policy = policy
         self._sparse = sp.issparse(B)
-        try:
-            if self._sparse:
+        if self._sparse:
+            try:
                 self._lu = spla.splu(B)
-            else:
-                with warnings.catch_warnings():  # a zero pivot is reported below, as an error
-                    warnings.simplefilter("ignore", sla.LinAlgWarning)
-                    self._lu = sla.lu_factor(B, check_finite=False)
-                if np.min(np.abs(np.diag(self._lu[0]))) == 0.0:
-                    raise ValueError("a zero pivot")
-        except (RuntimeError, ValueError) as exc:
-            raise SolverError(f"the Poisson system is singular: {exc}", status="singular") from exc
+            except RuntimeError as exc:
+                raise SolverError(
+                    f"the Poisson system is singular: {exc}", status="singular"
+                ) from exc
+        else:
+            lu, piv, info = lapack.dgetrf(B)
+            if info != 0:
+                raise SolverError(
+                    f"the Poisson system is singular (LAPACK getrf info {info})", status="singular"
+                )
+            self._lu = (lu, piv)
 
     def solve(self, rhs: np.ndarray, *, transpose: bool = False) -> np.ndarray:
         if self._sparse:
             out = self._lu.solve(rhs, trans="T" if transpose else "N")
         else:
-            out = sla.lu_solve(self._lu, rhs, trans=1 if transpose else 0, check_finite=False)
+            out, _ = lapack.dgetrs(*self._lu, rhs, trans=1 if transpose else 0)
         if not np.all(np.isfinite(out)):
             raise SolverError("the Poisson system is singular (non-finite)", status="singular")
         return out
@@ -135,7 +139,8 @@ class SoftModel:
     ``(N,)`` bool, states whose every action restarts at ``restart`` (``(N,)``, sums to one;
     all zeros when nothing is opened); ``ref_state``: where the bias is zero.
     ``pattern``: set when the Poisson systems are solved by sparse LU (sparse models, and
-    large dense ones that are mostly zeros). Build it with :meth:`create`.
+    large dense ones that are mostly zeros); ``stacked``: ``(A * N, N)``, row ``a * N + s`` is
+    ``P_a(s)`` (one product serves every action). Build it with :meth:`create`.
     """
 
     P: Transitions
@@ -143,6 +148,7 @@ class SoftModel:
     restart: np.ndarray
     ref_state: int = 0
     pattern: _BorderedPattern | None = None
+    stacked: np.ndarray | sp.csr_matrix | None = None
 
     @classmethod
     def create(cls, P: object, *, restart: object | None = None, ref_state: int = 0) -> SoftModel:
@@ -196,7 +202,13 @@ class SoftModel:
             and np.count_nonzero(P) <= SPARSE_LU_MAX_DENSITY * n_actions * n * n
         )
         pattern = _BorderedPattern.build(P, opened, nu, ref) if use_sparse else None
-        return cls(P, opened, nu, ref, pattern)
+        if is_sparse(P):
+            stacked = sp.csr_matrix(sp.vstack(P, format="csr"))
+        elif use_sparse:  # mostly zeros: sparse products are cheaper too
+            stacked = sp.csr_matrix(P.reshape(n_actions * n, n))
+        else:
+            stacked = P.reshape(n_actions * n, n)
+        return cls(P, opened, nu, ref, pattern, stacked)
 
     @property
     def n_states(self) -> int:
@@ -208,7 +220,7 @@ class SoftModel:
 
     def expected_next(self, h: np.ndarray) -> np.ndarray:
         """``(N, A)``: ``sum_s' P_a(s, s') h(s')`` under the repaired model."""
-        out = expected_next(self.P, h)
+        out = np.asarray(self.stacked @ h).reshape(self.n_actions, self.n_states).T
         if self.opened.any():
             out = out + self.opened[:, None] * float(self.restart @ h)
         return out
@@ -269,12 +281,15 @@ class SoftModel:
                 y = y + near.solve(resid, transpose=True)
         return self.factor(pi).solve(rhs, transpose=True)
 
+    def transposed_next(self, weights: np.ndarray) -> np.ndarray:
+        """``sum_a P_a^T weights[:, a]`` ``(N,)`` for ``weights`` ``(N, A)`` (restart rows
+        excluded)."""
+        return np.asarray(self.stacked.T @ weights.T.ravel()).ravel()
+
     def transposed_product(self, pi: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """``B(pi)^T y`` for ``y`` ``(N + 2,)`` (a few sparse products, no matrix formed)."""
+        """``B(pi)^T y`` for ``y`` ``(N + 2,)`` (one product, no matrix formed)."""
         n = self.n_states
         yh = y[:n]
-        scaled = pi * yh[:, None]
-        p_t_y = sum(np.asarray(self.P[a].T @ scaled[:, a]).ravel() for a in range(self.n_actions))
-        top = yh - p_t_y + self.restart * y[n + 1]
+        top = yh - self.transposed_next(pi * yh[:, None]) + self.restart * y[n + 1]
         top[self.ref_state] += y[n]
         return np.concatenate([top, [yh.sum(), -yh[self.opened].sum() - y[n + 1]]])
