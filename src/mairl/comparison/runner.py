@@ -10,7 +10,8 @@ expert's demonstrated policy (``-1`` where unvisited) or its ``(s, a)`` pairs:
 - ``avg_lp``: :func:`mairl.irl.solve` (eq. 18, L1, ``eps``);
 - ``disc_lp``: Ng & Russell's LP, the same program with ``eps = 1 - gamma``;
 - ``maxent``: maximum causal entropy IRL on state rewards (discount ``gamma``);
-- ``bc``: behaviour cloning (unseen states: the most common action).
+- ``bc``: behaviour cloning (unseen states: the most common action);
+- ``avg_maxent``: average-reward maximum-entropy IRL, :func:`mairl.irl.solve_maxent`'s defaults.
 
 Measured on the true MDP: the policy match with the expert on the visited
 states, the gain gap ``rho* - rho(pi_hat)`` of the policy optimal for the
@@ -38,7 +39,7 @@ from mairl.comparison.mdps import BenchmarkMDP, garnet, gridworld, objectworld
 from mairl.comparison.multiagent import multiagent_gridworld, planted_goal_agents
 from mairl.errors import SolverError, ValidationError
 
-METHODS = ("avg_lp", "disc_lp", "maxent", "bc")
+METHODS = ("avg_lp", "disc_lp", "maxent", "bc", "avg_maxent")
 
 MDP_FACTORIES: dict[str, Callable[[int], BenchmarkMDP]] = {
     "gridworld5": lambda seed: gridworld(5, wind=0.3),
@@ -130,6 +131,11 @@ def _learn(
             P, data.expert.states, data.expert.actions, gamma=cfg.gamma, l2=cfg.maxent_l2
         )
         reward, policy = res.reward, None
+    elif method == "avg_maxent":
+        from mairl.irl import solve_maxent
+
+        reward = solve_maxent(P, data.expert.states, data.expert.actions).theta
+        policy = None
     else:
         reward = None
         policy = behaviour_cloning(
