@@ -81,7 +81,7 @@ def test_gradient_on_an_estimated_multichain_model(as_sparse: bool) -> None:
 
 def test_multichain_model_is_refused_when_asked() -> None:
     _, _, data = estimated_model(0)
-    with pytest.raises(ValidationError, match="closed classes"):
+    with pytest.raises(ValidationError, match="maximal end components"):
         solve_maxent(data.model.P, data.expert.states, data.expert.actions, restart="error")
 
 

@@ -17,7 +17,7 @@ from mairl.errors import SolverError, ValidationError
 from mairl.mdp import policy_iteration, random_mdp
 from mairl.mdp.soft_average_reward import (
     SoftModel,
-    closed_classes,
+    maximal_end_components,
     soft_policy_iteration,
     soft_relative_value_iteration,
 )
@@ -145,10 +145,10 @@ def test_soft_gain_is_the_best_entropy_regularised_gain(seed: int) -> None:
 def test_dense_and_sparse_models_agree(seed: int) -> None:
     P, r = random_case(seed)
     a = soft_policy_iteration(P, r)
-    b = soft_policy_iteration(sparse(P), r)
-    assert a.gain == pytest.approx(b.gain, rel=1e-12, abs=1e-12)
-    np.testing.assert_allclose(a.policy, b.policy, atol=1e-12)
-    np.testing.assert_allclose(a.stationary, b.stationary, atol=1e-12)
+    b = soft_policy_iteration(sparse(P), r)  # sparse LU and chord steps: equal to tolerance
+    assert a.gain == pytest.approx(b.gain, rel=1e-9, abs=1e-10)
+    np.testing.assert_allclose(a.policy, b.policy, atol=1e-9)
+    np.testing.assert_allclose(a.stationary, b.stationary, atol=1e-9)
 
 
 def test_discounted_soft_policy_converges_to_the_average_one() -> None:
@@ -201,8 +201,9 @@ def estimated_like_model() -> np.ndarray:
 
 def test_multichain_model_needs_a_restart() -> None:
     P = estimated_like_model()
-    assert len(closed_classes(P)) == 2  # {4} and {5}: {0..3} leaks into 4
-    with pytest.raises(ValidationError, match="2 closed classes"):
+    components = maximal_end_components(P)
+    assert [c.tolist() for c in components] == [[0, 1, 2, 3], [4], [5]]
+    with pytest.raises(ValidationError, match="3 maximal end components"):
         soft_policy_iteration(P, np.zeros(6))
 
 
@@ -215,26 +216,26 @@ def test_restart_equals_the_model_with_restart_rows_written_out(as_sparse: bool)
     explicit = model.transitions()
     dense = np.stack([m.toarray() for m in explicit]) if as_sparse else explicit
     np.testing.assert_allclose(dense[:, 4:], np.broadcast_to(weights / 6, (2, 2, 6)))
-    assert len(closed_classes(dense)) == 1
+    assert len(maximal_end_components(dense)) == 1
     r = np.random.default_rng(0).normal(size=(6, 2))
-    a = soft_policy_iteration(model, r)
-    b = soft_policy_iteration(dense, r)
-    assert a.gain == pytest.approx(b.gain, rel=1e-12)
-    np.testing.assert_allclose(a.policy, b.policy, atol=1e-12)
+    a = soft_policy_iteration(model, r, tol=1e-12)
+    b = soft_policy_iteration(dense, r, tol=1e-12)
+    assert a.gain == pytest.approx(b.gain, rel=1e-11)
+    np.testing.assert_allclose(a.policy, b.policy, atol=1e-11)
     np.testing.assert_allclose(a.bias, b.bias, atol=1e-10)
-    np.testing.assert_allclose(a.stationary, b.stationary, atol=1e-12)
+    np.testing.assert_allclose(a.stationary, b.stationary, atol=1e-11)
     c = soft_relative_value_iteration(model, r, tol=1e-12)
     assert a.gain == pytest.approx(c.gain, rel=1e-9)
 
 
-def test_restart_keeps_the_closed_class_with_the_most_weight() -> None:
+def test_restart_keeps_the_end_component_with_the_most_weight() -> None:
     # Two closed classes {0, 1} and {2, 3}, plus transient state 4 leading to both.
     P = np.zeros((1, 5, 5))
     P[0, 0, 1] = P[0, 1, 0] = P[0, 2, 3] = P[0, 3, 2] = 1.0
     P[0, 4, [0, 2]] = 0.5
     model = SoftModel.create(P, restart=[1.0, 0.0, 2.0, 2.0, 1.0])
     np.testing.assert_array_equal(model.opened, [True, True, False, False, False])
-    assert len(closed_classes(model.transitions())) == 1
+    assert len(maximal_end_components(model.transitions())) == 1
     # the large dense pattern path (sparse LU) gives the same as the small dense one
     big = SoftModel.create(sparse(P), restart=[1.0, 0.0, 2.0, 2.0, 1.0])
     r = np.arange(5.0)
@@ -290,3 +291,62 @@ def test_an_iterate_that_is_multichain_in_floating_point_is_pulled_back(monkeypa
     monkeypatch.setattr("mairl.mdp.soft_average_reward.MAX_SAFEGUARD_HALVINGS", 0)
     with pytest.raises(SolverError, match="no evaluable policy"):
         soft_policy_iteration(P, r, bias0=bias0)
+
+
+def test_a_region_some_policy_can_stay_in_is_an_end_component_too() -> None:
+    # The only closed class is the absorbing state 2, yet a policy can stay in {0, 1} forever
+    # (state 1's action 0): two end components, so the best gain depends on the start (1 in
+    # {0, 1}, 0 in {2}) and the soft equations with one gain have no solution. The repair
+    # keeps {0, 1}, where the weight is, and opens 2.
+    P = np.zeros((2, 3, 3))
+    P[:, 0, 1] = 1.0
+    P[0, 1, 0] = 1.0
+    P[1, 1, 2] = 1.0
+    P[:, 2, 2] = 1.0
+    assert [c.tolist() for c in maximal_end_components(P)] == [[0, 1], [2]]
+    r = np.array([1.0, 1.0, 0.0])
+    with pytest.raises(ValidationError, match="2 maximal end components"):
+        soft_policy_iteration(P, r)
+    model = SoftModel.create(P, restart=[5.0, 5.0, 1.0])
+    np.testing.assert_array_equal(model.opened, [False, False, True])
+    np.testing.assert_allclose(model.restart, [0.5, 0.5, 0.0])  # within the kept component
+    sol = soft_policy_iteration(model, r)
+    ref = soft_relative_value_iteration(model.transitions(), r, tol=1e-12)
+    assert sol.gain == pytest.approx(ref.gain, rel=1e-9)
+    np.testing.assert_allclose(sol.policy[2], 0.5)
+
+
+def brute_force_end_components(P: np.ndarray) -> list[list[int]]:
+    """Maximal end components by enumerating state sets (independent of the refinement)."""
+    import itertools as it
+
+    from scipy.sparse.csgraph import connected_components
+
+    n_actions, n, _ = P.shape
+    ecs = []
+    for k in range(1, n + 1):
+        for subset in it.combinations(range(n), k):
+            inside = np.zeros(n, dtype=bool)
+            inside[list(subset)] = True
+            stays = (P[:, inside][:, :, ~inside].sum(axis=2) == 0).T  # (|E|, A)
+            if not stays.any(axis=1).all():
+                continue
+            graph = sum(stays[:, a, None] * P[a][inside][:, inside] for a in range(n_actions))
+            if connected_components(graph > 0, directed=True, connection="strong")[0] == 1:
+                ecs.append(set(subset))
+    return sorted(sorted(e) for e in ecs if not any(e < other for other in ecs))
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 100_000))
+def test_end_components_match_brute_force(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    n, n_actions = int(rng.integers(1, 7)), int(rng.integers(1, 4))
+    P = np.zeros((n_actions, n, n))
+    for a in range(n_actions):
+        for s in range(n):
+            succ = rng.choice(n, size=int(rng.integers(1, min(n, 2) + 1)), replace=False)
+            P[a, s, succ] = rng.dirichlet(np.ones(succ.size))
+    found = sorted(c.tolist() for c in maximal_end_components(P))
+    assert found == brute_force_end_components(P)
+    assert sorted(c.tolist() for c in maximal_end_components(sparse(P))) == found

@@ -23,12 +23,13 @@ start-minus-end measure, plus ``T`` times its stationary distribution; for one l
 trajectory, ``m ~ T mu`` and the gradient is the demonstrated state frequencies minus the soft
 policy's stationary distribution. The transposed solve reuses the LU of the policy evaluation.
 
-**Estimated models.** A model with several closed classes (states never seen are self-loops)
-has no soft-optimal policy; with ``restart="auto"`` the states of every closed class except the
-one the demonstrations visit most restart from the demonstrations' state distribution
-(:class:`mairl.mdp.soft_average_reward.SoftModel`); ``result.opened`` lists them. Their soft
-policy is uniform (every action has the same row) and they add no term to the gradient's
-``g``; their reward still matters through the states that lead to them.
+**Estimated models.** A model with several maximal end components (states never seen are
+self-loops; a state seen once with a self-transition can be a trap) has no soft solution
+with one gain; with ``restart="auto"`` every state of every end component except the one the
+demonstrations visit most restarts from the demonstrations' state distribution within that
+one (:class:`mairl.mdp.soft_average_reward.SoftModel`); ``result.opened`` lists them. Their
+soft policy is uniform (every action has the same row) and they add no term to the
+gradient's ``g``; their reward still matters through the states that lead to them.
 """
 
 from __future__ import annotations
@@ -226,9 +227,9 @@ def solve_maxent(
         features: ``(N, K)`` state features, ``theta = features @ w`` (identity by default:
             one reward per state).
         l2: weight of the ``l2 / 2 * |w|^2`` penalty on the mean log-likelihood, ``>= 0``.
-        restart: ``"auto"`` (repair a multichain model by restarts from the demonstrated
-            state distribution; nothing changes on a unichain model), ``"error"`` (raise
-            instead) or ``(N,)`` restart weights.
+        restart: ``"auto"`` (repair a model with several end components by restarts from
+            the demonstrated state distribution; a weakly communicating model is left as it
+            is), ``"error"`` (raise instead) or ``(N,)`` restart weights.
         max_iter, gtol: L-BFGS-B's iteration limit and projected-gradient tolerance.
         soft_tol, soft_max_iter: the soft Bellman residual to reach in every soft solve, and
             its iteration limit.

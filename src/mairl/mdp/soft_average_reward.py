@@ -7,9 +7,10 @@ the optimal policy solve the differential soft Bellman equation
     ``h(s) + rho = tau * log sum_a exp(q(s, a) / tau)``,  ``q(s, a) = r(s, a) + P_a(s) h``,
     ``pi(a | s) = exp((q(s, a) - rho - h(s)) / tau)``,
 
-with ``h`` unique up to a constant (normalised ``h[ref_state] = 0``) when every full-support
-policy is unichain. A full-support policy's chain has an edge wherever *some* action has one,
-so that holds exactly when the union of the actions' graphs has a single closed class.
+with one gain and ``h`` unique up to a constant (normalised ``h[ref_state] = 0``) when the
+model has a single *maximal end component* (:mod:`mairl.mdp.end_components`; the model is
+then weakly communicating, and every full-support policy, such as the soft-optimal one, is
+unichain).
 
 :func:`soft_policy_iteration` is Newton's method on the equation (evaluate the softmax policy by
 its Poisson equation, one sparse or dense LU, then take the softmax of the new ``q``): a handful
@@ -17,13 +18,16 @@ of solves, quadratic convergence. :func:`soft_relative_value_iteration` is the f
 iteration on the aperiodicity-transformed model (an independent check; the transform keeps the
 soft policy, since ``tau' h(s)`` is the same for every action of ``s``).
 
-**Multichain models.** An estimated model's unseen states are self-loops, which makes several
-closed classes; then no soft-optimal policy exists (a full-support policy cannot avoid a bad
-class, yet can approach avoiding it). :class:`SoftModel` with ``restart=weights`` repairs this:
-it keeps the closed class carrying the most ``weights`` (if any carries weight) and makes every
-row of every other closed class's states a *restart*, the distribution ``weights / sum``, for
-every action (an unknown state ends the episode and a new one begins where the data are). The
-result is unichain, and the restart rows are never formed: the equations carry ``z = nu . h``.
+**Models with several end components.** In an estimated model every state never seen is a
+self-loop, and a state seen once, with a self-transition, can be one for some action: each is
+a set some policy can stay in forever. Then the best gain depends on the start, and the soft
+equations with one gain have no solution (a soft policy that stays ever longer in a rewarding
+trap raises its bias without bound; Newton's iterates diverge). :class:`SoftModel` with
+``restart=weights`` repairs this: it keeps the maximal end component carrying the most
+``weights`` and makes every row of every state of the other ones a *restart*, the weights
+restricted to the kept component, for every action (an unknown region ends the episode and a
+new one begins where the data are). The repaired model has a single end component, and the
+restart rows are never formed: the equations carry ``z = nu . h``.
 """
 
 from __future__ import annotations
@@ -34,14 +38,15 @@ import numpy as np
 from scipy.special import xlogy
 
 from mairl.errors import SolverError, ValidationError
+from mairl.mdp.end_components import maximal_end_components
 from mairl.mdp.model import validate_reward
-from mairl.mdp.soft_model import PoissonFactor, SoftModel, closed_classes
+from mairl.mdp.soft_model import PoissonFactor, SoftModel
 
 __all__ = [
     "SoftModel",
     "SoftSolution",
-    "closed_classes",
     "logsumexp_rows",
+    "maximal_end_components",
     "soft_newton",
     "soft_policy_iteration",
     "soft_relative_value_iteration",
@@ -122,8 +127,11 @@ def _solution(
     )
 
 
-# Halvings of a policy step toward the last evaluable policy before giving up.
+# Halvings of a policy step toward the last evaluable policy before giving up, and the growth
+# of |h| in one Newton step (relative to 1 + |h| + span(reward)) beyond which an evaluation is
+# taken to be round-off (a policy that nearly never leaves some set of states).
 MAX_SAFEGUARD_HALVINGS = 60
+BIAS_GROWTH_LIMIT = 1e8
 # A chord step (reusing the last LU) is kept while it shrinks the residual at least this much;
 # it is tried only where an LU costs more than a back-substitution plus the Python around it
 # (sparse LU, or dense with at least CHORD_MIN_STATES states).
@@ -131,18 +139,32 @@ CHORD_RATE = 0.25
 CHORD_MIN_STATES = 100
 
 
-def _factor_safely(
-    model: SoftModel, reward: np.ndarray, pi: np.ndarray, safe: np.ndarray, rhs: np.ndarray
-) -> PoissonFactor:
-    """The LU for ``pi`` (``rhs[:N]`` holds its ``r_pi``); if its chain is numerically
-    multichain (entries ``exp(-800)`` round to zero, so the system is singular), halve the
-    step toward ``safe``, a policy whose system solved, until it factors; ``rhs`` follows."""
+def _evaluate_safely(
+    model: SoftModel,
+    reward: np.ndarray,
+    pi: np.ndarray,
+    safe: np.ndarray,
+    rhs: np.ndarray,
+    limit: float,
+) -> tuple[PoissonFactor, np.ndarray]:
+    """Evaluate ``pi`` (``rhs[:N]`` holds its ``r_pi``): ``(its LU, (h, rho, z))``.
+
+    Far from the solution a Newton policy can be so peaked that its chain is multichain in
+    floating point (the system is singular) or nearly so (``|h|`` beyond ``limit``, where
+    round-off swamps the residual); then halve the step toward ``safe``, a policy that
+    evaluated well, until the evaluation is sound; ``rhs`` follows the policy.
+    """
+    n = model.n_states
     for _ in range(MAX_SAFEGUARD_HALVINGS):
         try:
-            return model.factor(pi)
+            factor = model.factor(pi)
+            x = factor.solve(rhs)
+            if np.max(np.abs(x[:n])) <= limit:
+                return factor, x
         except SolverError:
-            pi = 0.5 * (pi + safe)  # full support wherever `safe` has it
-            rhs[: model.n_states] = np.sum(pi * reward - xlogy(pi, pi), axis=1)
+            pass
+        pi = 0.5 * (pi + safe)  # full support wherever `safe` has it
+        rhs[:n] = np.sum(pi * reward - xlogy(pi, pi), axis=1)
     raise SolverError(
         "soft policy iteration: no evaluable policy between the step and the last good one",
         status="singular",
@@ -177,6 +199,7 @@ def soft_newton(
     v = logsumexp_rows(q)
     safe = np.full((n, model.n_actions), 1.0 / model.n_actions)
     chords = model.pattern is not None or n >= CHORD_MIN_STATES
+    span = float(np.ptp(reward))
     factor, x, residual, use_chord, previous = None, None, None, False, np.inf
     for it in range(1, max_iter + 1):
         chorded = use_chord
@@ -187,9 +210,9 @@ def soft_newton(
             pi = np.exp(q - v[:, None])
             rhs = np.zeros(n + 2)
             rhs[:n] = v - np.sum(pi * (q - reward), axis=1)
-            factor = _factor_safely(model, reward, pi, safe, rhs)
+            limit = BIAS_GROWTH_LIMIT * (1.0 + np.max(np.abs(h)) + span)
+            factor, x = _evaluate_safely(model, reward, pi, safe, rhs, limit)
             safe = factor.policy
-            x = factor.solve(rhs)
         h, rho = x[:n], float(x[n])
         q = reward + model.expected_next(h)
         v = logsumexp_rows(q)

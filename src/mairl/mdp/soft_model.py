@@ -1,8 +1,8 @@
 """Transition models prepared for the soft average-reward equations.
 
-:class:`SoftModel` holds a validated model, the restart repair of a multichain model (see
-:mod:`mairl.mdp.soft_average_reward`) and the means to solve the *bordered Poisson system* of
-a stochastic policy ``pi`` ``(N, A)``, with unknowns ``(h, rho, z)``:
+:class:`SoftModel` holds a validated model, the restart repair of a model with several
+maximal end components (see :mod:`mairl.mdp.soft_average_reward`) and the means to solve
+the *bordered Poisson system* of a stochastic policy ``pi`` ``(N, A)``, unknowns ``(h, rho, z)``:
 
     ``(I - P_pi) h + rho 1 - opened z = rhs``,  ``h[ref] = 0``,  ``restart . h - z = 0``,
 
@@ -21,19 +21,8 @@ import scipy.sparse.linalg as spla
 from scipy.linalg import lapack
 
 from mairl.errors import SolverError, ValidationError
-from mairl.mdp.average_reward import _recurrent_classes
+from mairl.mdp.end_components import maximal_end_components
 from mairl.mdp.model import Transitions, is_sparse, shape_of, validate_transitions
-
-
-def closed_classes(P: Transitions) -> tuple[np.ndarray, ...]:
-    """Closed classes of the union of the actions' graphs: the recurrent classes of every
-    full-support policy. One class means the soft problem is well posed."""
-    n_actions = shape_of(P)[0]
-    if is_sparse(P):
-        union = sum((abs(P[a]) for a in range(1, n_actions)), abs(P[0]))
-    else:
-        union = sp.csr_matrix(np.abs(P).sum(axis=0))
-    return _recurrent_classes(sp.csr_matrix(union))
 
 
 class PoissonFactor:
@@ -152,47 +141,50 @@ class SoftModel:
 
     @classmethod
     def create(cls, P: object, *, restart: object | None = None, ref_state: int = 0) -> SoftModel:
-        """Validate ``P``; with ``restart`` ``(N,)`` non-negative weights, open every closed
-        class but the one with the most weight (see the module docstring). Without it a
-        model with several closed classes raises ``ValidationError``."""
+        """Validate ``P``. A model with several maximal end components (sets some policy can
+        keep the chain in forever; :mod:`mairl.mdp.end_components`) has no soft solution
+        with a single gain: without ``restart`` it raises ``ValidationError``; with
+        ``restart`` ``(N,)`` non-negative weights, the end component with the most weight
+        (the largest if none has any) is kept and every state of the others restarts, for
+        every action, from the weights restricted to the kept component."""
         canon = validate_transitions(P)
         n = shape_of(canon)[1]
         if isinstance(ref_state, bool) or not isinstance(ref_state, (int, np.integer)):
             raise TypeError(f"ref_state must be an int; got {ref_state!r}")
         if not 0 <= ref_state < n:
             raise ValidationError(f"ref_state = {ref_state} is out of range 0..{n - 1}")
-        classes = closed_classes(canon)
+        if restart is not None:
+            w = np.asarray(restart, dtype=np.float64)
+            if w.shape != (n,) or not np.all(np.isfinite(w)) or np.any(w < 0) or w.sum() <= 0:
+                raise ValidationError(
+                    f"restart must be (N,) = ({n},) finite non-negative weights with a "
+                    f"positive sum; got shape {w.shape}"
+                )
+        components = maximal_end_components(canon)
         opened = np.zeros(n, dtype=bool)
         nu = np.zeros(n)
-        if restart is None:
-            if len(classes) > 1:
-                sizes = sorted((c.size for c in classes), reverse=True)[:5]
+        if len(components) > 1:
+            if restart is None:
+                sizes = sorted((c.size for c in components), reverse=True)[:5]
                 raise ValidationError(
-                    f"the model has {len(classes)} closed classes (largest sizes {sizes}), so "
-                    "the soft problem has no solution; pass restart=weights (N,) to restart "
-                    "from the other classes, or repair the model"
+                    f"the model has {len(components)} maximal end components (largest sizes "
+                    f"{sizes}), so the soft problem has no solution with one gain; pass "
+                    "restart=weights (N,) to restart from all but one, or repair the model"
                 )
-            return cls._with_solver(canon, opened, nu, int(ref_state))
-        w = np.asarray(restart, dtype=np.float64)
-        if w.shape != (n,) or not np.all(np.isfinite(w)) or np.any(w < 0) or w.sum() <= 0:
-            raise ValidationError(
-                f"restart must be (N,) = ({n},) finite non-negative weights with a positive "
-                f"sum; got shape {w.shape}"
-            )
-        nu = w / w.sum()
-        if len(classes) > 1:
-            mass = np.array([w[c].sum() for c in classes])
-            keep = int(np.argmax(mass)) if mass.max() > 0 else -1
-            for k, c in enumerate(classes):
-                if k != keep:
-                    opened[c] = True
+            mass = np.array([w[c].sum() for c in components])
+            size = np.array([c.size for c in components])
+            keep = int(np.argmax(mass)) if mass.max() > 0 else int(np.argmax(size))
+            for k, c in enumerate(components):
+                opened[c] = k != keep
+            nu[components[keep]] = w[components[keep]] if mass[keep] > 0 else 1.0
+            nu /= nu.sum()
             keep_rows = (~opened).astype(np.float64)
             if is_sparse(canon):
                 mask = sp.diags(keep_rows)
                 canon = [sp.csr_matrix(mask @ m) for m in canon]
             else:
                 canon = canon * keep_rows[None, :, None]
-        return cls._with_solver(canon, opened, nu if opened.any() else np.zeros(n), int(ref_state))
+        return cls._with_solver(canon, opened, nu, int(ref_state))
 
     @classmethod
     def _with_solver(cls, P: Transitions, opened: np.ndarray, nu: np.ndarray, ref: int):
