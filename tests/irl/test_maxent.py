@@ -74,9 +74,13 @@ def test_gradient_on_an_estimated_multichain_model(as_sparse: bool) -> None:
     res = solve_maxent(P, s, a, max_iter=3)
     assert res.opened.any()  # the repair was needed and used
     w = np.random.default_rng(1).normal(size=25)
-    _, grad = maxent_value_and_grad(P, s, a, w, l2=0.01)
-    fd = finite_difference(lambda x: maxent_value_and_grad(P, s, a, x, l2=0.01)[0], w)
-    np.testing.assert_allclose(grad, fd, rtol=1e-5, atol=1e-8)
+    for trap_rate in (0.01, 1.0):
+        _, grad = maxent_value_and_grad(P, s, a, w, l2=0.01, trap_rate=trap_rate)
+
+        def value(x, trap_rate=trap_rate):
+            return maxent_value_and_grad(P, s, a, x, l2=0.01, trap_rate=trap_rate)[0]
+
+        np.testing.assert_allclose(grad, finite_difference(value, w), rtol=1e-5, atol=1e-8)
 
 
 def test_multichain_model_is_refused_when_asked() -> None:
@@ -86,14 +90,20 @@ def test_multichain_model_is_refused_when_asked() -> None:
 
 
 def test_restart_repair_on_estimated_models_still_recovers_the_expert() -> None:
-    # Unseen states (3 to 11 of 25 here) restart from the demonstrated distribution; the
-    # learned reward's optimal policy on the true grid is (near) optimal.
+    # Unseen states (3 to 11 of 25 here) are end components of their own; they restart from
+    # the demonstrated distribution. The learned reward's optimal policy on the true grid is
+    # (near) optimal, with trap_rate 0.01 (the default) as with 1 (restart at once).
     for seed in range(6):
         mdp, _, data = estimated_model(seed, n_demos=200, n_explore=50)
-        res = solve_maxent(data.model.P, data.expert.states, data.expert.actions)
-        assert res.converged and res.opened.any()
-        np.testing.assert_allclose(res.policy[res.opened], 1 / 4)  # no evidence: uniform
-        assert gain_gap(mdp.P, mdp.reward, policy_iteration(mdp.P, res.theta).policy) < 0.01
+        never = data.model.visits.sum(axis=1) == 0
+        for trap_rate in (0.01, 1.0):
+            res = solve_maxent(
+                data.model.P, data.expert.states, data.expert.actions, trap_rate=trap_rate
+            )
+            assert res.converged and res.opened[never].all()
+            np.testing.assert_allclose(res.policy[never], 1 / 4)  # every action alike there
+            policy = policy_iteration(mdp.P, res.theta).policy
+            assert gain_gap(mdp.P, mdp.reward, policy) < 0.01
 
 
 def test_discounted_maxent_converges_to_it_as_the_discount_goes_to_one() -> None:
@@ -175,6 +185,8 @@ def test_bad_input_is_named() -> None:
         solve_maxent(P, s, a, l2=-1.0)
     with pytest.raises(ValidationError, match="restart must be one of"):
         solve_maxent(P, s, a, restart="teleport")
+    with pytest.raises(ValidationError, match="trap_rate"):
+        solve_maxent(P, s, a, trap_rate=0.0)
     with pytest.raises(ValidationError, match="weights must have shape"):
         maxent_value_and_grad(P, s, a, np.zeros(3))
 

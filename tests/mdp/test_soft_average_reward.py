@@ -208,14 +208,17 @@ def test_multichain_model_needs_a_restart() -> None:
 
 
 @pytest.mark.parametrize("as_sparse", [False, True])
-def test_restart_equals_the_model_with_restart_rows_written_out(as_sparse: bool) -> None:
+@pytest.mark.parametrize("trap_rate", [1.0, 0.05])
+def test_restart_equals_the_model_with_restart_rows_written_out(as_sparse, trap_rate) -> None:
     P = estimated_like_model()
     weights = np.array([3.0, 1.0, 0.0, 2.0, 0.0, 0.0])
-    model = SoftModel.create(sparse(P) if as_sparse else P, restart=weights)
+    model = SoftModel.create(sparse(P) if as_sparse else P, restart=weights, trap_rate=trap_rate)
     np.testing.assert_array_equal(model.opened, [False] * 4 + [True, True])
     explicit = model.transitions()
     dense = np.stack([m.toarray() for m in explicit]) if as_sparse else explicit
-    np.testing.assert_allclose(dense[:, 4:], np.broadcast_to(weights / 6, (2, 2, 6)))
+    expected = (1 - trap_rate) * P[:, 4:] + trap_rate * np.broadcast_to(weights / 6, (2, 2, 6))
+    np.testing.assert_allclose(dense[:, 4:], expected)
+    np.testing.assert_allclose(dense[:, :4], P[:, :4])
     assert len(maximal_end_components(dense)) == 1
     r = np.random.default_rng(0).normal(size=(6, 2))
     a = soft_policy_iteration(model, r, tol=1e-12)
@@ -254,6 +257,8 @@ def test_bad_input_is_named() -> None:
         soft_policy_iteration(P, np.zeros(P.shape[1] + 1))
     with pytest.raises(ValidationError, match="restart must be"):
         SoftModel.create(P, restart=np.zeros(P.shape[1]))
+    with pytest.raises(ValidationError, match="trap_rate"):
+        SoftModel.create(P, restart=np.ones(P.shape[1]), trap_rate=1.5)
     with pytest.raises(ValidationError, match="bias0"):
         soft_policy_iteration(P, r, bias0=np.zeros(P.shape[1] + 2))
     with pytest.raises(ValidationError, match="damping"):

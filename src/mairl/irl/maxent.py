@@ -24,12 +24,14 @@ trajectory, ``m ~ T mu`` and the gradient is the demonstrated state frequencies 
 policy's stationary distribution. The transposed solve reuses the LU of the policy evaluation.
 
 **Estimated models.** A model with several maximal end components (states never seen are
-self-loops; a state seen once with a self-transition can be a trap) has no soft solution
-with one gain; with ``restart="auto"`` every state of every end component except the one the
-demonstrations visit most restarts from the demonstrations' state distribution within that
-one (:class:`mairl.mdp.soft_average_reward.SoftModel`); ``result.opened`` lists them. Their
-soft policy is uniform (every action has the same row) and they add no term to the
-gradient's ``g``; their reward still matters through the states that lead to them.
+self-loops; from a few tuples, a state or a pair of states can be a trap some policy stays in)
+has no soft solution with one gain. With ``restart="auto"`` every state of every end component
+except the one the demonstrations visit most restarts with probability ``trap_rate`` per step
+(whatever the action) from the demonstrations' state distribution within that one
+(:class:`mairl.mdp.soft_average_reward.SoftModel`); ``result.opened`` lists them. A trap then
+holds the chain about ``1 / trap_rate`` steps instead of forever; the rest of its estimated
+dynamics is kept. (Restarting at once, ``trap_rate=1``, was worse on sparse data: a 20 x 20
+grid estimated from 300 tuples falls into hundreds of such fragments.)
 """
 
 from __future__ import annotations
@@ -50,6 +52,9 @@ from mairl.mdp.soft_average_reward import (
 )
 
 RESTART_RULES = ("auto", "error")
+# Restart probability per step in the end components other than the demonstrations' main one
+# (see the module docstring); chosen on the IRL benchmark's sparse cells (docs/guide/irl.md).
+TRAP_RATE = 0.01
 
 
 @dataclass(frozen=True)
@@ -168,7 +173,9 @@ def _restart_weights(restart: object, counts: np.ndarray, n: int) -> np.ndarray 
     return np.asarray(restart, dtype=np.float64)
 
 
-def _setup(P, states, actions, features, l2, restart, soft_tol, soft_max_iter) -> _Likelihood:
+def _setup(
+    P, states, actions, features, l2, restart, trap_rate, soft_tol, soft_max_iter
+) -> _Likelihood:
     canon = validate_transitions(P)
     n_actions, n = shape_of(canon)
     counts = demonstration_counts(states, actions, n_states=n, n_actions=n_actions)
@@ -181,7 +188,9 @@ def _setup(P, states, actions, features, l2, restart, soft_tol, soft_max_iter) -
         raise TypeError(f"l2 must be a real number; got {l2!r}")
     if not (np.isfinite(l2) and l2 >= 0):
         raise ValidationError(f"l2 must be finite and >= 0; got {l2}")
-    model = SoftModel.create(canon, restart=_restart_weights(restart, counts, n))
+    model = SoftModel.create(
+        canon, restart=_restart_weights(restart, counts, n), trap_rate=trap_rate
+    )
     return _Likelihood(model, counts, phi, float(l2), soft_tol, soft_max_iter)
 
 
@@ -194,10 +203,11 @@ def maxent_value_and_grad(
     features: np.ndarray | None = None,
     l2: float = 0.0,
     restart: object = "auto",
+    trap_rate: float = TRAP_RATE,
     soft_tol: float = 1e-12,
 ) -> tuple[float, np.ndarray]:
     """``J(w)`` and its exact gradient ``(K,)`` at ``weights`` (for checks and tests)."""
-    lik = _setup(P, states, actions, features, l2, restart, soft_tol, 200)
+    lik = _setup(P, states, actions, features, l2, restart, trap_rate, soft_tol, 200)
     w = np.asarray(weights, dtype=np.float64)
     if w.shape != (lik.features.shape[1],):
         raise ValidationError(
@@ -214,6 +224,7 @@ def solve_maxent(
     features: np.ndarray | None = None,
     l2: float = 1e-2,
     restart: object = "auto",
+    trap_rate: float = TRAP_RATE,
     max_iter: int = 500,
     gtol: float = 1e-7,
     soft_tol: float = 1e-10,
@@ -230,6 +241,7 @@ def solve_maxent(
         restart: ``"auto"`` (repair a model with several end components by restarts from
             the demonstrated state distribution; a weakly communicating model is left as it
             is), ``"error"`` (raise instead) or ``(N,)`` restart weights.
+        trap_rate: the restart probability per step of the states so repaired, in (0, 1].
         max_iter, gtol: L-BFGS-B's iteration limit and projected-gradient tolerance.
         soft_tol, soft_max_iter: the soft Bellman residual to reach in every soft solve, and
             its iteration limit.
@@ -240,7 +252,7 @@ def solve_maxent(
     from scipy.optimize import minimize  # only here: importing mairl.irl stays light
 
     start = time.perf_counter()
-    lik = _setup(P, states, actions, features, l2, restart, soft_tol, soft_max_iter)
+    lik = _setup(P, states, actions, features, l2, restart, trap_rate, soft_tol, soft_max_iter)
 
     def fun(w: np.ndarray) -> tuple[float, np.ndarray]:
         value, grad = lik.evaluate(w)

@@ -24,10 +24,11 @@ a set some policy can stay in forever. Then the best gain depends on the start, 
 equations with one gain have no solution (a soft policy that stays ever longer in a rewarding
 trap raises its bias without bound; Newton's iterates diverge). :class:`SoftModel` with
 ``restart=weights`` repairs this: it keeps the maximal end component carrying the most
-``weights`` and makes every row of every state of the other ones a *restart*, the weights
-restricted to the kept component, for every action (an unknown region ends the episode and a
-new one begins where the data are). The repaired model has a single end component, and the
-restart rows are never formed: the equations carry ``z = nu . h``.
+``weights``, and every state of the other ones restarts with probability ``trap_rate`` per step
+(1 by default: at once), whatever the action, from the weights restricted to the kept
+component (an unknown region ends the episode and a new one begins where the data are). The
+repaired model has a single end component, and the restart part of the rows is never formed:
+the equations carry ``z = nu . h``.
 """
 
 from __future__ import annotations

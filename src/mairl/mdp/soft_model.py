@@ -4,11 +4,12 @@
 maximal end components (see :mod:`mairl.mdp.soft_average_reward`) and the means to solve
 the *bordered Poisson system* of a stochastic policy ``pi`` ``(N, A)``, unknowns ``(h, rho, z)``:
 
-    ``(I - P_pi) h + rho 1 - opened z = rhs``,  ``h[ref] = 0``,  ``restart . h - z = 0``,
+    ``(I - P_pi) h + rho 1 - rate z = rhs``,  ``h[ref] = 0``,  ``restart . h - z = 0``,
 
-where ``P_pi = sum_a diag(pi[:, a]) P_a`` over the non-opened rows and ``z = restart . h``
-stands for the restart rows (never written out). It is non-singular whenever the policy's
-chain on the repaired model is unichain, e.g. for every full-support policy.
+where ``P_pi = sum_a diag(pi[:, a]) P_a`` over the rows scaled by ``1 - rate`` and
+``z = restart . h`` stands for the restart part of the rows (never written out). It is
+non-singular whenever the policy's chain on the repaired model is unichain, e.g. for every
+full-support policy.
 """
 
 from __future__ import annotations
@@ -87,19 +88,17 @@ class _BorderedPattern:
     trans_values: np.ndarray
 
     @classmethod
-    def build(cls, P: Transitions, opened: np.ndarray, restart: np.ndarray, ref: int):
+    def build(cls, P: Transitions, rate: np.ndarray, restart: np.ndarray, ref: int):
         n_actions, n = shape_of(P)
         mats = [sp.coo_matrix(P[a]) for a in range(n_actions)]
         ar = np.arange(n)
-        on = np.flatnonzero(opened)
+        on = np.flatnonzero(rate)
         nu = np.flatnonzero(restart)
         fixed_rows = np.concatenate([ar, ar, on, [n], np.full(nu.size, n + 1), [n + 1]])
         fixed_cols = np.concatenate(
             [ar, np.full(n, n), np.full(on.size, n + 1), [ref], nu, [n + 1]]
         )
-        fixed = np.concatenate(
-            [np.ones(n), np.ones(n), -np.ones(on.size), [1.0], restart[nu], [-1.0]]
-        )
+        fixed = np.concatenate([np.ones(n), np.ones(n), -rate[on], [1.0], restart[nu], [-1.0]])
         t_rows = np.concatenate([m.row for m in mats]).astype(np.int64)
         t_cols = np.concatenate([m.col for m in mats]).astype(np.int64)
         t_acts = np.concatenate([np.full(m.nnz, a, dtype=np.int64) for a, m in enumerate(mats)])
@@ -124,35 +123,48 @@ class _BorderedPattern:
 class SoftModel:
     """A transition model ready for the soft equations, with restart rows where needed.
 
-    ``P``: the canonical model with the rows of ``opened`` states set to zero; ``opened``:
-    ``(N,)`` bool, states whose every action restarts at ``restart`` (``(N,)``, sums to one;
-    all zeros when nothing is opened); ``ref_state``: where the bias is zero.
+    ``P``: the canonical model with each row ``s`` scaled by ``1 - rate[s]``; ``rate``: ``(N,)``
+    the probability per step that state ``s`` restarts, whatever the action, from ``restart``
+    (``(N,)``, sums to one; all zeros when nothing restarts); ``ref_state``: where the bias is
+    zero.
     ``pattern``: set when the Poisson systems are solved by sparse LU (sparse models, and
     large dense ones that are mostly zeros); ``stacked``: ``(A * N, N)``, row ``a * N + s`` is
     ``P_a(s)`` (one product serves every action). Build it with :meth:`create`.
     """
 
     P: Transitions
-    opened: np.ndarray
+    rate: np.ndarray
     restart: np.ndarray
     ref_state: int = 0
     pattern: _BorderedPattern | None = None
     stacked: np.ndarray | sp.csr_matrix | None = None
 
     @classmethod
-    def create(cls, P: object, *, restart: object | None = None, ref_state: int = 0) -> SoftModel:
+    def create(
+        cls,
+        P: object,
+        *,
+        restart: object | None = None,
+        ref_state: int = 0,
+        trap_rate: float = 1.0,
+    ) -> SoftModel:
         """Validate ``P``. A model with several maximal end components (sets some policy can
         keep the chain in forever; :mod:`mairl.mdp.end_components`) has no soft solution
         with a single gain: without ``restart`` it raises ``ValidationError``; with
         ``restart`` ``(N,)`` non-negative weights, the end component with the most weight
-        (the largest if none has any) is kept and every state of the others restarts, for
-        every action, from the weights restricted to the kept component."""
+        (the largest if none has any) is kept and every state of the others restarts with
+        probability ``trap_rate`` per step, whatever the action, from the weights restricted
+        to the kept component: ``P_a(s) <- (1 - trap_rate) P_a(s) + trap_rate * nu``."""
         canon = validate_transitions(P)
         n = shape_of(canon)[1]
         if isinstance(ref_state, bool) or not isinstance(ref_state, (int, np.integer)):
             raise TypeError(f"ref_state must be an int; got {ref_state!r}")
         if not 0 <= ref_state < n:
             raise ValidationError(f"ref_state = {ref_state} is out of range 0..{n - 1}")
+        if isinstance(trap_rate, bool) or not isinstance(trap_rate, (int, float, np.floating)):
+            raise TypeError(f"trap_rate must be a real number; got {trap_rate!r}")
+        if not 0.0 < trap_rate <= 1.0:
+            raise ValidationError(f"trap_rate must be in (0, 1]; got {trap_rate}")
         if restart is not None:
             w = np.asarray(restart, dtype=np.float64)
             if w.shape != (n,) or not np.all(np.isfinite(w)) or np.any(w < 0) or w.sum() <= 0:
@@ -163,6 +175,7 @@ class SoftModel:
         components = maximal_end_components(canon)
         opened = np.zeros(n, dtype=bool)
         nu = np.zeros(n)
+        rate = np.zeros(n)
         if len(components) > 1:
             if restart is None:
                 sizes = sorted((c.size for c in components), reverse=True)[:5]
@@ -178,29 +191,36 @@ class SoftModel:
                 opened[c] = k != keep
             nu[components[keep]] = w[components[keep]] if mass[keep] > 0 else 1.0
             nu /= nu.sum()
-            keep_rows = (~opened).astype(np.float64)
+            rate[opened] = trap_rate
+        if rate.any():
+            keep_rows = 1.0 - rate
             if is_sparse(canon):
                 mask = sp.diags(keep_rows)
                 canon = [sp.csr_matrix(mask @ m) for m in canon]
             else:
                 canon = canon * keep_rows[None, :, None]
-        return cls._with_solver(canon, opened, nu, int(ref_state))
+        return cls._with_solver(canon, rate, nu, int(ref_state))
 
     @classmethod
-    def _with_solver(cls, P: Transitions, opened: np.ndarray, nu: np.ndarray, ref: int):
+    def _with_solver(cls, P: Transitions, rate: np.ndarray, nu: np.ndarray, ref: int):
         n_actions, n = shape_of(P)
         use_sparse = is_sparse(P) or (
             n >= SPARSE_LU_MIN_STATES
             and np.count_nonzero(P) <= SPARSE_LU_MAX_DENSITY * n_actions * n * n
         )
-        pattern = _BorderedPattern.build(P, opened, nu, ref) if use_sparse else None
+        pattern = _BorderedPattern.build(P, rate, nu, ref) if use_sparse else None
         if is_sparse(P):
             stacked = sp.csr_matrix(sp.vstack(P, format="csr"))
         elif use_sparse:  # mostly zeros: sparse products are cheaper too
             stacked = sp.csr_matrix(P.reshape(n_actions * n, n))
         else:
             stacked = P.reshape(n_actions * n, n)
-        return cls(P, opened, nu, ref, pattern, stacked)
+        return cls(P, rate, nu, ref, pattern, stacked)
+
+    @property
+    def opened(self) -> np.ndarray:
+        """``(N,)`` bool: the states that restart (the non-kept end components)."""
+        return self.rate > 0
 
     @property
     def n_states(self) -> int:
@@ -213,15 +233,15 @@ class SoftModel:
     def expected_next(self, h: np.ndarray) -> np.ndarray:
         """``(N, A)``: ``sum_s' P_a(s, s') h(s')`` under the repaired model."""
         out = np.asarray(self.stacked @ h).reshape(self.n_actions, self.n_states).T
-        if self.opened.any():
-            out = out + self.opened[:, None] * float(self.restart @ h)
+        if self.rate.any():
+            out = out + self.rate[:, None] * float(self.restart @ h)
         return out
 
     def transitions(self) -> Transitions:
         """The repaired model with its restart rows written out (for checks; may be dense)."""
-        if not self.opened.any():
+        if not self.rate.any():
             return self.P
-        extra = np.outer(self.opened.astype(np.float64), self.restart)
+        extra = np.outer(self.rate, self.restart)
         if is_sparse(self.P):
             return [sp.csr_matrix(m + sp.csr_matrix(extra)) for m in self.P]
         return self.P + extra[None]
@@ -247,7 +267,7 @@ class SoftModel:
         B = np.zeros((n + 2, n + 2))
         B[:n, :n] = np.eye(n) - self.policy_rows(pi)
         B[:n, n] = 1.0
-        B[:n, n + 1] = -self.opened.astype(np.float64)
+        B[:n, n + 1] = -self.rate
         B[n, self.ref_state] = 1.0
         B[n + 1, :n] = self.restart
         B[n + 1, n + 1] = -1.0
@@ -284,4 +304,4 @@ class SoftModel:
         yh = y[:n]
         top = yh - self.transposed_next(pi * yh[:, None]) + self.restart * y[n + 1]
         top[self.ref_state] += y[n]
-        return np.concatenate([top, [yh.sum(), -yh[self.opened].sum() - y[n + 1]]])
+        return np.concatenate([top, [yh.sum(), -(self.rate @ yh) - y[n + 1]]])
