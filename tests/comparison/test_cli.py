@@ -3,6 +3,7 @@ import json
 import time
 
 from mairl.comparison.cli import add_bench_parser
+from mairl.comparison.runner import METHODS
 
 
 def _parser():
@@ -19,11 +20,11 @@ def test_bench_irl_quick_prints_table_within_a_minute(tmp_path, capsys):
     out = capsys.readouterr().out
     assert elapsed < 60
     assert "| MDP | method | demos |" in out
-    for method in ("avg_lp", "disc_lp", "maxent", "bc"):
+    for method in METHODS:
         assert f"| {method} |" in out
     data = json.loads((tmp_path / "results.json").read_text())
     assert {"rows", "summary", "weights", "config"} <= set(data)
-    assert len(data["rows"]) == 3 * 2 * 2 * 4  # MDPs x seeds x demo counts x methods
+    assert len(data["rows"]) == 3 * 2 * 2 * len(METHODS)  # MDPs x seeds x demo counts x methods
     assert (tmp_path / "gain_gap.png").stat().st_size > 0
 
 
