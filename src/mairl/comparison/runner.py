@@ -7,15 +7,21 @@ average-reward optimal policy of the true reward (policy iteration). We sample
 tuples; every method sees the model estimated from all of them and the
 expert's demonstrated policy (``-1`` where unvisited) or its ``(s, a)`` pairs:
 
-- ``avg_lp``: :func:`mairl.irl.solve` (eq. 18, L1, ``eps``);
-- ``disc_lp``: Ng & Russell's LP, the same program with ``eps = 1 - gamma``;
+- ``avg_lp_paper``: :func:`mairl.irl.solve` with the paper's program (eq. 18, L1, ``lam``,
+  ``eps``);
+- ``avg_lp``: the recommended average-reward IRL, :func:`mairl.irl.solve_from_tuples`
+  (settings chosen from the tuples by cross-validation, then eq. 18's family member);
+- ``disc_lp``: Ng & Russell's LP, the paper's program with ``eps = 1 - gamma``;
 - ``maxent``: maximum causal entropy IRL on state rewards (discount ``gamma``);
 - ``bc``: behaviour cloning (unseen states: the most common action).
 
 Measured on the true MDP: the policy match with the expert on the visited
 states, the gain gap ``rho* - rho(pi_hat)`` of the policy optimal for the
-learned reward (for ``bc``, of its own policy), the reward correlation with
-the true reward (NaN for ``bc`` or a constant reward) and the method's time.
+learned reward (planned on the true MDP, ties to the demonstrated action; for
+``bc``, its own policy), the reward correlation with the true reward (NaN for
+``bc`` or a constant reward) and the method's time. The transfer task
+(:mod:`mairl.comparison.transfer`) plans the learned rewards under changed
+dynamics instead.
 A solver failure (``SolverError``) is recorded as a failed run (NaN metrics),
 counted in the table's last column and left out of the means.
 """
@@ -36,9 +42,11 @@ from mairl.comparison.baselines import behaviour_cloning, discounted_lp_irl, max
 from mairl.comparison.demos import DemoData, make_demo_data
 from mairl.comparison.mdps import BenchmarkMDP, garnet, gridworld, objectworld
 from mairl.comparison.multiagent import multiagent_gridworld, planted_goal_agents
+from mairl.comparison.targets import format_targets
+from mairl.comparison.transfer import run_transfer, summarise_transfer
 from mairl.errors import SolverError, ValidationError
 
-METHODS = ("avg_lp", "disc_lp", "maxent", "bc")
+METHODS = ("avg_lp_paper", "avg_lp", "disc_lp", "maxent", "bc")
 
 MDP_FACTORIES: dict[str, Callable[[int], BenchmarkMDP]] = {
     "gridworld5": lambda seed: gridworld(5, wind=0.3),
@@ -68,6 +76,8 @@ class BenchConfig:
     weight_grid: int = 4
     weight_goals: tuple[int, ...] = (1, 2)
     weight_demos: int = 20_000
+    transfer_runs: int = 20
+    cv_folds: int = 5
     extra: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -93,6 +103,7 @@ def quick_config(seeds: int = 2) -> BenchConfig:
         weight_grid=3,
         weight_goals=(1,),
         weight_demos=5000,
+        transfer_runs=4,
     )
 
 
@@ -116,13 +127,20 @@ def _learn(
     method: str, data: DemoData, cfg: BenchConfig
 ) -> tuple[np.ndarray | None, np.ndarray | None, float]:
     """``(learned reward or None, own policy or None, seconds)``."""
-    from mairl.irl import solve
+    from mairl.irl import solve, solve_from_tuples
 
     P, pi = data.model.P, data.policy
     n_actions, n = len(P), P[0].shape[0]
     start = time.perf_counter()
-    if method == "avg_lp":
+    if method == "avg_lp_paper":
         reward, policy = solve(P, pi, regularizer="l1", lam=cfg.lam, eps=cfg.eps).theta, None
+    elif method == "avg_lp":
+        both = data.expert.concat(data.explore)
+        flags = np.r_[np.ones(len(data.expert), bool), np.zeros(len(data.explore), bool)]
+        res, _ = solve_from_tuples(
+            *both.as_tuple(), flags, n_states=n, n_actions=n_actions, folds=cfg.cv_folds
+        )
+        reward, policy = res.theta, None
     elif method == "disc_lp":
         reward, policy = discounted_lp_irl(P, pi, gamma=cfg.gamma, lam=cfg.lam).reward, None
     elif method == "maxent":
@@ -138,11 +156,19 @@ def _learn(
     return reward, policy, time.perf_counter() - start
 
 
+def planned_policy(P: object, reward: np.ndarray, prefer: np.ndarray | None) -> np.ndarray:
+    """The policy a learned reward stands for: optimal under ``P``, ties to ``prefer``
+    (the demonstrated action; ``None`` or ``-1``: lowest action), the same rule for every
+    method."""
+    from mairl.mdp.planning import plan_policy
+
+    return plan_policy(P, reward, prefer=prefer)[0]
+
+
 def run_cell(
     mdp: BenchmarkMDP, expert: np.ndarray, n_demos: int, seed: int, cfg: BenchConfig
 ) -> list[dict]:
     """All methods on one sampled demonstration set; one record per method."""
-    from mairl.mdp import relative_value_iteration
     from mairl.metrics import gain_gap, policy_match, reward_correlation
 
     data = make_demo_data(mdp.P, expert, n_demos, seed=seed)
@@ -174,7 +200,7 @@ def run_cell(
             )
             continue
         if policy is None:
-            policy = relative_value_iteration(mdp.P, reward).policy
+            policy = planned_policy(mdp.P, reward, data.policy)
             corr = reward_correlation(reward, mdp.reward)
         else:
             corr = float("nan")
@@ -272,7 +298,8 @@ def run_weights(cfg: BenchConfig) -> list[dict]:
 
 
 def run_benchmark(cfg: BenchConfig, *, progress: Callable[[str], None] | None = None) -> dict:
-    """Run ``cfg``; returns ``{"config", "rows", "summary", "weights"}`` (JSON-ready)."""
+    """Run ``cfg``; returns ``{"config", "rows", "summary", "weights", "transfer_rows",
+    "transfer_summary", "total_seconds"}`` (JSON-ready)."""
     from mairl.mdp import policy_iteration
 
     rows: list[dict] = []
@@ -286,11 +313,18 @@ def run_benchmark(cfg: BenchConfig, *, progress: Callable[[str], None] | None = 
         if progress is not None:
             progress(f"{name}: done after {time.perf_counter() - started:.1f} s")
     weights = run_weights(cfg) if cfg.weight_seeds > 0 else []
+    transfer = run_transfer(
+        cfg.methods, cfg.transfer_runs, lambda method, data: _learn(method, data, cfg)
+    )
+    if progress is not None and cfg.transfer_runs:
+        progress(f"transfer: done after {time.perf_counter() - started:.1f} s")
     return {
         "config": asdict(cfg),
         "rows": rows,
         "summary": summarise(rows),
         "weights": weights,
+        "transfer_rows": transfer,
+        "transfer_summary": summarise_transfer(transfer),
         "total_seconds": time.perf_counter() - started,
     }
 
@@ -302,8 +336,10 @@ def _fmt(mean: float, std: float, digits: int = 3) -> str:
 
 
 def format_table(results: dict) -> str:
-    """The summary (and the weight recovery) as markdown tables."""
-    lines = [
+    """The targets, the summary (and the weight recovery) as markdown tables."""
+    targets = format_targets(results)
+    lines = [targets, ""] if targets else []
+    lines += [
         "| MDP | method | demos | coverage | policy match | gain gap | reward corr | time (ms) "
         "| failed |",
         "|---|---|---:|---:|---:|---:|---:|---:|---:|",

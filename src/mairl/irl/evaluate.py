@@ -1,12 +1,22 @@
-"""Evaluate eq. 18's constraints and objective at any reward vector ``theta``."""
+"""Evaluate eq. 18's constraints and the family's objective at any reward vector ``theta``."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import scipy.sparse.linalg as spla
 
 from mairl.errors import ValidationError
-from mairl.irl.problem import build_problem, regularizer_value, validate_options
+from mairl.irl.problem import (
+    build_problem,
+    margin_utility,
+    regularizer_value,
+    validate_family,
+    validate_features,
+    validate_options,
+    validate_state_weights,
+)
 from mairl.mdp.model import expected_next, validate_transitions
 
 
@@ -49,15 +59,40 @@ def objective_value(
     regularizer: str = "l1",
     lam: float = 1.0,
     eps: float = 0.01,
+    slack_penalty: float = math.inf,
+    margin_cap: float = math.inf,
+    features: object = None,
+    state_weights: object = None,
 ) -> float:
-    """Eq. 18's objective at ``theta``: ``-lam R(theta) + sum_s min_{a != pi(s)} gap[s, a]``.
+    """The program's objective at ``theta``:
+    ``-lam R(w) + sum_s min(m_s, margin_cap) - slack_penalty * max(0, -m_s)`` with
+    ``m_s = min_{a != pi(s)} gap[s, a]`` (eq. 18's ``-lam R(theta) + sum_s m_s`` by default).
 
-    Feasibility is not checked (see :func:`constraint_values`).
+    With ``features`` ``(N, K)``, ``theta`` is the weight vector ``w`` ``(K,)`` and the
+    reward is ``features @ w``; ``state_weights`` as in :func:`mairl.irl.solve`. Feasibility
+    is not checked (see :func:`constraint_values`);
+    with ``slack_penalty = inf`` violations are not charged.
     """
     reg, lam_f, _, _ = validate_options(regularizer=regularizer, lam=lam, eps=eps, theta_max=0.0)
-    gaps = constraint_values(P, policy, theta, eps=eps)
+    penalty, cap = validate_family(slack_penalty=slack_penalty, margin_cap=margin_cap)
+    params = np.asarray(theta, dtype=np.float64)
+    n = validate_transitions(P)[0].shape[0]
+    phi = validate_features(features, n)
+    if phi is not None:
+        if params.shape != (phi.shape[1],):
+            raise ValidationError(
+                f"with features of shape {phi.shape}, theta must be the weights "
+                f"({phi.shape[1]},); got shape {params.shape}"
+            )
+        reward = np.asarray(phi @ params, dtype=np.float64)
+    else:
+        reward = params
+    gaps = constraint_values(P, policy, reward, eps=eps)
+    weights = validate_state_weights(state_weights, build_problem(P, policy).policy)
+    margins = np.full(gaps.shape[0], np.nan)
     known = ~np.all(np.isnan(gaps), axis=1)
-    margins = np.nanmin(gaps[known], axis=1) if known.any() else np.zeros(0)
+    margins[known] = np.nanmin(gaps[known], axis=1)
     return float(
-        -lam_f * regularizer_value(reg, np.asarray(theta, dtype=np.float64)) + margins.sum()
+        -lam_f * regularizer_value(reg, params)
+        + margin_utility(margins, slack_penalty=penalty, margin_cap=cap, state_weights=weights)
     )

@@ -9,6 +9,12 @@ maximises ``(P_pi(s) - P_a(s)) v``.
 States with ``pi(s) == -1`` add no constraint and no objective term. ``G`` still needs
 a row for them: it is the uniform mixture of the actions' rows, i.e. the value vector
 assumes an unknown action is chosen uniformly at random there.
+
+The program family (docs/guide/irl.md): with ``m_s`` the smallest margin of state ``s``,
+each constrained state adds ``min(m_s, margin_cap) - slack_penalty * max(0, -m_s)`` to
+the objective; ``slack_penalty = inf`` is the hard constraint ``m_s >= 0`` of the paper.
+With ``features`` ``Phi`` ``(N, K)`` the reward is ``theta = Phi w`` and the bound and the
+regulariser apply to ``w``.
 """
 
 from __future__ import annotations
@@ -52,6 +58,111 @@ def validate_options(
     if theta_max_f < 0:
         raise ValidationError(f"theta_max must be >= 0; got {theta_max_f}")
     return regularizer.lower(), lam_f, eps_f, theta_max_f
+
+
+def validate_family(*, slack_penalty: object, margin_cap: object) -> tuple[float, float]:
+    """Check the program-family options; return ``(slack_penalty, margin_cap)`` as floats.
+
+    ``slack_penalty`` is in ``[0, inf]`` (``inf``: hard constraints), ``margin_cap`` in
+    ``(0, inf]`` (``inf``: no cap).
+    """
+    out = []
+    for name, value in (("slack_penalty", slack_penalty), ("margin_cap", margin_cap)):
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+            raise TypeError(f"{name} must be a real number; got {type(value).__name__} {value!r}")
+        out.append(float(value))
+    penalty, cap = out
+    if math.isnan(penalty) or penalty < 0:
+        raise ValidationError(f"slack_penalty must lie in [0, inf]; got {penalty}")
+    if math.isnan(cap) or cap <= 0:
+        raise ValidationError(f"margin_cap must lie in (0, inf]; got {cap}")
+    return penalty, cap
+
+
+def validate_features(features: object, n_states: int) -> sp.csr_matrix | None:
+    """``None``, or the reward features as a float64 CSR matrix ``(N, K)``, ``K >= 1``."""
+    if features is None:
+        return None
+    if sp.issparse(features):
+        phi = sp.csr_matrix(features, dtype=np.float64)
+        values = phi.data
+    else:
+        try:
+            arr = np.asarray(features, dtype=np.float64)
+        except (TypeError, ValueError) as exc:
+            raise ValidationError(f"features must be numeric; could not convert: {exc}") from exc
+        if arr.ndim != 2:
+            raise ValidationError(f"features must have shape ({n_states}, K); got {arr.shape}")
+        phi, values = sp.csr_matrix(arr), arr
+    if phi.shape[0] != n_states or phi.shape[1] < 1:
+        raise ValidationError(
+            f"features must have shape ({n_states}, K) with K >= 1; got shape {phi.shape}"
+        )
+    if not np.all(np.isfinite(values)):
+        raise ValidationError("features must be finite; found NaN or inf")
+    return phi
+
+
+def feature_scale(phi: sp.csr_matrix | None) -> float:
+    """``max_s sum_k |Phi[s, k]|``: ``|theta_s| <= theta_max * feature_scale`` when
+    ``|w_k| <= theta_max`` (1 for the table form)."""
+    if phi is None:
+        return 1.0
+    return float(np.asarray(abs(phi).sum(axis=1)).max())
+
+
+def validate_state_weights(weights: object, policy: np.ndarray) -> np.ndarray | None:
+    """``None``, or the ``(N,)`` state weights normalised to mean 1 over the constrained
+    states (``policy >= 0``; their entries elsewhere are set to 0).
+
+    Weights must be finite and ``>= 0`` with a positive total over the constrained states;
+    normalising keeps ``lam`` on the same scale whatever the weights' units (e.g. counts).
+    """
+    if weights is None:
+        return None
+    n = policy.size
+    try:
+        arr = np.asarray(weights, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValidationError(f"state_weights must be numeric; could not convert: {exc}") from exc
+    if arr.shape != (n,):
+        raise ValidationError(f"state_weights must have shape ({n},); got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)) or np.any(arr < 0):
+        raise ValidationError("state_weights must be finite and >= 0")
+    known = policy >= 0
+    total = float(arr[known].sum())
+    if known.any() and total <= 0:
+        raise ValidationError(
+            "state_weights must be positive somewhere among the constrained states"
+        )
+    out = np.zeros(n)
+    if known.any():
+        out[known] = arr[known] * (known.sum() / total)
+    return out
+
+
+def margin_utility(
+    margins: np.ndarray,
+    *,
+    slack_penalty: float,
+    margin_cap: float,
+    state_weights: np.ndarray | None = None,
+) -> float:
+    """``sum_s c_s [min(m_s, cap) - slack_penalty * max(0, -m_s)]`` over the non-NaN
+    ``margins`` ``(N,)``, with ``c_s`` the normalised ``state_weights`` (1 when ``None``).
+
+    Under hard constraints (``slack_penalty = inf``) violations are not charged: the
+    program keeps them out, and feasibility is checked separately.
+    """
+    if state_weights is None and not math.isfinite(margin_cap) and not math.isfinite(slack_penalty):
+        return float(np.nansum(margins))  # the paper's program, summed as it always was
+    known = ~np.isnan(margins)
+    m = margins[known]
+    c = np.ones(m.size) if state_weights is None else state_weights[known]
+    total = float(c @ np.minimum(m, margin_cap))
+    if math.isfinite(slack_penalty) and slack_penalty > 0:
+        total -= slack_penalty * float(c @ np.maximum(-m, 0.0))
+    return total
 
 
 def stacked_rows(P: Transitions) -> sp.csr_matrix:

@@ -1,7 +1,8 @@
-"""Public entry points: :func:`solve` (eq. 18) and :func:`solve_joint` (eq. 17)."""
+"""Public entry points: :func:`solve` (eq. 18 and its family) and :func:`solve_joint` (eq. 17)."""
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -10,7 +11,16 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from mairl.errors import ValidationError
-from mairl.irl.problem import IRLProblem, build_problem, regularizer_value, validate_options
+from mairl.irl.problem import (
+    IRLProblem,
+    build_problem,
+    margin_utility,
+    regularizer_value,
+    validate_family,
+    validate_features,
+    validate_options,
+    validate_state_weights,
+)
 
 if TYPE_CHECKING:
     from mairl.irl.highs_backend import ProgramSolution, SparseProgram
@@ -28,7 +38,9 @@ class IRLResult:
         v: ``(N,)`` value vector, ``G v = theta``.
         margins: ``(N,)`` per-state margin ``min_{a != pi(s)} (P_pi(s) - P_a(s)) v``; NaN for
             states with ``policy[s] == -1``.
-        objective: eq. 18 at ``theta``: ``-lam * R(theta) + sum(margins)``.
+        objective: the program's objective at the solution: ``-lam * R(w) + sum_s
+            min(m_s, margin_cap) - slack_penalty * max(0, -m_s)`` (eq. 18's
+            ``-lam * R(theta) + sum(margins)`` for the paper's program).
         solver_objective: the solver's own optimal value (negated to a maximum).
         status: the solver's status string (``"optimal"``).
         solve_time: wall-clock seconds, model building included.
@@ -36,6 +48,11 @@ class IRLResult:
         regularizer, lam, eps, theta_max: the options used.
         solver: the backend that produced the solution; ``"clarabel (after HiGHS: ...)"``
             when HiGHS failed and the same sparse program was re-solved by Clarabel.
+        slack_penalty, margin_cap: the program family's options (``inf``, ``inf``: the paper).
+        feature_weights: ``(K,)`` weights ``w`` with ``theta = features @ w``; ``None`` for
+            the table form.
+        state_weights: ``(N,)`` the states' weights in the objective, normalised to mean 1
+            over the constrained states (0 elsewhere); ``None``: every state weighs 1.
     """
 
     theta: np.ndarray
@@ -51,18 +68,41 @@ class IRLResult:
     eps: float
     theta_max: float
     solver: str = "highs"
+    slack_penalty: float = math.inf
+    margin_cap: float = math.inf
+    feature_weights: np.ndarray | None = None
+    state_weights: np.ndarray | None = None
+
+    @property
+    def settings(self) -> dict[str, object]:
+        """The program's settings: ``regularizer``, ``lam``, ``eps``, ``theta_max``,
+        ``slack_penalty``, ``margin_cap``, ``n_features`` (``None``: table form) and
+        ``weighted`` (whether ``state_weights`` were given)."""
+        return {
+            "regularizer": self.regularizer,
+            "lam": self.lam,
+            "eps": self.eps,
+            "theta_max": self.theta_max,
+            "slack_penalty": self.slack_penalty,
+            "margin_cap": self.margin_cap,
+            "n_features": None if self.feature_weights is None else int(self.feature_weights.size),
+            "weighted": self.state_weights is not None,
+        }
 
 
 @dataclass(frozen=True)
 class JointIRLResult(IRLResult):
     """Solution of the joint program, eq. 17.
 
-    ``theta = weights @ components``; ``components`` is ``(M, N)`` with every entry in
-    ``[-theta_max, theta_max]`` (not unique: only the weighted sum is pinned).
+    ``theta = weights @ components``; ``components`` is ``(M, N)`` (not unique: only the
+    weighted sum is pinned). Table form: every entry in ``[-theta_max, theta_max]``.
+    With features, ``components = component_weights @ features.T`` and every entry of
+    ``component_weights`` ``(M, K)`` is in ``[-theta_max, theta_max]``.
     """
 
     components: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     weights: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    component_weights: np.ndarray | None = None
 
 
 def _validate_solver(solver: object) -> str:
@@ -108,9 +148,16 @@ def _finish(
     lam: float,
     eps: float,
     theta_max: float,
+    slack_penalty: float,
+    margin_cap: float,
+    params: np.ndarray,
+    state_weights: np.ndarray | None,
 ) -> dict[str, object]:
+    """The result's fields; ``params`` is ``theta`` (table form) or ``w`` (features)."""
     margins = problem.margins_from_values(v)
-    objective = -lam * regularizer_value(regularizer, theta) + float(np.nansum(margins))
+    objective = -lam * regularizer_value(regularizer, params) + margin_utility(
+        margins, slack_penalty=slack_penalty, margin_cap=margin_cap, state_weights=state_weights
+    )
     return dict(
         theta=theta,
         v=v,
@@ -124,6 +171,10 @@ def _finish(
         lam=lam,
         eps=eps,
         theta_max=theta_max,
+        slack_penalty=slack_penalty,
+        margin_cap=margin_cap,
+        feature_weights=None if params is theta else params,
+        state_weights=state_weights,
     )
 
 
@@ -136,20 +187,43 @@ def _solve_any(
     lam: object,
     eps: object,
     theta_max: object,
+    slack_penalty: object,
+    margin_cap: object,
+    features: object,
+    state_weights: object,
     solver: object,
     options: Mapping[str, object] | None,
-) -> tuple[dict[str, object], np.ndarray | None]:
+    problem: IRLProblem | None = None,
+) -> tuple[dict[str, object], np.ndarray | None, np.ndarray | None]:
+    """The result's fields, the components ``(M, N)`` and their parameters ``(M, K)``.
+
+    ``problem``: the :class:`IRLProblem` of ``(P, policy)`` if already built (a loop over
+    settings builds it once).
+    """
     started = time.perf_counter()
     reg, lam_f, eps_f, tmax = validate_options(
         regularizer=regularizer, lam=lam, eps=eps, theta_max=theta_max
     )
+    penalty, cap = validate_family(slack_penalty=slack_penalty, margin_cap=margin_cap)
     backend = _validate_solver(solver)
-    problem = build_problem(P, policy)
+    if problem is None:
+        problem = build_problem(P, policy)
+    phi = validate_features(features, problem.n_states)
+    weights_s = validate_state_weights(state_weights, problem.policy)
     if backend in ("highs", "clarabel"):
         from mairl.irl.highs_backend import build_program
 
         program = build_program(
-            problem, regularizer=reg, lam=lam_f, eps=eps_f, theta_max=tmax, weights=weights
+            problem,
+            regularizer=reg,
+            lam=lam_f,
+            eps=eps_f,
+            theta_max=tmax,
+            weights=weights,
+            slack_penalty=penalty,
+            margin_cap=cap,
+            features=phi,
+            state_weights=weights_s,
         )
         if backend == "highs":
             sol, used = _solve_highs_then_clarabel(program, options)
@@ -158,8 +232,8 @@ def _solve_any(
 
             sol, used = solve_program_clarabel(program, options), "clarabel"
         lay = program.layout
-        theta, v = lay.theta(sol.x), lay.values(sol.x)
-        comps = lay.components(sol.x) if weights is not None else None
+        params, v = lay.theta(sol.x), lay.values(sol.x)
+        comp_params = lay.components(sol.x) if weights is not None else None
         obj, status, iters = -sol.objective, sol.status, sol.iterations
     else:
         from mairl.irl.reference import solve_reference
@@ -172,11 +246,20 @@ def _solve_any(
             eps=eps_f,
             theta_max=tmax,
             weights=weights,
+            slack_penalty=penalty,
+            margin_cap=cap,
+            features=None if phi is None else phi.toarray(),
+            state_weights=weights_s,
             options=options,
         )
-        theta, v, comps = ref.theta, ref.v, ref.components
+        params, v, comp_params = ref.params, ref.v, ref.components
         obj, status, iters = ref.objective, ref.status, ref.iterations
         used = "cvxpy"
+    if phi is None:
+        theta, comps = params, comp_params
+    else:
+        theta = np.asarray(phi @ params, dtype=np.float64)
+        comps = None if comp_params is None else np.asarray((phi @ comp_params.T).T)
     fields = _finish(
         problem,
         theta,
@@ -189,9 +272,13 @@ def _solve_any(
         lam=lam_f,
         eps=eps_f,
         theta_max=tmax,
+        slack_penalty=penalty,
+        margin_cap=cap,
+        params=params,
+        state_weights=weights_s,
     )
     fields["solver"] = used
-    return fields, comps
+    return fields, comps, None if phi is None else comp_params
 
 
 # HiGHS' QP solver may stall on some L2 programs (a 10 x 10 windy grid world never
@@ -241,24 +328,50 @@ def solve(
     lam: float = 1.0,
     eps: float = 0.01,
     theta_max: float = 1.0,
+    slack_penalty: float = math.inf,
+    margin_cap: float = math.inf,
+    features: object = None,
+    state_weights: object = None,
     solver: str = "highs",
     options: Mapping[str, object] | None = None,
 ) -> IRLResult:
-    """Solve the inverse average-reward program, eq. 18, for one agent.
+    """Solve the inverse average-reward program, eq. 18, or a member of its family, for one agent.
 
-    ``maximise -lam * R(theta) + sum_{s in D} min_{a != pi(s)} (P_pi(s) - P_a(s)) G^{-1} theta``
-    subject to ``(P_pi(s) - P_a(s)) G^{-1} theta >= 0`` and ``|theta_j| <= theta_max``, with
-    ``G = I - (1 - eps) P_pi`` and ``D`` the states with a known expert action.
+    With ``m_s = min_{a != pi(s)} (P_pi(s) - P_a(s)) G^{-1} theta`` (the margin of the
+    expert's action in ``s``), ``G = I - (1 - eps) P_pi`` and ``D`` the states with a
+    known expert action, the program is
+
+    ``maximise -lam R(w) + sum_{s in D} c_s [min(m_s, margin_cap) - slack_penalty max(0, -m_s)]``
+
+    over ``theta = features @ w`` (``theta = w`` without features) with ``|w_j| <= theta_max``;
+    ``slack_penalty = inf`` means the hard constraints ``m_s >= 0`` instead of a penalty;
+    ``c_s`` are the ``state_weights`` (1 by default). The defaults are the paper's program:
+    hard constraints, no cap, a table reward, equal weights.
+    See docs/guide/irl.md for the members and their mathematics.
 
     Args:
         P: transitions, dense ``(A, N, N)`` or a sequence of ``A`` sparse ``(N, N)``; ``A >= 2``.
         policy: ``(N,)`` expert action per state; ``-1`` means no constraint for that state
             (its row of ``P_pi`` in ``G`` is the mean of the actions' rows).
-        regularizer: ``"l1"`` (``sum|theta|``), ``"l2"`` (``sum theta^2``, a QP), ``"linf"``
-            (``max|theta|``) or ``"l1+linf"`` (``lam * (||theta||_1 + ||theta||_inf)``).
+        regularizer: ``"l1"`` (``sum|w|``), ``"l2"`` (``sum w^2``, a QP), ``"linf"``
+            (``max|w|``) or ``"l1+linf"`` (``lam * (||w||_1 + ||w||_inf)``).
         lam: regularisation weight, ``>= 0``.
         eps: conditioning of ``G``, in ``(0, 1)``; not a discount and not used for acting.
-        theta_max: bound on every ``|theta_j|``, ``>= 0``.
+        theta_max: bound on every ``|w_j|`` (on every ``|theta_j|`` for the table form), ``>= 0``.
+        slack_penalty: in ``[0, inf]``: ``inf`` (default) hard constraints ``m_s >= 0``; a
+            finite value charges each unit of violation ``max(0, -m_s)`` that much (a slack
+            per constrained state); ``0`` drops the sign constraint altogether (maximise
+            the summed smallest margins).
+        margin_cap: in ``(0, inf]``: each state's margin counts at most this much
+            (``inf``: no cap); the program then spreads margin over states rather than
+            piling it on a few.
+        features: ``None`` (a reward per state) or an ``(N, K)`` array / sparse matrix
+            ``Phi``: the reward is ``theta = Phi w`` and the regulariser and the bound apply
+            to ``w`` (``Phi = I`` gives the table form).
+        state_weights: ``None`` (every constrained state counts once) or ``(N,)`` weights
+            ``>= 0`` of the states' terms, e.g. the expert's visit counts (then the sum runs
+            over demonstrations rather than states); normalised to mean 1 over the
+            constrained states, so ``lam`` keeps its scale.
         solver: ``"highs"`` (default: the sparse value-variable program, dual simplex from a
             theta = 0 basis, vertex solutions), ``"clarabel"`` (the same sparse program by a
             direct sparse interior-point method; much faster beyond a few thousand states) or
@@ -271,7 +384,7 @@ def solve(
         ValidationError: bad shapes, probabilities, actions or options.
         SolverError: the solver did not report an optimal solution (``.status`` names it).
     """
-    fields, _ = _solve_any(
+    fields, _, _ = _solve_any(
         P,
         policy,
         weights=None,
@@ -279,9 +392,34 @@ def solve(
         lam=lam,
         eps=eps,
         theta_max=theta_max,
+        slack_penalty=slack_penalty,
+        margin_cap=margin_cap,
+        features=features,
+        state_weights=state_weights,
         solver=solver,
         options=options,
     )
+    return IRLResult(**fields)  # type: ignore[arg-type]
+
+
+def solve_prepared(problem: IRLProblem, P: object, **kwargs: object) -> IRLResult:
+    """:func:`solve` on ``problem = build_problem(P, policy)`` built once by the caller
+    (the settings search solves one problem under many settings); ``kwargs`` as for
+    :func:`solve`."""
+    options = {
+        "regularizer": "l1",
+        "lam": 1.0,
+        "eps": 0.01,
+        "theta_max": 1.0,
+        "slack_penalty": math.inf,
+        "margin_cap": math.inf,
+        "features": None,
+        "state_weights": None,
+        "solver": "highs",
+        "options": None,
+        **kwargs,
+    }
+    fields, _, _ = _solve_any(P, problem.policy, weights=None, problem=problem, **options)  # type: ignore[arg-type]
     return IRLResult(**fields)  # type: ignore[arg-type]
 
 
@@ -295,14 +433,19 @@ def solve_joint(
     lam: float = 1.0,
     eps: float = 0.01,
     theta_max: float = 1.0,
+    slack_penalty: float = math.inf,
+    margin_cap: float = math.inf,
+    features: object = None,
+    state_weights: object = None,
     solver: str = "highs",
     options: Mapping[str, object] | None = None,
 ) -> JointIRLResult:
     """Solve the joint multi-agent program, eq. 17, with fixed weights.
 
-    The combined reward is ``theta = sum_i w_i theta_i``; each component ``theta_i`` (``N,``)
-    is bounded by ``|theta_i^j| <= theta_max``, and the regulariser and the constraints of
-    eq. 18 apply to the combined ``theta`` on the joint MDP ``P``.
+    The combined reward is ``theta = sum_i c_i theta_i`` (``c = weights``); each component
+    ``theta_i = features @ w_i`` (``theta_i = w_i`` without features) is bounded by
+    ``|w_i^j| <= theta_max``; the regulariser (on ``w = sum_i c_i w_i``), the constraints or
+    penalties and the cap of :func:`solve` apply to the combined reward on the joint MDP ``P``.
 
     Args:
         weights: ``(M,)`` on the simplex; ``None`` means equal weights ``1/M`` (then
@@ -311,7 +454,7 @@ def solve_joint(
         Other arguments: as for :func:`solve`.
     """
     w = validate_weights(weights, n_components)
-    fields, comps = _solve_any(
+    fields, comps, comp_params = _solve_any(
         P,
         policy,
         weights=w,
@@ -319,7 +462,16 @@ def solve_joint(
         lam=lam,
         eps=eps,
         theta_max=theta_max,
+        slack_penalty=slack_penalty,
+        margin_cap=margin_cap,
+        features=features,
+        state_weights=state_weights,
         solver=solver,
         options=options,
     )
-    return JointIRLResult(**fields, components=comps, weights=w)  # type: ignore[arg-type]
+    return JointIRLResult(
+        **fields,  # type: ignore[arg-type]
+        components=comps,
+        weights=w,
+        component_weights=comp_params,
+    )
