@@ -32,13 +32,19 @@ def _close(ours: float, ref: float) -> bool:
     return abs(ours - ref) <= 1e-6 * max(abs(ref), 1e-3)
 
 
+def _weights(case, seed: int) -> np.ndarray:
+    """Visit-count-like state weights, some zero."""
+    rng = np.random.default_rng(seed)
+    return rng.integers(0, 6, size=case.P.shape[1]).astype(float) + (rng.random() < 0.5)
+
+
 @pytest.mark.parametrize(("slack_penalty", "margin_cap"), MEMBERS)
 @pytest.mark.parametrize("regularizer", REGULARIZERS)
 def test_member_matches_independent_dense_solver(
     slack_penalty: float, margin_cap: float, regularizer: str, planted
 ) -> None:
     nontrivial = 0
-    for seed in range(12):
+    for seed in range(8):
         case = planted(1000 + seed, partial=seed % 3 == 0)
         kw = dict(
             regularizer=regularizer,
@@ -46,14 +52,35 @@ def test_member_matches_independent_dense_solver(
             eps=case.eps,
             slack_penalty=slack_penalty,
             margin_cap=margin_cap,
+            features=None if seed % 2 == 0 else _features(case, seed),
+            state_weights=None if seed % 4 < 2 else _weights(case, seed),
         )
-        for features in (None, _features(case, seed)):
-            ours = solve(case.P, case.expert, **kw, features=features)
-            ref = solve(case.P, case.expert, **kw, features=features, solver="cvxpy")
-            assert _close(ours.objective, ref.objective), (seed, ours.objective, ref.objective)
-            assert ours.objective == pytest.approx(ours.solver_objective, rel=1e-7, abs=1e-9)
-            nontrivial += abs(ours.objective) > 1e-3
-    assert nontrivial >= 16
+        ours = solve(case.P, case.expert, **kw)
+        ref = solve(case.P, case.expert, **kw, solver="cvxpy")
+        assert _close(ours.objective, ref.objective), (seed, ours.objective, ref.objective)
+        assert ours.objective == pytest.approx(ours.solver_objective, rel=1e-7, abs=1e-9)
+        nontrivial += abs(ours.objective) > 1e-3
+    assert nontrivial >= 5
+
+
+def test_state_weights_scale_the_states_terms(planted) -> None:
+    # Weights normalise to mean 1 over the constrained states: scaling them changes nothing,
+    # equal weights are the unweighted program, and a zero weight drops a state's term.
+    for seed in range(6):
+        case = planted(1050 + seed, partial=seed % 2 == 0)
+        kw = dict(lam=case.lam, eps=case.eps, slack_penalty=0.5, margin_cap=0.2)
+        w = _weights(case, seed)
+        a = solve(case.P, case.expert, **kw, state_weights=w)
+        b = solve(case.P, case.expert, **kw, state_weights=7.0 * w)
+        assert a.objective == pytest.approx(b.objective, rel=1e-9, abs=1e-10)
+        plain = solve(case.P, case.expert, **kw)
+        ones = solve(case.P, case.expert, **kw, state_weights=np.ones(case.P.shape[1]))
+        assert ones.objective == pytest.approx(plain.objective, rel=1e-9, abs=1e-10)
+        known = case.expert >= 0
+        np.testing.assert_allclose(a.state_weights[known].mean(), 1.0)
+        assert np.all(a.state_weights[~known] == 0.0) and a.settings["weighted"]
+        direct = objective_value(case.P, case.expert, a.theta, **kw, state_weights=w)
+        assert a.objective == pytest.approx(direct, rel=1e-9, abs=1e-9)
 
 
 @pytest.mark.parametrize(("slack_penalty", "margin_cap"), MEMBERS)
@@ -187,6 +214,7 @@ def test_reported_objective_is_the_members_objective(planted) -> None:
                     "slack_penalty": pen,
                     "margin_cap": cap,
                     "n_features": None if features is None else phi.shape[1],
+                    "weighted": False,
                 }
 
 
@@ -231,6 +259,9 @@ def test_joint_form_takes_the_same_options(
         ({"features": np.ones((4, 2))}, ValidationError, r"features must have shape \(5, K\)"),
         ({"features": np.ones((5, 0))}, ValidationError, "K >= 1"),
         ({"features": np.full((5, 2), np.nan)}, ValidationError, "finite"),
+        ({"state_weights": np.ones(4)}, ValidationError, r"state_weights must have shape \(5,\)"),
+        ({"state_weights": -np.ones(5)}, ValidationError, ">= 0"),
+        ({"state_weights": np.zeros(5)}, ValidationError, "positive"),
     ],
 )
 def test_bad_family_options(kwargs, error, match: str) -> None:

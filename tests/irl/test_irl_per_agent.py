@@ -30,6 +30,16 @@ def test_results_equal_individual_solves(executor: str, planted) -> None:
         assert results[agent].objective == pytest.approx(alone.objective, rel=1e-9, abs=1e-12)
 
 
+def test_family_options_reach_every_agent(planted) -> None:
+    problems = _problems(planted, 3)
+    kw = dict(lam=1.0, slack_penalty=0.0, margin_cap=0.1)
+    results = solve_per_agent(problems, **kw)
+    for agent, (P, pol) in problems.items():
+        alone = solve(P, pol, **kw)
+        np.testing.assert_array_equal(results[agent].theta, alone.theta)
+        assert results[agent].settings == alone.settings and alone.margin_cap == 0.1
+
+
 @pytest.mark.parametrize("executor", ["serial", "process"])
 def test_a_failing_agent_is_named_and_the_others_kept(executor: str, planted) -> None:
     problems = _problems(planted, 4)

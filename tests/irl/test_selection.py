@@ -13,7 +13,13 @@ from mairl.comparison.demos import trajectories
 from mairl.comparison.mdps import gridworld
 from mairl.errors import ValidationError
 from mairl.irl import solve
-from mairl.irl.selection import DEFAULT_CANDIDATES, select_settings, time_blocks
+from mairl.irl.selection import (
+    DEFAULT_CANDIDATES,
+    choose,
+    select_settings,
+    solve_from_tuples,
+    time_blocks,
+)
 from mairl.mdp import estimate_transitions, expert_policy, policy_iteration
 from mairl.mdp.planning import optimal_action_sets
 
@@ -49,30 +55,54 @@ CANDS = [
 ]
 
 
-def test_score_is_the_tie_credited_held_out_accuracy() -> None:
-    # An independent transcription of the fold loop for the first candidate (no shift).
+@pytest.mark.parametrize("plan_on", ["held_out", "train", "all"])
+@pytest.mark.parametrize("weighting", [None, "sqrt_visits"])
+def test_score_is_the_tie_credited_held_out_accuracy(plan_on: str, weighting) -> None:
+    # An independent transcription of the fold loop for one candidate (no shift).
     _, both, flags = _grid_demos(0)
     s, a, s2 = both.as_tuple()
+    cand = {**CANDS[0], "state_weights": weighting}
     sel = select_settings(
-        s, a, s2, flags, n_states=25, n_actions=4, candidates=CANDS, seed=None, plan_on="train"
+        s, a, s2, flags, n_states=25, n_actions=4, candidates=[cand], seed=None, plan_on=plan_on
     )
     folds = 5
     labels = np.empty(s.size, dtype=int)
     for flag in (True, False):
         idx = np.flatnonzero(flags == flag)
         labels[idx] = np.arange(idx.size) * folds // idx.size
+    everything = estimate_transitions(s, a, s2, n_states=25, n_actions=4).P
     credit = 0.0
     for k in range(folds):
         train = labels != k
         test = (labels == k) & flags
         model = estimate_transitions(s[train], a[train], s2[train], n_states=25, n_actions=4)
+        block = estimate_transitions(
+            s[labels == k], a[labels == k], s2[labels == k], n_states=25, n_actions=4
+        )
         pi = expert_policy(s[train & flags], a[train & flags], n_states=25, n_actions=4)
-        theta = solve(model.P, pi, **CANDS[0]).theta
-        sets = optimal_action_sets(model.P, theta)
+        counts = np.bincount(s[train & flags], minlength=25)
+        weights = None if weighting is None else np.sqrt(counts)
+        theta = solve(model.P, pi, **CANDS[0], state_weights=weights).theta
+        planning = {"train": model.P, "held_out": block.P, "all": everything}[plan_on]
+        sets = optimal_action_sets(planning, theta)
         for state, action in zip(s[test], a[test], strict=True):
             credit += sets[state, action] / sets[state].sum()
     assert sel.scores[0]["score"] == pytest.approx(credit / flags.sum(), rel=1e-12)
-    assert sel.held_out == flags.sum() and sel.folds == folds
+    assert sel.held_out == flags.sum() and sel.folds == folds and sel.plan_on == plan_on
+
+
+def test_solve_from_tuples_solves_the_chosen_member_on_all_data() -> None:
+    _, both, flags = _grid_demos(6, n=800)
+    s, a, s2 = both.as_tuple()
+    cands = [{**CANDS[0], "state_weights": "sqrt_visits"}, CANDS[2]]
+    res, sel = solve_from_tuples(s, a, s2, flags, n_states=25, n_actions=4, candidates=cands)
+    assert sel.settings == cands[0]  # the flat candidate cannot win
+    model = estimate_transitions(s, a, s2, n_states=25, n_actions=4)
+    pi = expert_policy(s[flags], a[flags], n_states=25, n_actions=4)
+    weights = np.sqrt(np.bincount(s[flags], minlength=25))
+    direct = solve(model.P, pi, **CANDS[0], state_weights=weights)
+    np.testing.assert_array_equal(res.theta, direct.theta)
+    np.testing.assert_allclose(sel.visit_counts[0], np.bincount(s[flags], minlength=25))
 
 
 def test_a_flat_reward_scores_chance_and_loses() -> None:
@@ -81,8 +111,10 @@ def test_a_flat_reward_scores_chance_and_loses() -> None:
     flat = sel.scores[2]
     assert flat["score"] == pytest.approx(0.25, abs=1e-12)
     assert all(f == pytest.approx(0.25) for f in flat["fold_scores"])
-    scores = [r["score"] for r in sel.scores]
-    assert sel.settings == CANDS[int(np.argmax(scores))] and max(scores) > 0.5
+    scores = np.array([r["score"] for r in sel.scores])
+    folds = np.array([r["fold_scores"] for r in sel.scores])
+    assert sel.settings == CANDS[choose(scores, folds)] and max(scores) > 0.5
+    assert sel.rule == "one_se" and sel.settings != CANDS[2]
     assert sel.feature_set == "table" and sel.features is None
 
 
@@ -126,6 +158,18 @@ def test_feature_sets_are_crossed_with_candidates() -> None:
     assert kw["features"] is None or kw["features"].shape == (25, 25)
 
 
+def test_one_standard_error_rule() -> None:
+    folds = np.array([[0.80, 0.84, 0.82], [0.83, 0.85, 0.84], [0.5, 0.5, 0.5]])
+    scores = folds.mean(axis=1)  # 0.82, 0.84, 0.50; the best's SE is 0.01 / sqrt(3)
+    assert choose(scores, folds, rule="best") == 1
+    assert choose(scores, folds) == 1  # 0.82 < 0.84 - 0.0058
+    wider = np.array([[0.80, 0.84, 0.82], [0.78, 0.90, 0.84], [0.5, 0.5, 0.5]])
+    assert choose(wider.mean(axis=1), wider) == 0  # within 0.06 / sqrt(3) of the best
+    assert choose(np.array([0.3, 0.3]), np.array([[0.3, 0.3], [0.3, 0.3]])) == 0
+    with pytest.raises(ValidationError, match="rule"):
+        choose(scores, folds, rule="vote")
+
+
 def test_default_candidates_include_the_paper_program() -> None:
     assert any(
         c["slack_penalty"] == math.inf and c["margin_cap"] == math.inf for c in DEFAULT_CANDIDATES
@@ -141,6 +185,9 @@ def test_default_candidates_include_the_paper_program() -> None:
         ({"candidates": [{"lam": 1.0, "colour": 2}]}, "unknown keys"),
         ({"candidates": []}, "empty"),
         ({"groups": np.zeros(3)}, "groups"),
+        ({"plan_on": "future"}, "plan_on"),
+        ({"rule": "vote"}, "rule"),
+        ({"candidates": [{"lam": 1.0, "state_weights": "often"}]}, "state_weights"),
     ],
 )
 def test_bad_selection_inputs(kwargs, match: str) -> None:

@@ -17,10 +17,12 @@ def add_bench_parser(subparsers: argparse._SubParsersAction) -> argparse.Argumen
         "irl",
         help="IRL methods on MDPs with known rewards: policy match, gain gap, time",
         description=(
-            "Compare the average-reward LP with the discounted LP (Ng & Russell), maximum "
-            "causal entropy IRL and behaviour cloning on grid worlds, objectworld, Garnets "
-            "and a multi-agent MDP, and recover planted agent weights. Prints markdown "
-            "tables; with --out also writes results.json and gain_gap.png."
+            "Compare the paper's average-reward LP and the recommended average-reward IRL "
+            "(settings chosen by cross-validation) with the discounted LP (Ng & Russell), "
+            "maximum causal entropy IRL and behaviour cloning on grid worlds, objectworld, "
+            "Garnets and a multi-agent MDP, on a transfer task (learn under one dynamics, "
+            "act under another), and recover planted agent weights. Prints markdown tables; "
+            "with --out also writes results.json and gain_gap.png."
         ),
     )
     irl.add_argument("--quick", action="store_true", help="small MDPs, a few seconds")

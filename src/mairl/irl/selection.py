@@ -15,7 +15,13 @@ ask for a reward that explains new demonstrations under an independent estimate 
 dynamics: a reward that only works because of the training model's estimation errors
 (e.g. a reward placed where the training model cannot reach, but the world can) loses.
 ``plan_on="train"`` plans under the training model instead, ``"all"`` under the model of
-every tuple. The score asks nothing of the true reward. See docs/guide/irl.md.
+every tuple. The score asks nothing of the true reward.
+
+The choice (``rule="one_se"``, the one-standard-error rule): the first candidate, in the
+order given, whose score is at least the best score minus one standard error of the best
+candidate's fold scores. Held-out accuracies of good candidates often differ by less than
+their noise; the rule then keeps the candidate listed first (the preferred default) rather
+than follow the noise. ``rule="best"`` takes the highest score. See docs/guide/irl.md.
 """
 
 from __future__ import annotations
@@ -50,9 +56,9 @@ VISITS = "visits"
 SQRT_VISITS = "sqrt_visits"
 WEIGHTINGS = (None, VISITS, SQRT_VISITS)
 
-# The recommended default (docs/guide/irl.md): the two loss shapes without a sign
-# constraint (summed smallest margins; margins capped at 0.1) with equal or square-root
-# visit weights, at lam 1, and the paper's program. The first candidate wins ties.
+# The recommended default (docs/guide/irl.md), in order of preference: the two loss shapes
+# without a sign constraint (summed smallest margins; margins capped at 0.1) with equal or
+# square-root visit weights, at lam 1, and the paper's program.
 DEFAULT_CANDIDATES: tuple[dict[str, object], ...] = (
     {"regularizer": "l1", "lam": 1.0, "slack_penalty": 0.0, "margin_cap": math.inf},
     {
@@ -83,6 +89,23 @@ SETTING_KEYS = (
     "state_weights",
 )
 PLAN_MODELS = ("held_out", "train", "all")
+RULES = ("one_se", "best")
+
+
+def choose(scores: np.ndarray, fold_scores: np.ndarray, *, rule: str = "one_se") -> int:
+    """Index of the chosen candidate from ``scores`` ``(C,)`` and ``fold_scores`` ``(C, F)``.
+
+    ``"best"``: the first highest score. ``"one_se"``: the first candidate whose score is
+    at least ``max(scores) - sd(fold_scores[best]) / sqrt(F)`` (sample standard deviation).
+    """
+    if rule not in RULES:
+        raise ValidationError(f"rule must be one of {RULES}; got {rule!r}")
+    best = int(np.argmax(scores))
+    if rule == "best":
+        return best
+    folds = fold_scores.shape[1]
+    se = float(np.std(fold_scores[best], ddof=1)) / np.sqrt(folds) if folds > 1 else 0.0
+    return int(np.flatnonzero(scores >= scores[best] - se)[0])
 
 
 def visit_weights(weighting: object, counts: np.ndarray) -> np.ndarray | None:
@@ -111,7 +134,7 @@ class SettingsSelection:
             ``1 / k``), ``"fold_scores"``, ``"failures"`` (solver failures, scored 0) and
             ``"seconds"``.
         folds, held_out: the number of folds and of held-out expert tuples scored.
-        seed, plan_on: the options used.
+        seed, plan_on, rule: the options used.
         visit_counts: ``(G, N)`` expert tuples per state over all the data, per group
             (``G = 1`` without groups).
     """
@@ -124,6 +147,7 @@ class SettingsSelection:
     held_out: int
     seed: int | None
     plan_on: str
+    rule: str
     visit_counts: np.ndarray
 
     def solve_kwargs(self, group: int = 0) -> dict[str, object]:
@@ -198,6 +222,7 @@ def _check_inputs(
     n_actions: int,
     folds: object,
     plan_on: object,
+    rule: object = "one_se",
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     s, a, s2 = validate_tuples(states, actions, next_states, n_states=n_states, n_actions=n_actions)
     flags = np.ones(s.size, dtype=bool) if expert is None else np.asarray(expert)
@@ -216,6 +241,8 @@ def _check_inputs(
         raise ValidationError(f"folds must be an integer >= 2; got {folds!r}")
     if plan_on not in PLAN_MODELS:
         raise ValidationError(f"plan_on must be one of {PLAN_MODELS}; got {plan_on!r}")
+    if rule not in RULES:
+        raise ValidationError(f"rule must be one of {RULES}; got {rule!r}")
     return s, a, s2, flags, grp
 
 
@@ -233,6 +260,7 @@ def select_settings(
     seed: int | None = 0,
     groups: object = None,
     plan_on: str = "held_out",
+    rule: str = "one_se",
     prior: float = 0.0,
     unseen: str = "pool",
     solver: str = "highs",
@@ -249,7 +277,7 @@ def select_settings(
             candidate is tried with every feature set.
         candidates: options of :func:`mairl.irl.solve` to compare (keys among
             :data:`SETTING_KEYS`; ``state_weights`` a name from :data:`WEIGHTINGS`);
-            default :data:`DEFAULT_CANDIDATES`. Earlier candidates win ties.
+            default :data:`DEFAULT_CANDIDATES`, in order of preference (see ``rule``).
         folds: number of contiguous time blocks, ``>= 2``.
         seed: where the block boundaries start (a cyclic shift drawn from
             ``np.random.default_rng(seed)``; ``None``: no shift).
@@ -258,6 +286,8 @@ def select_settings(
             held-out predictions are pooled. ``None``: one MDP.
         plan_on: the model the learned reward is planned under for scoring:
             ``"held_out"`` (the held-out block's tuples; default), ``"train"`` or ``"all"``.
+        rule: ``"one_se"`` (default: the first candidate within one standard error of the
+            best score) or ``"best"`` (the highest score); see :func:`choose`.
         prior, unseen: the model estimates' options (:func:`mairl.mdp.estimate_transitions`).
         solver: the backend of :func:`mairl.irl.solve`.
 
@@ -272,7 +302,7 @@ def select_settings(
 
     s, a, s2, flags, grp = _check_inputs(
         states, actions, next_states, expert, groups, n_states=n_states,
-        n_actions=n_actions, folds=folds, plan_on=plan_on,
+        n_actions=n_actions, folds=folds, plan_on=plan_on, rule=rule,
     )  # fmt: skip
     cands = _candidates(candidates)
     sets = _feature_sets(features)
@@ -332,18 +362,19 @@ def select_settings(
                 seconds[c] += time.perf_counter() - started
 
     score = credit.sum(axis=1) / counted.sum()
+    fold_scores = credit / counted
     table = [
         {
             **cand,
             "features": name,
             "score": float(score[c]),
-            "fold_scores": (credit[c] / counted).tolist(),
+            "fold_scores": fold_scores[c].tolist(),
             "failures": int(failures[c]),
             "seconds": float(seconds[c]),
         }
         for c, (cand, (name, _)) in enumerate(cells)
     ]
-    best_cand, (best_name, best_phi) = cells[int(np.argmax(score))]  # first maximum
+    best_cand, (best_name, best_phi) = cells[choose(score, fold_scores, rule=rule)]
     chosen_phi = None
     if best_phi is not None:
         dense = best_phi.toarray() if hasattr(best_phi, "toarray") else best_phi
@@ -360,6 +391,7 @@ def select_settings(
         held_out=int(counted.sum()),
         seed=seed,
         plan_on=str(plan_on),
+        rule=str(rule),
         visit_counts=counts,
     )
 
@@ -372,35 +404,30 @@ def solve_from_tuples(
     *,
     n_states: int,
     n_actions: int,
-    features: object = None,
-    candidates: Sequence[Mapping[str, object]] | None = None,
-    folds: int = 5,
-    seed: int | None = 0,
-    plan_on: str = "held_out",
-    prior: float = 0.0,
-    unseen: str = "pool",
-    solver: str = "highs",
+    **options: object,
 ) -> tuple[IRLResult, SettingsSelection]:
-    """The recommended way from tuples to a reward: :func:`select_settings`, then
-    :func:`mairl.irl.solve` with the chosen settings on the model of every tuple and the
-    expert policy of every expert tuple. Arguments as for :func:`select_settings`.
+    """The recommended way from tuples to a reward: :func:`select_settings` (``options`` are
+    its keyword options), then :func:`mairl.irl.solve` with the chosen settings on the model
+    of every tuple and the expert policy of every expert tuple (one MDP: no ``groups``).
 
     Returns ``(result, selection)``.
     """
     from mairl.irl.solve import solve
 
+    if "groups" in options:
+        raise ValidationError("solve_from_tuples solves one MDP; call select_settings per group")
     selection = select_settings(
-        states, actions, next_states, expert, n_states=n_states, n_actions=n_actions,
-        features=features, candidates=candidates, folds=folds, seed=seed, plan_on=plan_on,
-        prior=prior, unseen=unseen, solver=solver,
-    )  # fmt: skip
+        states, actions, next_states, expert, n_states=n_states, n_actions=n_actions, **options
+    )
     s, a, s2, flags, _ = _check_inputs(
         states, actions, next_states, expert, None, n_states=n_states, n_actions=n_actions,
-        folds=folds, plan_on=plan_on,
+        folds=selection.folds, plan_on=selection.plan_on,
     )  # fmt: skip
     model = estimate_transitions(
-        s, a, s2, n_states=n_states, n_actions=n_actions, prior=prior, unseen=unseen
-    )
+        s, a, s2, n_states=n_states, n_actions=n_actions,
+        prior=float(options.get("prior", 0.0)), unseen=str(options.get("unseen", "pool")),
+    )  # fmt: skip
     policy = expert_policy(s[flags], a[flags], n_states=n_states, n_actions=n_actions)
+    solver = str(options.get("solver", "highs"))
     result = solve(model.P, policy, **selection.solve_kwargs(), solver=solver)
     return result, selection
