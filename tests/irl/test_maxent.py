@@ -8,6 +8,7 @@ import pytest
 import scipy.sparse as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from mairl.metrics import gain_gap
 
 from mairl.comparison.baselines import maxent_irl
 from mairl.comparison.demos import make_demo_data
@@ -17,7 +18,6 @@ from mairl.irl import PerAgentSolveError, maxent_value_and_grad, solve_maxent, s
 from mairl.mdp import policy_iteration, random_mdp
 from mairl.mdp.planning import plan_policy
 from mairl.mdp.soft_average_reward import soft_policy_iteration
-from mairl.metrics import gain_gap
 
 
 def sparse(P: np.ndarray) -> list[sp.csr_matrix]:
