@@ -15,7 +15,7 @@ asking for a fixed phase sequence every ``delta_time`` seconds:
 - ``raw-control``: the same plus reading the lane counts the env reads;
 - ``env``: :class:`mairl.envs.sumo.SumoTrafficEnv` (yellow, min green, codec, infos).
 
-Delay: the SUMO reproduction (:mod:`mairl.experiments.sumo_reproduce`: expert decision
+Delay: the SUMO reproduction (:mod:`mairl.experiments.reproduce` on SUMO: expert decision
 lists, the IRL learner acting by Boltzmann and greedily, H-learning on the true reward,
 fixed-time, actuated, max-pressure) on grid2x2, grid4x4 and cologne8, 1800 s horizons.
 """
@@ -150,16 +150,25 @@ def overhead(horizon: int, repeats: int, delta_time: int = 5) -> dict[str, float
 
 
 def delays(name: str, *, quick: bool, horizon: int, seeds: int, executor: str) -> dict:
-    """The SUMO reproduction (``mairl reproduce --backend sumo``) on one scenario."""
-    from mairl.experiments.sumo_reproduce import SumoReproduceConfig, format_table, run
+    """The SUMO reproduction (``mairl reproduce --simulator sumo``) on one scenario."""
+    from mairl.evaluation.compare import format_comparison
+    from mairl.experiments.reproduce import ReproduceConfig, run
 
-    cfg = SumoReproduceConfig.preset(quick=quick, scenario=name, horizon=horizon, seeds=seeds,
-                                     executor=executor)  # fmt: skip
+    cfg = ReproduceConfig.preset(quick=quick, simulator="sumo", scenario=name, seeds=seeds,
+                                 executor=executor, demo_seconds=horizon or None,
+                                 eval_seconds=horizon or None,
+                                 pretrain_seconds=horizon or None)  # fmt: skip
     t0 = time.perf_counter()
     results = run(cfg)
-    print(format_table(results, measures=("delay", "queue", "throughput")), flush=True)
+    print(format_comparison(results["fig4"]), flush=True)
     return {
-        "evaluation": results["evaluation"],
+        "fig4": {k: v for k, v in results["fig4"].items() if k != "controllers"}
+        | {
+            "controllers": {
+                n: {k: v for k, v in c.items() if not k.startswith("series")}
+                for n, c in results["fig4"]["controllers"].items()
+            }
+        },
         "comparisons": results["comparisons"],
         "fig3": results["fig3"],
         "config": results["config"],

@@ -190,7 +190,7 @@ class BuiltinGrid(Simulator):
 
     def describe(self) -> dict[str, Any]:
         return {"name": self.name, "grid": f"{self.grid[0]}x{self.grid[1]}",
-                "options": dict(self.options), "step_seconds": 1}  # fmt: skip
+                "options": dict(self.options), "step_seconds": self.step_seconds}  # fmt: skip
 
     def label(self) -> str:
         return f"builtin {self.grid[0]}x{self.grid[1]}"

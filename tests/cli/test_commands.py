@@ -184,7 +184,8 @@ def test_reproduce_other_grid_and_config(tmp_path):
     assert results["config"]["grid"] == "1x2"
     assert results["fig3"]["examples"] == [100, 200]
     assert results["fig3"]["agents"] == ["S1", "S2"]
-    assert results["fig4"]["steps"] == 40 and results["fig4"]["n_seeds"] == 2
+    assert results["fig4"]["seconds"] == 40 and results["fig4"]["n_seeds"] == 2
+    assert results["fig4"]["steps"] == 40 // results["simulator"]["step_seconds"]
 
 
 def test_irl_on_a_user_log_with_other_sizes(tmp_path, capsys):

@@ -61,8 +61,11 @@ def test_results_schema(quick_run):
     np.testing.assert_allclose(np.mean(fig3["match_per_seed"], axis=0), fig3["match_mean"])
     fig4 = results["fig4"]
     assert list(fig4["controllers"]) == [
-        "expert", "learner", "learner-greedy", "fixed-time", "max-pressure", "true-reward",
+        "expert", "expert-1s", "learner", "learner-greedy", "learner-paper", "fixed-time",
+        "max-pressure", "true-reward",
     ]  # fmt: skip
+    assert cfg["program"] == "recommended" and cfg["decision_interval"] == 5
+    assert results["simulator"]["step_seconds"] == 5
     for c in fig4["controllers"].values():
         lo, hi = c["waiting_ci"]
         assert lo <= c["waiting_mean"] <= hi
@@ -139,6 +142,35 @@ def test_config_presets_and_validation():
         run(ReproduceConfig.preset(examples=(700,), demo_seconds=600))
     sumo = ReproduceConfig.preset(simulator="sumo", quick=True)
     assert (sumo.demo_episodes, sumo.train_episodes, sumo.examples) == (2, 1, None)
+    assert full.make_simulator().step_seconds == 5 and full.learner_start == "plan"
+    irl = full.irl_options(full.make_simulator())
+    assert irl["margin_cap"] == 0.05 and irl["slack_penalty"] == 0.0
+    assert irl["features"]["S1"].shape == (81, 12) and irl["structures"] is not None
+    paper = ReproduceConfig.preset(program="paper")
+    assert paper.make_simulator().step_seconds == 1 and paper.learner_start == "replay"
+    irl = paper.irl_options(paper.make_simulator())
+    assert irl["features"] is None and irl["structures"] is None
+    assert irl["margin_cap"] == irl["slack_penalty"] == float("inf")
+    # an interval given with the simulator's options wins over the preset's
+    given = ReproduceConfig.preset(env_options={"decision_interval": 3})
+    assert given.make_simulator().step_seconds == 3
+    with pytest.raises(ValueError, match="program must be one of"):
+        ReproduceConfig.preset(program="mine")
+
+
+def test_one_second_run_in_coarse_steps_keeps_vehicles_and_time():
+    """The expert deciding every second, reported in 5-s steps: the same mean waiting and
+    the same vehicles out over the run (the coarse steps average and sum the seconds)."""
+    from mairl.evaluation.rollout import run as run_sim
+    from mairl.experiments.reproduce import _coarsen
+
+    sim = ReproduceConfig.preset(program="paper").make_simulator()
+    record = run_sim(sim, sim.expert(), seed=3, seconds=200)
+    coarse = _coarsen(record, 5)
+    assert coarse.waiting.shape == (40,) and coarse.agent_waiting.shape == (40, 4)
+    assert np.isclose(coarse.waiting.mean(), record.waiting.mean())
+    assert np.isclose(coarse.throughput.sum(), record.throughput.sum())
+    assert np.isclose(coarse.in_network.mean(), record.in_network.mean())
 
 
 def test_without_matplotlib_the_report_is_still_written(tmp_path, monkeypatch, capsys):

@@ -40,7 +40,7 @@ def _walk(got, want, path="results"):
 @pytest.mark.slow
 def test_reproduction_equals_the_stored_run():
     want = json.loads(STORED.read_text())
-    config = ReproduceConfig.preset()
+    config = ReproduceConfig.preset(program="paper")
     got = run(config)
     got = json.loads(json.dumps({k: v for k, v in got.items() if not k.startswith("_")}))
     # the configuration's names changed with the one pipeline (durations in seconds, the

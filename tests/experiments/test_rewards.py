@@ -105,3 +105,32 @@ def test_factored_models_per_agent():
     )
     with pytest.raises(ValueError, match="describe 9 states and 2 actions"):
         learn_rewards(demos, structures=bad)
+
+
+def test_program_family_options_reach_each_agents_solve():
+    """Features, capped soft margins and visit weights: per agent the same objective as a
+    direct ``solve`` with that agent's features and its expert visit counts' square root."""
+    from mairl.irl.selection import visit_weights
+    from mairl.mdp.planning import plan_policy
+
+    demos, _ = _demos(seed=3)
+    rng = np.random.default_rng(0)
+    features = {"S1": rng.normal(size=(9, 4)), "S2": np.eye(9)[:, :5]}
+    options = {"lam": 0.2, "slack_penalty": 0.5, "margin_cap": 0.05}
+    rewards = learn_rewards(demos, features=features, state_weights="sqrt_visits",
+                            plan=True, prefer_expert=True, **options)  # fmt: skip
+    assert rewards.meta["features"] == {"S1": 4, "S2": 5}
+    assert rewards.meta["margin_cap"] == 0.05 and rewards.meta["state_weights"] == "sqrt_visits"
+    for k, agent in enumerate(rewards.agents):
+        s, a, s2 = demos.tuples(agent)
+        P = estimate_transitions(s, a, s2, n_states=9, n_actions=3).P
+        es, _, _ = demos.tuples(agent, source="expert")
+        weights = visit_weights("sqrt_visits", np.bincount(es, minlength=9))
+        direct = solve(P, rewards.expert_policy[k], features=features[agent],
+                       state_weights=weights, **options)  # fmt: skip
+        assert rewards.objective[k] == pytest.approx(direct.objective, rel=1e-6, abs=1e-8)
+        np.testing.assert_allclose(rewards.theta[k], direct.theta, atol=1e-7)
+        want, _ = plan_policy(P, direct.theta, prefer=rewards.expert_policy[k])
+        np.testing.assert_array_equal(rewards.planned_policy[k], want)
+    with pytest.raises(ValueError, match="features lack agents"):
+        learn_rewards(demos, features={"S1": features["S1"]})

@@ -32,6 +32,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_common(p)
     add_simulator(p)
     p.add_argument("--quick", action="store_true", help="small budgets (seconds, for a check)")
+    p.add_argument("--program", choices=("recommended", "paper"), default="recommended",
+                   help="recommended: decisions every 5 s, capped margins, level features, "
+                   "factored models, a planned learner (default); paper: the paper's exact "
+                   "settings (decisions every second, eq. 18, a replayed learner)")  # fmt: skip
     opt(p, "--out", None, "mairl-out", "output folder", metavar="DIR")
     # None: the preset's value (the simulator's settings, or --quick)
     opt(p, "--seeds", positive_int, None, "number of seeds (default 5; quick 3 / 2)")
@@ -72,7 +76,8 @@ def run(args: argparse.Namespace) -> int:
     place = ({"grid": sim.grid, "green_time": sim.green_time, "min_green": sim.min_green}
              if sim.name == "builtin" else {"scenario": sim.scenario})  # fmt: skip
     config = ReproduceConfig.preset(
-        quick=args.quick, simulator=sim.name, env_options=dict(sim.options), seed=args.seed,
+        quick=args.quick, simulator=sim.name, program=args.program,
+        env_options=dict(sim.options), seed=args.seed,
         **place, **overrides,
     )  # fmt: skip
     with executor_session(args):

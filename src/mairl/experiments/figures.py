@@ -80,12 +80,14 @@ def fig3_section(
     irl_options: Mapping[str, Any],
     tick: Callable[[], None] | None = None,
     keep: int | None = None,
+    keep_all_models: bool = False,
 ) -> tuple[dict[str, Any], list[LearnedRewards]]:
     """Policy match vs number of examples (L1 rewards) for every seed.
 
     Returns the section and, per seed, the rewards learned from ``keep`` examples
     (default the largest count), reused by Figures 2 and 4 (with their models for the
-    first seed only: the others' are not read again, and weigh 215 MB on a 32 x 32 grid).
+    first seed only, or for every seed with ``keep_all_models``, as a learner planning on
+    them needs: otherwise they are not read again, and weigh 215 MB on a 32 x 32 grid).
     """
     from mairl.irl.tasks import warm_greedy_tables
     from mairl.parallel import Executor, get_executor
@@ -105,7 +107,7 @@ def fig3_section(
         for n in examples:
             # planned on the workers; only seed 0's kept models are read again (saved)
             rewards = learn_rewards(demos, regularizer="l1", examples=n, plan=True,
-                                    keep_models=n == keep and k_seed == 0,
+                                    keep_models=n == keep and (k_seed == 0 or keep_all_models),
                                     **irl_options)  # fmt: skip
             policies = rewards.planned_policy
             conv = rewards.meta["planned_converged_share"]
@@ -212,6 +214,8 @@ def fig4_comparisons(fig4: Mapping[str, Any], *, fraction: float = 0.1) -> dict[
     pairs = {
         "expert": "learner_vs_expert", "fixed-time": "learner_vs_fixed_time",
         "max-pressure": "learner_vs_max_pressure", "true-reward": "learner_vs_true_reward",
+        "expert-1s": "learner_vs_expert_every_second",
+        "learner-paper": "learner_vs_paper_program_learner",
     }  # fmt: skip
     for name, key in pairs.items():
         if name in ctrl:

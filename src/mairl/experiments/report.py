@@ -193,6 +193,8 @@ def _fig4_findings(fig4: Mapping[str, Any], comparisons: Mapping[str, Any]) -> l
         ("learner_vs_fixed_time", "fixed-time"),
         ("learner_vs_max_pressure", "max-pressure"),
         ("learner_vs_true_reward", "H-learning on the true reward"),
+        ("learner_vs_expert_every_second", "the expert deciding every second"),
+        ("learner_vs_paper_program_learner", "the learner on the paper's program"),
     ):
         c = comparisons.get(key)
         if c is not None:
@@ -255,6 +257,7 @@ def _method(results: Mapping[str, Any]) -> list[str]:
     learner = (
         "learning online" if cfg.get("learn_during_evaluation", True) else
         f"trained online for {cfg.get('train_episodes')} runs, then acting without learning"
+        if cfg.get("train_episodes") else "acting without learning"
     )  # fmt: skip
     acting = cfg.get("act_temperature") or cfg["temperature"]
     baselines = (
@@ -269,15 +272,15 @@ def _method(results: Mapping[str, Any]) -> list[str]:
         f"every {step} s); each agent's action is replaced by a random one with "
         f"probability {cfg['epsilon']} (those rows are `exploration`, used only for the "
         "transition model).",
-        f"- IRL: eq. 18 per agent, lambda {cfg['lam']}, eps {cfg['eps']}, theta_max "
-        f"{cfg['theta_max']}; Figure 3 uses L1 and the first n tuples per agent; the learner's "
-        "policy is the optimal policy of the learned reward under the estimated model, compared "
-        "with the decision list in every state the expert visited.",
+        f"- IRL: {_program(cfg)} per agent, lambda {cfg['lam']}, eps {cfg['eps']}, "
+        f"theta_max {cfg['theta_max']}; Figure 3 uses L1 and the first n tuples per agent; the "
+        "learner's policy is the optimal policy of the learned reward under the estimated "
+        "model, compared with the decision list in every state the expert visited.",
         f"- Figure 4: {cfg['eval_seconds']:,} s on evaluation seeds "
         f"{seeds.get('evaluation', '?')}, vehicles waiting averaged over {cfg['window']}-s "
         f"windows. Learner: vector H-learning (one H-learner per signal, equal weights) on the L1 "
         f"rewards from {n_max:,} tuples, Boltzmann selection at temperature {acting}, "
-        f"warm-started from its demonstrations, {learner}. "
+        f"{_start(cfg)}, {learner}. "
         f"H-learning on the true reward (minus queued vehicles / {cfg['reward_scale']}) is "
         f"pre-trained for {cfg.get('pretrain_episodes', 1)} x {cfg['pretrain_seconds']:,} s. "
         f"{baselines}",
@@ -285,6 +288,26 @@ def _method(results: Mapping[str, Any]) -> list[str]:
         "paired by seed (all controllers see the same demand). 'Zero rewards' counts states with "
         "|theta| <= 1e-6.",
     ]
+
+
+def _program(cfg: Mapping[str, Any]) -> str:
+    """The IRL program the run used, in words."""
+    if cfg.get("program", "paper") == "paper":
+        return "eq. 18 (the paper's program: hard constraints, a table reward, tabular models)"
+    return (
+        f"the recommended member of eq. 18's family (margins without a sign constraint, each "
+        f"counted up to {cfg.get('margin_cap')}; "
+        + ("a reward linear in one-hot phase levels" if cfg.get("reward_features") else
+           "a table reward")
+        + ("; factored models" if cfg.get("factored") else "; tabular models")
+        + ")"
+    )  # fmt: skip
+
+
+def _start(cfg: Mapping[str, Any]) -> str:
+    if cfg.get("learner_start", "replay") == "plan":
+        return "starting from the values planned on the IRL model (its model kept)"
+    return "warm-started by replaying its demonstrations"
 
 
 def _table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:

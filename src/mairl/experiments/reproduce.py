@@ -67,9 +67,24 @@ from mairl.errors import ValidationError
 
 SCHEMA = "mairl.reproduce/2"
 FIG4_ORDER = ("expert", "learner", "learner-greedy", "fixed-time", "max-pressure", "true-reward")
+# the recommended built-in run also shows the experts deciding every second (the paper's
+# setting) and the learner on the paper's exact program
+BUILTIN_ORDER = ("expert", "expert-1s", "learner", "learner-greedy", "learner-paper",
+                 "fixed-time", "max-pressure", "true-reward")  # fmt: skip
+PROGRAMS = ("recommended", "paper")
+# The recommended program (docs/guide/irl.md, "the traffic study"): no sign constraint on
+# the margins, each counted up to 0.05, a reward linear in one-hot phase levels, on the
+# factored model. The paper's: hard constraints, a table reward, the tabular model.
+PROGRAM_SETTINGS = {
+    "recommended": {"slack_penalty": 0.0, "margin_cap": 0.05, "reward_features": True,
+                    "factored": True},
+    "paper": {"slack_penalty": float("inf"), "margin_cap": float("inf"),
+              "reward_features": False, "factored": False},
+}  # fmt: skip
 SUMO_ORDER = ("expert", "learner", "learner-greedy", "true-reward", "fixed-time", "actuated",
               "max-pressure")  # fmt: skip
-LEARNERS = ("learner", "learner-greedy", "true-reward")
+LEARNERS = ("learner", "learner-greedy", "learner-paper", "true-reward")
+LEARNER_STARTS = ("plan", "replay")
 GREEDY_TIES = ("lowest", "random", "policy")
 
 
@@ -110,6 +125,13 @@ class ReproduceConfig:
     min_green: int = 5
     controllers: tuple[str, ...] = FIG4_ORDER
     executor: str = "serial"
+    program: str = "paper"
+    decision_interval: int | None = None
+    slack_penalty: float = float("inf")
+    margin_cap: float = float("inf")
+    reward_features: bool = False
+    factored: bool = False
+    learner_start: str = "replay"
 
     @staticmethod
     def option_names() -> tuple[str, ...]:
@@ -120,12 +142,31 @@ class ReproduceConfig:
 
     @classmethod
     def preset(
-        cls, *, quick: bool = False, simulator: str = "builtin", **overrides: Any
+        cls,
+        *,
+        quick: bool = False,
+        simulator: str = "builtin",
+        program: str = "recommended",
+        **overrides: Any,
     ) -> ReproduceConfig:
-        """The paper's settings on the built-in grid, or the SUMO study's on a scenario
-        (8 demonstration runs per seed, 4 training runs, the scenario's hour), or small
-        budgets with ``quick``; then ``overrides`` (None values are ignored)."""
-        base: dict[str, Any] = {"quick": quick, "simulator": simulator}
+        """The recommended settings, or with ``program="paper"`` the paper's exact ones, on
+        the built-in grid; the SUMO study's on a scenario (8 demonstration runs per seed, 4
+        training runs, the scenario's hour); small budgets with ``quick``; then
+        ``overrides`` (None values are ignored).
+
+        Recommended on the built-in grid: decisions every 5 s, the recommended program
+        (:data:`PROGRAM_SETTINGS`), the learner starting from the values planned on the IRL
+        model and acting on them (Boltzmann at temperature 0.1, not learning on during the
+        evaluation), greedy ties to the expert's action. The paper's: decisions every
+        second, its program, a learner replaying the demonstrations and learning on."""
+        if program not in PROGRAMS:
+            raise ValidationError(f"program must be one of {PROGRAMS}; got {program!r}")
+        base: dict[str, Any] = {"quick": quick, "simulator": simulator, "program": program,
+                                **PROGRAM_SETTINGS[program]}  # fmt: skip
+        if program == "recommended" and simulator != "sumo":
+            base.update(decision_interval=5, learner_start="plan", act_temperature=0.1,
+                        learn_during_evaluation=False, greedy_ties="policy",
+                        controllers=BUILTIN_ORDER)  # fmt: skip
         if simulator == "sumo":
             base.update(demo_episodes=8, examples=None, epsilon=0.3, eval_seconds=None,
                         temperature=0.05, act_temperature=0.005, train_episodes=4,
@@ -171,20 +212,55 @@ class ReproduceConfig:
                 f"seeds x demo_episodes must be <= 1000 (the demonstration runs' seeds stay "
                 f"below the evaluation seeds); got {self.seeds} x {self.demo_episodes}"
             )
+        if self.program not in PROGRAMS:
+            raise ValidationError(f"program must be one of {PROGRAMS}; got {self.program!r}")
+        if self.learner_start not in LEARNER_STARTS:
+            raise ValidationError(
+                f"learner_start must be one of {LEARNER_STARTS}; got {self.learner_start!r}"
+            )
+        if self.decision_interval is not None and self.decision_interval < 1:
+            raise ValidationError(
+                f"decision_interval must be >= 1 second; got {self.decision_interval}"
+            )
+        if not self.margin_cap > 0 or not self.slack_penalty >= 0:
+            raise ValidationError(
+                f"margin_cap must be > 0 and slack_penalty >= 0; got {self.margin_cap}, "
+                f"{self.slack_penalty}"
+            )
         if not self.controllers or len(set(self.controllers)) != len(self.controllers):
             raise ValidationError(f"controllers must be distinct names; got {self.controllers}")
         return self
 
-    def make_simulator(self) -> Any:
+    def make_simulator(self, *, decision_interval: int | None = None) -> Any:
+        """The simulator; ``decision_interval`` replaces the configured one (built-in)."""
         from mairl.simulators import make_simulator
 
+        options = dict(self.env_options)
+        interval = decision_interval or self.decision_interval
+        if interval is not None and self.simulator != "sumo":
+            # an interval given with the simulator's options (--decision-interval) wins
+            if decision_interval is not None or "decision_interval" not in options:
+                options["decision_interval"] = interval
         return make_simulator(self.simulator, grid=self.grid, scenario=self.scenario,
-                              options=self.env_options, seed=self.seed,
+                              options=options, seed=self.seed,
                               green_time=self.green_time, min_green=self.min_green)  # fmt: skip
+
+    def irl_options(self, sim: Any) -> dict[str, Any]:
+        """Options of :func:`mairl.irl.learned.learn_rewards` for the configured program."""
+        return {
+            "lam": self.lam, "eps": self.eps, "theta_max": self.theta_max,
+            "unvisited": self.unvisited, "slack_penalty": self.slack_penalty,
+            "margin_cap": self.margin_cap, "prefer_expert": self.program != "paper",
+            "features": sim.reward_features() if self.reward_features else None,
+            "structures": sim.factor_structures() if self.factored else None,
+        }  # fmt: skip
 
     def to_json(self) -> dict[str, Any]:
         out = dataclasses.asdict(self)
         out["grid"] = f"{self.grid[0]}x{self.grid[1]}"
+        for name in ("slack_penalty", "margin_cap"):  # JSON has no infinity
+            if out[name] == float("inf"):
+                out[name] = "inf"
         return out
 
 
@@ -301,9 +377,12 @@ def _new_learner(kw: dict[str, Any], rewards: Any, seed: int, **options: Any) ->
     from mairl.experiments.training import build_learner
 
     sim = kw["sim"]
+    # the planned start needs the rewards' models; the paper's learner (and the true
+    # reward) learn theirs
+    start = kw["start"] if rewards is not None and rewards.transitions else "replay"
     return build_learner(agents=sim.agents, rewards=rewards, n_states=sim.n_states(),
                          n_actions=sim.n_actions(), seed=seed, reward_scale=kw["reward_scale"],
-                         **options)  # fmt: skip
+                         start=start, **options)  # fmt: skip
 
 
 def _train_seed(item: tuple[int, Any, Any], kw: dict[str, Any]) -> Any:
@@ -313,7 +392,7 @@ def _train_seed(item: tuple[int, Any, Any], kw: dict[str, Any]) -> Any:
 
     seed, rewards, steps = item
     learner = _new_learner(kw, rewards, seed, temperature=kw["temperature"])
-    if steps is not None:
+    if steps is not None and not (rewards is not None and rewards.transitions):
         learner.update_batch(steps[0], steps[1], None, steps[2])
     for e in range(kw["episodes"]):
         run_sim(kw["sim"], learner, seed=seed + e, seconds=kw["seconds"], env=_env(kw))
@@ -360,8 +439,14 @@ class _Frozen:
 
 def _fig4_controller(name: str, seed: int, data: Any, kw: dict[str, Any]) -> Any:
     sim = kw["sim"]
+    if name == "expert-1s":
+        return kw["sim_1s"].expert()
     if name not in LEARNERS:
         return sim.controller(name, seed=seed)
+    if name == "learner-paper":  # the paper's learner: replayed start, learning on
+        learner = _new_learner(kw, data[0], seed, temperature=kw["paper_temperature"])
+        learner.update_batch(data[1][0], data[1][1], None, data[1][2])
+        return learner
     greedy = name == "learner-greedy"
     rewards = None if name == "true-reward" else data[0]
     learner = _new_learner(kw, rewards, seed, temperature=kw["temperature"],
@@ -369,7 +454,9 @@ def _fig4_controller(name: str, seed: int, data: Any, kw: dict[str, Any]) -> Any
     state = data if name == "true-reward" else data[1]
     if isinstance(state, tuple) and len(state) == 2 and isinstance(state[1], dict):
         learner.load_state_dict(*state)  # a trained learner's state
-    else:  # warm-started from the seed's demonstrations (aligned steps replayed)
+    elif not (rewards is not None and rewards.transitions):
+        # warm-started from the seed's demonstrations (aligned steps replayed); a planned
+        # start has its values already
         learner.update_batch(state[0], state[1], None, state[2])
     if greedy:
         learner.set_greedy()
@@ -388,8 +475,27 @@ def _fig4_run(item: tuple[str, int, Any], kw: dict[str, Any]) -> Any:
 
     name, seed, data = item
     controller = _fig4_controller(name, seed, data, kw)
-    record = run_sim(kw["sim"], controller, seed=seed, seconds=kw["seconds"], env=_env(kw))
+    if name == "expert-1s":  # on the grid deciding every second, then in the run's steps
+        record = run_sim(kw["sim_1s"], controller, seed=seed, seconds=kw["seconds"])
+        record = _coarsen(record, kw["sim"].step_seconds)
+    else:
+        record = run_sim(kw["sim"], controller, seed=seed, seconds=kw["seconds"], env=_env(kw))
     return dataclasses.replace(record, agent_waiting=record.agent_waiting[:, :0])
+
+
+def _coarsen(record: Any, k: int) -> Any:
+    """A one-second run in steps of ``k`` seconds, as a run deciding every ``k`` seconds
+    reports them: levels averaged over each step's seconds, vehicles that left summed."""
+    n = record.waiting.size // k * k
+
+    def mean(x: Any) -> Any:
+        return x[:n].reshape(n // k, k, *x.shape[1:]).mean(axis=1)
+
+    return dataclasses.replace(
+        record, waiting=mean(record.waiting), in_network=mean(record.in_network),
+        throughput=record.throughput[:n].reshape(n // k, k).sum(axis=1),
+        agent_waiting=mean(record.agent_waiting), tuples=None,
+    )  # fmt: skip
 
 
 def _map(runner: Any, fn: Any, items: list[Any], shared: dict[str, Any], bar: Any) -> list:
@@ -414,8 +520,8 @@ def _run(
     from mairl.irl.learned import learn_rewards
 
     demo_seeds, eval_seeds, pre_seeds = plan.seeds
-    irl_kw: dict[str, Any] = {"lam": cfg.lam, "eps": cfg.eps, "theta_max": cfg.theta_max,
-                              "unvisited": cfg.unvisited, "executor": runner}  # fmt: skip
+    irl_kw: dict[str, Any] = {**cfg.irl_options(sim), "executor": runner}
+    planned = cfg.learner_start == "plan"
     with timer.stage("demonstrations"):
         # raw counts only for seed 0, the table written out (a third of each table's bytes)
         demo_kw = {"sim": sim, "seconds": plan.demo_seconds, "episodes": cfg.demo_episodes,
@@ -431,7 +537,7 @@ def _run(
         with progress_bar(total, desc="irl (fig 3)", enabled=progress) as bar:
             fig3, l1_full = fig3_section(
                 demos, tables, examples=plan.examples, irl_options=irl_kw,
-                tick=lambda: bar.update(1), keep=n_max,
+                tick=lambda: bar.update(1), keep=n_max, keep_all_models=planned,
             )  # fmt: skip
 
     with timer.stage("fig2_regularizers"):
@@ -458,15 +564,22 @@ def _run(
         by_reg = {reg: runs for reg, runs in by_reg.items() if runs}
         fig2 = fig2_section(by_reg, demos, agent=plan.fig2_agent, n_states=cfg.fig2_states)
         fig2["failed"] = failed
+    paper_rewards: list[Any] = []
+    if "learner-paper" in cfg.controllers:
+        with timer.stage("irl_paper_program"):
+            paper_kw = {**irl_kw, **ReproduceConfig.preset(program="paper").irl_options(sim)}
+            paper_rewards = [learn_rewards(d, examples=n_max, keep_models=False, **paper_kw)
+                             for d in demos]  # fmt: skip
 
     agents = sim.agents
     # Figure 4 replays the aligned steps (3 bytes an agent-step): the tables of seeds 1..S
     # are not needed again (seed 0's is written out), so they go now, caches and all
     warm = [_compact_steps(d.first(n_max).aligned_steps(agents)) for d in demos]
     demos = demos[:1]
-    lean = [r.without_models() for r in l1_full]
+    lean = l1_full if planned else [r.without_models() for r in l1_full]
     wanted = set(cfg.controllers)
-    train_kw = {"sim": sim, "temperature": cfg.temperature, "reward_scale": cfg.reward_scale}
+    train_kw = {"sim": sim, "temperature": cfg.temperature, "reward_scale": cfg.reward_scale,
+                "start": cfg.learner_start}  # fmt: skip
     trained: list[Any] = [None] * cfg.seeds
     with timer.stage("train_learner"):
         if cfg.train_episodes and wanted & {"learner", "learner-greedy"}:
@@ -487,7 +600,9 @@ def _run(
               "fixed-time": f"fixed-time ({cfg.green_time}-step greens)"
               if sim.name == "builtin" else "fixed-time (the network's program)",
               "max-pressure": f"max-pressure (min green {cfg.min_green})"
-              if sim.name == "builtin" else "max-pressure"}  # fmt: skip
+              if sim.name == "builtin" else "max-pressure",
+              "expert-1s": "expert deciding every second (the paper's setting)",
+              "learner-paper": "learner on the paper's program (replayed start)"}  # fmt: skip
     with timer.stage("fig4_evaluation"):
         # one task per (controller, seed); each carries only its seed's data: the learners'
         # rewards and warm-start steps (or trained state), the pre-trained learner's state
@@ -496,11 +611,14 @@ def _run(
             for k, seed in enumerate(eval_seeds):
                 learned = (lean[k], trained[k] if trained[k] is not None else warm[k])
                 data = {"learner": learned, "learner-greedy": learned,
+                        "learner-paper": (paper_rewards[k], warm[k]) if paper_rewards else None,
                         "true-reward": states[k]}.get(name)  # fmt: skip
                 runs_in.append((name, seed, data))
         fig4_kw = {
             **train_kw, "seconds": plan.eval_seconds, "learn": cfg.learn_during_evaluation,
             "act_temperature": cfg.act_temperature, "greedy_ties": cfg.greedy_ties,
+            "paper_temperature": ReproduceConfig.temperature,
+            "sim_1s": cfg.make_simulator(decision_interval=1) if sim.name == "builtin" else None,
         }  # fmt: skip
         with progress_bar(len(runs_in), desc="evaluate", enabled=progress) as bar:
             runs = _map(runner, _fig4_run, runs_in, fig4_kw, bar)

@@ -12,8 +12,9 @@ one ``.npz`` (:mod:`mairl.data.archive`, kind ``mairl.rewards/2``).
 
 from __future__ import annotations
 
+import math
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -90,6 +91,11 @@ def learn_rewards(
     lam: float = 1.0,
     eps: float = 0.01,
     theta_max: float = 1.0,
+    slack_penalty: float = math.inf,
+    margin_cap: float = math.inf,
+    features: Mapping[str, Any] | None = None,
+    state_weights: str | None = None,
+    prefer_expert: bool = False,
     examples: int | None = None,
     prior: float = 0.0,
     unseen: str = "pool",
@@ -102,6 +108,13 @@ def learn_rewards(
     chunk: int = 32,
 ) -> LearnedRewards:
     """Estimate models and solve the per-agent IRL programs.
+
+    ``regularizer``, ``lam``, ``eps``, ``theta_max``, ``slack_penalty``, ``margin_cap``:
+    the program (:func:`mairl.irl.solve`; the defaults are the paper's eq. 18);
+    ``features``: agent -> ``(N, K)`` reward features (``theta = Phi w``) or None;
+    ``state_weights``: ``None``, ``"visits"`` or ``"sqrt_visits"`` (each constrained
+    state weighed by its expert tuples, or their square root). ``prefer_expert``: the
+    planned policy's ties go to the expert's action (:func:`mairl.mdp.planning.plan_policy`).
 
     ``examples``: keep only the first ``examples`` tuples of every agent (in episode
     and step order, both sources) before estimating; ``None`` uses all.
@@ -154,7 +167,14 @@ def learn_rewards(
                     f"actions; its demonstrations have {demos.n_states_of(a)} and "
                     f"{demos.n_actions_of(a)}"
                 )
+    if features is not None:
+        missing = [a for a in agents if a not in features]
+        if missing:
+            raise ValidationError(f"features lack agents {missing}")
+    options.update(slack_penalty=float(slack_penalty), margin_cap=float(margin_cap))
     shared = {"solve": options, "prior": float(prior), "unseen": unseen,
+              "features": {a: features[a] for a in agents} if features else None,
+              "state_weights": state_weights, "prefer": bool(prefer_expert),
               "keep_models": keep_models, "plan": plan,
               "structures": dict(structures) if structures else None}  # fmt: skip
     items = chunk_items(demos, rows, agents, chunk=chunk)
@@ -195,6 +215,11 @@ def learn_rewards(
         "lam": lam,
         "eps": eps,
         "theta_max": theta_max,
+        # JSON has no infinity: "inf" marks the paper's hard constraints / no cap
+        "slack_penalty": _json_number(slack_penalty),
+        "margin_cap": _json_number(margin_cap),
+        "features": _feature_names(features, agents),
+        "state_weights": state_weights,
         "examples": examples,
         "tuples_per_agent": {a: int(r.size) for a, r in zip(agents, rows, strict=True)},
         "expert_tuples_per_agent": {
@@ -223,6 +248,18 @@ def learn_rewards(
         meta=meta,
         planned_policy=tuple(per[a]["planned"] for a in agents) if plan else None,
     )
+
+
+def _json_number(value: float) -> float | str:
+    return "inf" if math.isinf(value) else float(value)
+
+
+def _feature_names(features: Mapping[str, Any] | None, agents: Sequence[str]) -> Any:
+    """What the metadata says of the reward features: None (table rewards), or the
+    number of features per agent."""
+    if not features:
+        return None
+    return {a: None if features[a] is None else int(np.shape(features[a])[1]) for a in agents}
 
 
 def _plain(value: Any) -> bool:

@@ -55,8 +55,10 @@ def solve_chunk(item: dict[str, Any], shared: dict[str, Any]) -> dict[str, Any]:
     """Estimate, solve and (``shared["plan"]``) plan every agent of one item.
 
     ``shared``: ``solve`` (keyword options of :func:`mairl.irl.solve`), ``prior``,
-    ``unseen``, ``keep_models``, ``plan``. Returns ``results`` (per agent ``(IRLResult |
-    None, error | None, planned policy | None, converged)``), and per agent lists
+    ``unseen``, ``keep_models``, ``plan``, optionally ``features`` and ``state_weights``
+    (see :func:`_agent_options`) and ``prefer`` (plan ties go to the expert's action).
+    Returns ``results`` (per agent ``(IRLResult | None, error | None, planned policy |
+    None, converged)``), and per agent lists
     ``policy`` (N,), ``visits`` (N, A) and ``P`` (the model, or None unless kept).
     """
     from mairl.irl import solve
@@ -68,19 +70,43 @@ def solve_chunk(item: dict[str, Any], shared: dict[str, Any]) -> dict[str, Any]:
     out: list[tuple[Any, str | None, np.ndarray | None, bool]] = []
     for k in range(g):
         try:
-            res = _solve_with_fallback(solve, Ps[k], policies[k], shared["solve"])
+            options = _agent_options(item, local, k, shared)
+            res = _solve_with_fallback(solve, Ps[k], policies[k], options)
         except Exception as exc:  # reported under the agent's name, the others kept
             out.append((None, f"{type(exc).__name__}: {exc}", None, False))
             continue
         planned, converged = None, False
         if shared["plan"]:
-            planned, converged = plan_policy(Ps[k], res.theta)
+            prefer = policies[k] if shared.get("prefer") else None
+            planned, converged = plan_policy(Ps[k], res.theta, prefer=prefer)
         out.append((res, None, planned, converged))
     return {
         "results": out, "policy": policies, "visits": visits,
         "P": list(Ps) if shared["keep_models"] else [None] * g,
         "tabular_fallback": item.get("tabular_fallback", []),
     }  # fmt: skip
+
+
+def _agent_options(
+    item: dict[str, Any], local: np.ndarray, k: int, shared: dict[str, Any]
+) -> dict[str, Any]:
+    """``solve``'s options for the item's agent ``k``: the shared ones, plus its reward
+    features (``shared["features"]``: agent -> ``(N, K)`` or None) and its state weights
+    from its expert visits (``shared["state_weights"]``: a weighting name of
+    :data:`mairl.irl.selection.WEIGHTINGS`)."""
+    options = dict(shared["solve"])
+    features = shared.get("features")
+    if features:
+        options["features"] = features[item["names"][k]]
+    weighting = shared.get("state_weights")
+    if weighting is not None:
+        from mairl.irl.selection import visit_weights
+
+        mine = (local == k) & item["expert"]
+        counts = np.bincount(np.asarray(item["s"][mine], dtype=np.int64),
+                             minlength=item["n_states"])  # fmt: skip
+        options["state_weights"] = visit_weights(weighting, counts)
+    return options
 
 
 def _estimate(
