@@ -137,7 +137,7 @@ def make_demo_data(
     uniformly random-action tuples, and estimate the model from both.
 
     The exploratory tuples are needed because a deterministic expert never shows
-    what its other actions do (DESIGN.md section 3). Unseen pairs use the
+    what its other actions do (docs/theory.md, section 3). Unseen pairs use the
     estimator's default ``"pool"`` rule.
     """
     rng = np.random.default_rng(seed)

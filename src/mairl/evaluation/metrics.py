@@ -1,4 +1,4 @@
-"""Measures of IRL quality (DESIGN.md section 5).
+"""Measures of IRL quality (docs/theory.md, section 4).
 
 * :func:`policy_match`: fraction of states where two policies agree.
 * :func:`gain_gap`: the average-reward analogue of expected value difference,

@@ -1,4 +1,4 @@
-"""Inverse average-reward RL (DESIGN.md section 3): eq. 18 per agent, eq. 17 jointly.
+"""Inverse average-reward RL (docs/theory.md, section 3): eq. 18 per agent, eq. 17 jointly.
 
 ``solve`` builds the sparse value-variable program (the paper's, or a member of its
 family: soft or no sign constraints, capped margins, feature rewards, state weights) and

@@ -1,6 +1,6 @@
 """Validated inputs and the sparse pieces of the inverse average-reward program.
 
-Notation (DESIGN.md section 3): ``pi(s)`` is the expert's action, ``P_pi`` takes row
+Notation (docs/theory.md, section 3): ``pi(s)`` is the expert's action, ``P_pi`` takes row
 ``s`` from ``P[pi(s)]``, ``G = I - (1 - eps) P_pi`` and ``v = G^{-1} theta`` is the value
 vector. For every constrained state ``s`` (``pi(s) != -1``) and every other action
 ``a`` there is one *difference row* ``P_pi(s) - P_a(s)``; the program constrains and

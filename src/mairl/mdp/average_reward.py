@@ -2,7 +2,7 @@
 policy iteration.
 
 The gain ``rho`` and bias ``h`` of a policy solve the Poisson equation
-``h = r_pi - rho + P_pi h`` (DESIGN.md eq. 1), normalised ``h[ref] = 0``.
+``h = r_pi - rho + P_pi h`` (eq. 1, docs/theory.md), normalised ``h[ref] = 0``.
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ Their finite-state program, for a discount ``gamma`` and state reward ``R``:
     maximise    sum_s min_{a != pi(s)} (P_pi(s) - P_a(s)) (I - gamma P_pi)^-1 R  -  lam |R|_1
     subject to  (P_pi(s) - P_a(s)) (I - gamma P_pi)^-1 R >= 0,   |R_j| <= r_max.
 
-It is the average-reward program of :mod:`mairl.irl` (DESIGN.md eq. 18) with
+It is the average-reward program of :mod:`mairl.irl` (eq. 18, docs/theory.md) with
 ``G = I - gamma P_pi``, i.e. ``eps = 1 - gamma``: the same sparse program with
 value variables ``v`` and the equality ``(I - gamma P_pi) v = R`` (no inverse is
 formed), solved by HiGHS. What differs is the meaning and the size of the
