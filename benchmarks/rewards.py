@@ -81,16 +81,28 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--rates", default="0.08,0.1", help="higher arrival rates to sweep")
     ap.add_argument("--quick", action="store_true", help="the reproduction's quick budgets")
+    ap.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="first seed (demonstrations seed + k, "
+        "evaluation seed + 1000 + k, training seed + 2000 + k)",
+    )
+    ap.add_argument("--only", default="", help="comma-separated run labels to keep")
     args = ap.parse_args()
     runs: dict[str, Any] = {}
     configs = {
-        "recommended": ReproduceConfig.preset(quick=args.quick, seeds=args.seeds),
-        "paper": ReproduceConfig.preset(quick=args.quick, seeds=args.seeds, program="paper"),
-    }
+        "recommended": ReproduceConfig.preset(quick=args.quick, seeds=args.seeds, seed=args.seed),
+        "paper": ReproduceConfig.preset(quick=args.quick, seeds=args.seeds, seed=args.seed,
+                                        program="paper"),
+    }  # fmt: skip
     for rate in [float(r) for r in args.rates.split(",") if r]:
         configs[f"recommended, arrival_rate {rate}"] = ReproduceConfig.preset(
-            quick=args.quick, seeds=args.seeds, env_options={"arrival_rate": rate}
+            quick=args.quick, seeds=args.seeds, seed=args.seed, env_options={"arrival_rate": rate}
         )
+    if args.only:
+        keep = {s.strip() for s in args.only.split(",")}
+        configs = {k: v for k, v in configs.items() if k in keep}
     for label, cfg in configs.items():
         runs[label] = measure(cfg)
         r = runs[label]
@@ -104,8 +116,11 @@ def main() -> None:
             if v is not None:
                 print(f"- {key}: {v['ratio']:.3f} (lower on {v['seeds_lower']}/{v['n']} seeds)")
         print(f"- Figure 3 match {np.round(r['fig3_match'], 3).tolist()} at {r['fig3_examples']}")
-    write_json(OUT, {"seeds": args.seeds, "quick": args.quick, "runs": runs})
-    print(f"\nwrote {OUT}")
+    out = (
+        OUT if not args.only and args.seed == 0 else OUT.with_name(f"rewards_seed{args.seed}.json")
+    )
+    write_json(out, {"seeds": args.seeds, "seed": args.seed, "quick": args.quick, "runs": runs})
+    print(f"\nwrote {out}")
 
 
 if __name__ == "__main__":
