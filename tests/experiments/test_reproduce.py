@@ -141,7 +141,10 @@ def test_config_presets_and_validation():
     with pytest.raises(ValueError, match="examples go up to 700 decisions"):
         run(ReproduceConfig.preset(examples=(700,), demo_seconds=600))
     sumo = ReproduceConfig.preset(simulator="sumo", quick=True)
-    assert (sumo.demo_episodes, sumo.train_episodes, sumo.examples) == (2, 1, None)
+    assert (sumo.demo_episodes, sumo.train_episodes, sumo.examples) == (2, 0, None)
+    assert sumo.learner_start == "plan"
+    old_sumo = ReproduceConfig.preset(simulator="sumo", quick=True, program="paper")
+    assert (old_sumo.train_episodes, old_sumo.learner_start) == (1, "replay")
     assert full.make_simulator().step_seconds == 5 and full.learner_start == "plan"
     irl = full.irl_options(full.make_simulator())
     assert irl["margin_cap"] == 0.05 and irl["slack_penalty"] == 0.0

@@ -150,15 +150,17 @@ class ReproduceConfig:
         **overrides: Any,
     ) -> ReproduceConfig:
         """The recommended settings, or with ``program="paper"`` the paper's exact ones, on
-        the built-in grid; the SUMO study's on a scenario (8 demonstration runs per seed, 4
-        training runs, the scenario's hour); small budgets with ``quick``; then
-        ``overrides`` (None values are ignored).
+        the built-in grid or a SUMO scenario (the SUMO study's budgets: 8 demonstration runs
+        per seed, the scenario's hour); small budgets with ``quick``; then ``overrides``
+        (None values are ignored).
 
         Recommended on the built-in grid: decisions every 5 s, the recommended program
         (:data:`PROGRAM_SETTINGS`), the learner starting from the values planned on the IRL
         model and acting on them (Boltzmann at temperature 0.1, not learning on during the
-        evaluation), greedy ties to the expert's action. The paper's: decisions every
-        second, its program, a learner replaying the demonstrations and learning on."""
+        evaluation), greedy ties to the expert's action. On SUMO: the same program and
+        planned start, acting at temperature 0.01 without online training. The paper's:
+        decisions every second (on SUMO the scenario's interval), its program, a learner
+        replaying the demonstrations and learning on (on SUMO: trained online for 4 runs)."""
         if program not in PROGRAMS:
             raise ValidationError(f"program must be one of {PROGRAMS}; got {program!r}")
         base: dict[str, Any] = {"quick": quick, "simulator": simulator, "program": program,
@@ -175,6 +177,11 @@ class ReproduceConfig:
             if quick:
                 base.update(seeds=2, demo_seconds=600, eval_seconds=600, pretrain_seconds=600,
                             demo_episodes=2, train_episodes=1, pretrain_episodes=1)  # fmt: skip
+            if program == "recommended":
+                # the planned start, acting on its values at a low temperature: on grid2x2
+                # (quick budgets, 5 seeds) 28.4 s delay against 40.8 for the replayed learner
+                # trained online (docs/guide/learned_rewards.md)
+                base.update(learner_start="plan", train_episodes=0, act_temperature=0.01)
         elif quick:
             base.update(seeds=3, examples=(500, 1000, 2000), eval_seconds=400)
         base.update({k: v for k, v in overrides.items() if v is not None})
