@@ -134,3 +134,45 @@ def test_program_family_options_reach_each_agents_solve():
         np.testing.assert_array_equal(rewards.planned_policy[k], want)
     with pytest.raises(ValueError, match="features lack agents"):
         learn_rewards(demos, features={"S1": features["S1"]})
+
+
+def test_maxent_method_equals_a_direct_solve_maxent_per_agent():
+    """``method="maxent"``: per agent the reward of ``solve_maxent`` on the same estimated
+    model from the agent's expert (s, a) pairs with its features; the default stays the LP."""
+    from mairl.irl import solve_maxent
+
+    demos, _ = _demos(seed=4, n=1500)
+    features = {"S1": np.random.default_rng(1).normal(size=(9, 4)), "S2": None}
+    options = {"l2": 0.05}
+    rewards = learn_rewards(demos, method="maxent", maxent_options=options, features=features)
+    assert rewards.meta["method"] == "maxent" and rewards.meta["maxent_options"] == options
+    assert learn_rewards(demos, examples=200).meta["method"] == "lp"
+    for k, agent in enumerate(rewards.agents):
+        s, a, s2 = demos.tuples(agent)
+        P = estimate_transitions(s, a, s2, n_states=9, n_actions=3).P
+        np.testing.assert_allclose(rewards.transitions[k], P)
+        es, ea, _ = demos.tuples(agent, source="expert")
+        assert es.size < s.size  # the exploration rows are left out of the likelihood
+        direct = solve_maxent(P, es, ea, features=features[agent], **options)
+        np.testing.assert_allclose(rewards.theta[k], direct.theta, rtol=1e-9, atol=1e-12)
+        assert rewards.objective[k] == pytest.approx(direct.objective, rel=1e-9)
+        assert rewards.meta["converged"][agent] == direct.converged
+    with pytest.raises(ValueError, match="method must be one of"):
+        learn_rewards(demos, method="gail")
+
+
+def test_maxent_method_on_factored_models():
+    from mairl.experiments.demonstrate import record_demonstrations
+    from mairl.irl import solve_maxent
+    from mairl.simulators import BuiltinGrid
+
+    sim = BuiltinGrid((1, 2), {"decision_interval": 5})
+    demos = record_demonstrations(sim, seconds=1500, seed=1)
+    features = sim.reward_features()
+    rewards = learn_rewards(demos, method="maxent", structures=sim.factor_structures(),
+                            features=features, plan=True)  # fmt: skip
+    assert rewards.meta["model"] == "factored"
+    for k, agent in enumerate(rewards.agents):
+        es, ea, _ = demos.tuples(agent, source="expert")
+        direct = solve_maxent(rewards.transitions[k], es, ea, features=features[agent])
+        np.testing.assert_allclose(rewards.theta[k], direct.theta, rtol=1e-9, atol=1e-12)

@@ -27,6 +27,7 @@ from mairl.errors import ValidationError
 
 KIND = "mairl.rewards/2"
 UNVISITED = ("keep", "min")
+METHODS = ("lp", "maxent")
 
 
 @dataclass(frozen=True)
@@ -87,6 +88,8 @@ def _agent_rows(demos: Demonstrations, examples: int | None) -> list[np.ndarray]
 def learn_rewards(
     demos: Demonstrations,
     *,
+    method: str = "lp",
+    maxent_options: Mapping[str, Any] | None = None,
     regularizer: str = "l1",
     lam: float = 1.0,
     eps: float = 0.01,
@@ -108,6 +111,15 @@ def learn_rewards(
     chunk: int = 32,
 ) -> LearnedRewards:
     """Estimate models and solve the per-agent IRL programs.
+
+    ``method``: ``"lp"`` (the default: the average-reward LP, :func:`mairl.irl.solve`) or
+    ``"maxent"``: average-reward maximum-entropy IRL (:func:`mairl.irl.solve_maxent`) on
+    the same estimated model from the agent's expert ``(s, a)`` pairs, with its
+    ``features``; ``maxent_options`` go to every ``solve_maxent`` call (``l2``,
+    ``restart``, ...). The LP's options (``regularizer`` to ``state_weights``) do not apply
+    to it; the model, ``unvisited``, ``plan`` and ``prefer_expert`` do.
+    ``meta["method"]`` records which; ``objective`` is then the penalised mean
+    log-likelihood and ``meta["solver"]`` reads ``"L-BFGS-B"``.
 
     ``regularizer``, ``lam``, ``eps``, ``theta_max``, ``slack_penalty``, ``margin_cap``:
     the program (:func:`mairl.irl.solve`; the defaults are the paper's eq. 18);
@@ -144,6 +156,8 @@ def learn_rewards(
 
     if unvisited not in UNVISITED:
         raise ValidationError(f"unvisited must be one of {UNVISITED}; got {unvisited!r}")
+    if method not in METHODS:
+        raise ValidationError(f"method must be one of {METHODS}; got {method!r}")
     if examples is not None and not demos._time_ordered:
         demos = demos.first(examples)
     rows = _agent_rows(demos, examples)
@@ -176,7 +190,8 @@ def learn_rewards(
               "features": {a: features[a] for a in agents} if features else None,
               "state_weights": state_weights, "prefer": bool(prefer_expert),
               "keep_models": keep_models, "plan": plan,
-              "structures": dict(structures) if structures else None}  # fmt: skip
+              "structures": dict(structures) if structures else None,
+              "method": method, "maxent": dict(maxent_options or {})}  # fmt: skip
     items = chunk_items(demos, rows, agents, chunk=chunk)
     owned = not isinstance(executor, Executor)
     runner = get_executor("serial" if len(items) <= 1 else executor) if owned else executor
@@ -208,6 +223,7 @@ def learn_rewards(
     theta = tuple(_unvisited(per[a]["result"].theta, per[a]["policy"], unvisited) for a in agents)
     meta = {
         "kind": KIND,
+        "method": method,
         "agents": list(agents),
         "n_states": {a: int(demos.n_states_of(a)) for a in agents},
         "n_actions": {a: int(demos.n_actions_of(a)) for a in agents},
@@ -233,9 +249,12 @@ def learn_rewards(
         "tabular_fallback": fallback,
         "status": {a: per[a]["result"].status for a in agents},
         "solve_seconds": {a: per[a]["result"].solve_time for a in agents},
-        "solver": {a: per[a]["result"].solver for a in agents},
+        "solver": {a: getattr(per[a]["result"], "solver", "L-BFGS-B") for a in agents},
         "demonstrations": {k: v for k, v in demos.extra.items() if _plain(v)},
     }
+    if method == "maxent":
+        meta["maxent_options"] = {k: v for k, v in (maxent_options or {}).items() if _plain(v)}
+        meta["converged"] = {a: bool(per[a]["result"].converged) for a in agents}
     if plan:
         meta["planned_converged_share"] = float(np.mean([per[a]["converged"] for a in agents]))
     return LearnedRewards(
@@ -379,9 +398,15 @@ def reward_summary(theta: np.ndarray, *, zero_tol: float = 1e-6) -> dict[str, fl
 
 def format_rewards(rewards: LearnedRewards) -> str:
     """A short table: per agent the size, objective, range, sparsity and expert coverage."""
+    if rewards.meta.get("method") == "maxent":
+        head = "average-reward maximum-entropy IRL (objective: penalised mean log-likelihood)"
+    else:
+        head = (
+            f"regulariser {rewards.meta.get('regularizer')}, lam {rewards.meta.get('lam')}, "
+            f"eps {rewards.meta.get('eps')}, theta_max {rewards.meta.get('theta_max')}"
+        )
     lines = [
-        f"regulariser {rewards.meta.get('regularizer')}, lam {rewards.meta.get('lam')}, "
-        f"eps {rewards.meta.get('eps')}, theta_max {rewards.meta.get('theta_max')}",
+        head,
         f"{'agent':<8}{'states':>8}{'actions':>8}{'objective':>12}{'range':>10}{'zeros':>8}"
         f"{'states with expert':>20}",
     ]

@@ -57,8 +57,10 @@ def solve_chunk(item: dict[str, Any], shared: dict[str, Any]) -> dict[str, Any]:
     ``shared``: ``solve`` (keyword options of :func:`mairl.irl.solve`), ``prior``,
     ``unseen``, ``keep_models``, ``plan``, optionally ``features`` and ``state_weights``
     (see :func:`_agent_options`) and ``prefer`` (plan ties go to the expert's action).
-    Returns ``results`` (per agent ``(IRLResult | None, error | None, planned policy |
-    None, converged)``), and per agent lists
+    With ``shared["method"] == "maxent"`` each agent's reward is fitted by
+    :func:`mairl.irl.solve_maxent` instead (options ``shared["maxent"]``, see
+    :func:`_solve_maxent`). Returns ``results`` (per agent ``(IRLResult | MaxEntIRLResult |
+    None, error | None, planned policy | None, converged)``), and per agent lists
     ``policy`` (N,), ``visits`` (N, A) and ``P`` (the model, or None unless kept).
     """
     from mairl.irl import solve
@@ -70,8 +72,11 @@ def solve_chunk(item: dict[str, Any], shared: dict[str, Any]) -> dict[str, Any]:
     out: list[tuple[Any, str | None, np.ndarray | None, bool]] = []
     for k in range(g):
         try:
-            options = _agent_options(item, local, k, shared)
-            res = _solve_with_fallback(solve, Ps[k], policies[k], options)
+            if shared.get("method", "lp") == "maxent":
+                res = _solve_maxent(item, local, k, Ps[k], shared)
+            else:
+                options = _agent_options(item, local, k, shared)
+                res = _solve_with_fallback(solve, Ps[k], policies[k], options)
         except Exception as exc:  # reported under the agent's name, the others kept
             out.append((None, f"{type(exc).__name__}: {exc}", None, False))
             continue
@@ -172,6 +177,22 @@ def _factored(
         visit_list.append(np.bincount(s * na + a, minlength=n * na).reshape(n, na))
         policies.append(expert_policy(s[ex], a[ex], n_states=n, n_actions=na))
     return Ps, visit_list, policies
+
+
+def _solve_maxent(
+    item: dict[str, Any], local: np.ndarray, k: int, P: Any, shared: dict[str, Any]
+) -> Any:
+    """Average-reward MaxEnt IRL (:func:`mairl.irl.solve_maxent`) of the item's agent ``k``
+    on its estimated model ``P`` from its demonstrated expert ``(s, a)`` pairs, with its
+    reward features (``shared["features"]``) and the options ``shared["maxent"]``."""
+    from mairl.irl import solve_maxent
+
+    mine = (local == k) & item["expert"]
+    states = np.asarray(item["s"][mine], dtype=np.int64)
+    actions = np.asarray(item["a"][mine], dtype=np.int64)
+    features = shared.get("features")
+    phi = features[item["names"][k]] if features else None
+    return solve_maxent(P, states, actions, features=phi, **shared.get("maxent", {}))
 
 
 def _solve_with_fallback(solve: Any, P: Any, policy: np.ndarray, options: dict) -> Any:
