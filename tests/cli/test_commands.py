@@ -125,6 +125,21 @@ def test_irl_examples_and_regularizer(workdir, tmp_path):
     assert set(meta["tuples_per_agent"].values()) == {100}
 
 
+def test_irl_method_maxent(workdir, capsys):
+    from mairl.irl.learned import learn_rewards
+
+    out = workdir / "maxent.npz"
+    demos = workdir / "demos.parquet"
+    assert main(["irl", "--demos", str(demos), "--method", "maxent", "--examples", "100",
+                 "--out", str(out)]) == 0  # fmt: skip
+    assert "maximum-entropy" in capsys.readouterr().out
+    got = load_rewards(out)
+    assert got.meta["method"] == "maxent"
+    want = learn_rewards(read_demonstrations(demos), method="maxent", examples=100)
+    np.testing.assert_allclose(np.concatenate(got.theta), np.concatenate(want.theta))
+    assert main(["irl", "--demos", str(demos), "--method", "gail"]) == 2
+
+
 def test_train_and_reload(workdir):
     learner, _, meta = load_learner(workdir / "learner.npz")
     assert not (workdir / "learner.json").exists()  # one file

@@ -29,6 +29,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "metadata, else 81)")  # fmt: skip
     opt(p, "--n-actions", positive_int, None, "actions per agent (default: file metadata, "
         "else 4)")  # fmt: skip
+    opt(p, "--method", ["lp", "maxent"], "lp", "lp: the average-reward IRL program; maxent: "
+        "average-reward maximum-entropy IRL (the LP's options below do not apply)")  # fmt: skip
     opt(p, "--regularizer", REGULARIZERS, "l1", "regulariser")
     opt(p, "--lam", nonnegative_float, 0.1, "regularisation weight")
     opt(p, "--eps", positive_float, 0.01, "conditioning of G = I - (1 - eps) P_pi")
@@ -50,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     demos = read_demonstrations(args.demos, n_states=args.n_states, n_actions=args.n_actions)
     with executor_session(args):
         rewards = learn_rewards(
-            demos, regularizer=args.regularizer, lam=args.lam, eps=args.eps,
+            demos, method=args.method, regularizer=args.regularizer, lam=args.lam, eps=args.eps,
             theta_max=args.theta_max, examples=args.examples, prior=args.prior,
             unseen=args.unseen, unvisited=args.unvisited, executor=args.executor or "serial",
         )  # fmt: skip
