@@ -61,9 +61,17 @@ def test_results_schema(quick_run):
     np.testing.assert_allclose(np.mean(fig3["match_per_seed"], axis=0), fig3["match_mean"])
     fig4 = results["fig4"]
     assert list(fig4["controllers"]) == [
-        "expert", "expert-1s", "learner", "learner-greedy", "learner-paper", "fixed-time",
-        "max-pressure", "true-reward",
+        "expert", "expert-1s", "learner", "learner-greedy", "learner-paper", "learner-maxent",
+        "fixed-time", "max-pressure", "true-reward",
     ]  # fmt: skip
+    assert fig4["controllers"]["learner-maxent"]["label"] == (
+        "learner on average-reward MaxEnt rewards"
+    )
+    maxent = results["comparisons"]["learner_vs_maxent_learner"]
+    mw = np.asarray(fig4["controllers"]["learner-maxent"]["waiting_per_seed"])
+    lw = np.asarray(fig4["controllers"]["learner"]["waiting_per_seed"])
+    assert np.isclose(maxent["difference"], np.mean(lw - mw))
+    assert any("the learner on average-reward MaxEnt rewards" in f for f in results["findings"])
     assert cfg["program"] == "recommended" and cfg["decision_interval"] == 5
     assert results["simulator"]["step_seconds"] == 5
     for c in fig4["controllers"].values():

@@ -216,6 +216,7 @@ def fig4_comparisons(fig4: Mapping[str, Any], *, fraction: float = 0.1) -> dict[
         "max-pressure": "learner_vs_max_pressure", "true-reward": "learner_vs_true_reward",
         "expert-1s": "learner_vs_expert_every_second",
         "learner-paper": "learner_vs_paper_program_learner",
+        "learner-maxent": "learner_vs_maxent_learner",
     }  # fmt: skip
     for name, key in pairs.items():
         if name in ctrl:

@@ -195,6 +195,7 @@ def _fig4_findings(fig4: Mapping[str, Any], comparisons: Mapping[str, Any]) -> l
         ("learner_vs_true_reward", "H-learning on the true reward"),
         ("learner_vs_expert_every_second", "the expert deciding every second"),
         ("learner_vs_paper_program_learner", "the learner on the paper's program"),
+        ("learner_vs_maxent_learner", "the learner on average-reward MaxEnt rewards"),
     ):
         c = comparisons.get(key)
         if c is not None:

@@ -19,7 +19,9 @@ once, :mod:`mairl.simulators`). For each of ``seeds`` seeds ``k`` (demonstration
 5. Figure 4: every controller of ``controllers`` on the evaluation seed for
    ``eval_seconds``: the expert, the learner (Boltzmann at ``act_temperature``, learning on
    if ``learn_during_evaluation``), the learner acting greedily (ties: ``greedy_ties``), the
-   simulator's baselines and H-learning on the true reward.
+   simulator's baselines and H-learning on the true reward; on the built-in grid's
+   recommended run also the learner on rewards from average-reward maximum-entropy IRL
+   (``learner-maxent``: the same demonstrations, model, features and learner settings).
 
 Execution: one executor (``config.executor``: ``serial``, ``process`` or ``ray``, joining
 the CLI's Ray session) serves the whole run: demonstrations, training and pre-training one
@@ -68,9 +70,9 @@ from mairl.errors import ValidationError
 SCHEMA = "mairl.reproduce/2"
 FIG4_ORDER = ("expert", "learner", "learner-greedy", "fixed-time", "max-pressure", "true-reward")
 # the recommended built-in run also shows the experts deciding every second (the paper's
-# setting) and the learner on the paper's exact program
+# setting), the learner on the paper's exact program and on average-reward MaxEnt rewards
 BUILTIN_ORDER = ("expert", "expert-1s", "learner", "learner-greedy", "learner-paper",
-                 "fixed-time", "max-pressure", "true-reward")  # fmt: skip
+                 "learner-maxent", "fixed-time", "max-pressure", "true-reward")  # fmt: skip
 PROGRAMS = ("recommended", "paper")
 # The recommended program (docs/guide/irl.md, "the traffic study"): no sign constraint on
 # the margins, each counted up to 0.05, a reward linear in one-hot phase levels, on the
@@ -83,7 +85,7 @@ PROGRAM_SETTINGS = {
 }  # fmt: skip
 SUMO_ORDER = ("expert", "learner", "learner-greedy", "true-reward", "fixed-time", "actuated",
               "max-pressure")  # fmt: skip
-LEARNERS = ("learner", "learner-greedy", "learner-paper", "true-reward")
+LEARNERS = ("learner", "learner-greedy", "learner-paper", "learner-maxent", "true-reward")
 LEARNER_STARTS = ("plan", "replay")
 GREEDY_TIES = ("lowest", "random", "policy")
 
@@ -570,6 +572,14 @@ def _run(
             paper_kw = {**irl_kw, **ReproduceConfig.preset(program="paper").irl_options(sim)}
             paper_rewards = [learn_rewards(d, examples=n_max, keep_models=False, **paper_kw)
                              for d in demos]  # fmt: skip
+    maxent_rewards: list[Any] = []
+    if "learner-maxent" in cfg.controllers:
+        # the same demonstrations, model and features as the LP's; models kept for the
+        # planned start
+        with timer.stage("irl_maxent"):
+            maxent_rewards = [learn_rewards(d, method="maxent", examples=n_max,
+                                            keep_models=planned, **irl_kw)
+                              for d in demos]  # fmt: skip
 
     agents = sim.agents
     # Figure 4 replays the aligned steps (3 bytes an agent-step): the tables of seeds 1..S
@@ -602,7 +612,8 @@ def _run(
               "max-pressure": f"max-pressure (min green {cfg.min_green})"
               if sim.name == "builtin" else "max-pressure",
               "expert-1s": "expert deciding every second (the paper's setting)",
-              "learner-paper": "learner on the paper's program (replayed start)"}  # fmt: skip
+              "learner-paper": "learner on the paper's program (replayed start)",
+              "learner-maxent": "learner on average-reward MaxEnt rewards"}  # fmt: skip
     with timer.stage("fig4_evaluation"):
         # one task per (controller, seed); each carries only its seed's data: the learners'
         # rewards and warm-start steps (or trained state), the pre-trained learner's state
@@ -612,6 +623,8 @@ def _run(
                 learned = (lean[k], trained[k] if trained[k] is not None else warm[k])
                 data = {"learner": learned, "learner-greedy": learned,
                         "learner-paper": (paper_rewards[k], warm[k]) if paper_rewards else None,
+                        "learner-maxent": (maxent_rewards[k], warm[k]) if maxent_rewards
+                        else None,
                         "true-reward": states[k]}.get(name)  # fmt: skip
                 runs_in.append((name, seed, data))
         fig4_kw = {
