@@ -11,14 +11,13 @@ from __future__ import annotations
 
 import json
 import os
-import zipfile
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from mairl.data.atomic import read_npz, to_json, write_npz
+from mairl.data.atomic import NPZ_ERRORS, read_npz, to_json, write_npz
 from mairl.errors import ValidationError
 
 
@@ -37,17 +36,18 @@ def write_archive(
 
 def read_archive(path: str | os.PathLike[str], kind: str) -> tuple[dict[str, Any], dict]:
     """``(meta, arrays)`` of a file written by :func:`write_archive` with this ``kind``."""
-    try:
-        arrays = read_npz(path, what=kind)
-    except (zipfile.BadZipFile, EOFError) as exc:  # truncated or damaged
-        raise ValidationError(f"{path} is not a readable {kind} file: {exc}") from exc
-    found = str(arrays.pop("kind", "")) or "no kind marker"
+    arrays = read_npz(path, what=kind.split(".")[-1].split("/")[0])
+    marker = arrays.pop("kind", None)
+    found = str(marker) if marker is not None and marker.ndim == 0 else "no kind marker"
     if found != kind:
-        raise ValidationError(f"{str(Path(path))!r} holds {found!r}, not {kind!r}")
+        raise ValidationError(f"{path} holds {found!r}, not {kind!r} (is it the right file?)")
+    text = arrays.pop("meta", None)
+    if text is None or text.ndim != 0 or text.dtype.kind != "U":
+        raise ValidationError(f"{path}: no JSON metadata (array 'meta')")
     try:
-        meta = json.loads(str(arrays.pop("meta")))
-    except (KeyError, ValueError) as exc:
-        raise ValidationError(f"{path}: unreadable metadata: {exc}") from exc
+        meta = json.loads(str(text))
+    except (ValueError, RecursionError) as exc:
+        raise ValidationError(f"{path}: unreadable metadata: {exc}") from None
     if not isinstance(meta, dict):
         raise ValidationError(f"{path}: metadata must be a JSON object; got {type(meta).__name__}")
     return meta, arrays
@@ -61,7 +61,7 @@ def archive_kind(path: str | os.PathLike[str]) -> str | None:
     try:
         with np.load(target, allow_pickle=False) as data:
             return str(data["kind"]) if "kind" in data.files else None
-    except (OSError, ValueError, zipfile.BadZipFile, EOFError):
+    except (*NPZ_ERRORS, TypeError, AttributeError):  # (a lone .npy is no context manager)
         return None
 
 

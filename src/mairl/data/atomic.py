@@ -2,21 +2,94 @@
 
 ``os.replace`` is atomic on POSIX and Windows when source and target share a
 file system, so a reader (or a crash) never sees a half-written file: either the
-old content or the complete new content is there. On any exception the temporary
-file is removed and the target is left untouched.
+old content or the complete new content is there. The temporary file is flushed to disk
+before the rename. On any exception (also ``KeyboardInterrupt``) the temporary file is
+removed and the target is left untouched.
+
+A process killed outright (``kill -9``, power loss) cannot clean up: its temporary file
+``.NAME.XXXX.tmp`` stays. Every writer holds an advisory lock on its temporary file while
+it writes (POSIX ``flock``), and the next write of the same ``NAME`` removes the siblings
+nobody holds (:func:`sweep_stale`), so leftovers do not pile up and a live writer's file is
+never touched. A file-system error names the target (:func:`mairl.data.paths.output_error`).
 """
 
 from __future__ import annotations
 
 import contextlib
+import io
 import json
 import os
 import tempfile
+import zipfile
+import zlib
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from mairl.data.paths import output_error, readable_file
+from mairl.errors import MairlError
+
+try:  # POSIX; elsewhere writes stay atomic, only the sweep of dead writers' files is off
+    import fcntl
+except ImportError:  # pragma: no cover - Windows
+    fcntl = None  # type: ignore[assignment]
+
+
+def _lock(fd: int, *, wait: bool) -> bool:
+    """Take the advisory lock of ``fd``; False if another process holds it."""
+    if fcntl is None:  # pragma: no cover - Windows
+        return False
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
+    except BlockingIOError:
+        return False
+    return True
+
+
+def sweep_stale(folder: str | os.PathLike[str], pattern: str = ".*.tmp") -> list[Path]:
+    """Remove the temporary files matching ``pattern`` in ``folder`` that no live writer
+    holds (their writer was killed); returns what was removed."""
+    removed: list[Path] = []
+    if fcntl is None:  # pragma: no cover - Windows: cannot tell a dead writer from a live one
+        return removed
+    for path in Path(folder).glob(pattern):
+        try:
+            fd = os.open(path, os.O_RDONLY)
+        except OSError:
+            continue  # gone already, or not ours to read
+        try:
+            if _lock(fd, wait=False) and os.path.samestat(os.fstat(fd), os.stat(path)):
+                os.unlink(path)
+                removed.append(path)
+        except OSError:
+            pass
+        finally:
+            os.close(fd)
+    return removed
+
+
+def _locked_temporary(target: Path) -> tuple[int, Path]:
+    """A new temporary file beside ``target``, created and locked by this process."""
+    while True:
+        fd, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+        _lock(fd, wait=True)
+        try:  # a sweep may have removed it between creation and lock: then make another
+            if os.path.samestat(os.fstat(fd), os.stat(name)):
+                return fd, Path(name)
+        except FileNotFoundError:
+            pass
+        os.close(fd)
+
+
+def _fsync_folder(folder: Path) -> None:
+    with contextlib.suppress(OSError, AttributeError):  # not every system syncs folders
+        fd = os.open(folder, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
 
 
 @contextlib.contextmanager
@@ -25,24 +98,34 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
 
     The caller writes the complete file to the yielded path. Parent folders are
     created. If the body raises, the temporary file is deleted and ``path`` keeps
-    whatever it held before.
+    whatever it held before. A file-system error (folder not writable, disk full)
+    raises a :class:`~mairl.errors.MairlError` naming ``path``.
     """
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    os.close(fd)
-    tmp = Path(tmp_name)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        sweep_stale(target.parent, f".{target.name}.*.tmp")
+        fd, tmp = _locked_temporary(target)
+    except OSError as exc:
+        raise output_error(exc, target) from exc
     try:
         yield tmp
+        with open(tmp, "rb+") as fh:  # on disk before the rename, so a crash leaves either
+            os.fsync(fh.fileno())
         # mkstemp makes the file private (0600); give it the usual umask-based mode
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, target)
-    except BaseException:
+        _fsync_folder(target.parent)
+    except BaseException as exc:
         with contextlib.suppress(FileNotFoundError):
             tmp.unlink()
+        if isinstance(exc, OSError) and not isinstance(exc, MairlError):
+            raise output_error(exc, target) from exc
         raise
+    finally:
+        os.close(fd)
 
 
 def write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
@@ -78,18 +161,40 @@ def write_json(path: str | os.PathLike[str], obj: Any) -> Path:
     return write_text(path, to_json(obj))
 
 
+# what np.load raises on a damaged archive: a bad zip directory or CRC, a truncated or
+# corrupt member (zlib), a bad .npy header, a pickle refused, a header claiming huge arrays
+NPZ_ERRORS = (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zlib.error,
+              MemoryError, OverflowError)  # fmt: skip
+
+
 def read_npz(path: str | os.PathLike[str], *, what: str) -> dict[str, np.ndarray]:
-    """Every array of an ``.npz`` (no pickles); errors name ``what`` the file should hold."""
+    """Every array of an ``.npz`` (no pickles); errors name ``what`` the file should hold.
+
+    Each member is read whole, so its CRC-32 is checked (``np.load`` reads only an array's
+    bytes and never reaches the check: a flipped byte would pass unseen), and the sizes the
+    archive declares are held to the memory available before anything is unpacked."""
+    from mairl.data.limits import check_memory
     from mairl.errors import ValidationError
 
-    target = Path(path)
-    if not target.is_file():
-        raise FileNotFoundError(f"{what} file not found: {target}")
+    target = readable_file(path, f"{what} file")
     try:
-        with np.load(target, allow_pickle=False) as data:
-            return {k: data[k] for k in data.files}
-    except (OSError, ValueError) as exc:
-        raise ValidationError(f"{target} is not a {what} .npz file: {exc}") from exc
+        with zipfile.ZipFile(target) as archive:
+            members = archive.infolist()
+            check_memory(2 * sum(m.file_size for m in members), f"{target}")
+            arrays = {}
+            for member in members:
+                if not member.filename.endswith(".npy") or member.is_dir():
+                    raise ValueError(f"member {member.filename!r} is not a .npy array")
+                raw = io.BytesIO(archive.read(member))
+                arrays[member.filename[:-4]] = np.lib.format.read_array(raw, allow_pickle=False)
+                if raw.read(1):
+                    raise ValueError(f"member {member.filename!r} has bytes after its array")
+            return arrays
+    except ValidationError:
+        raise
+    except NPZ_ERRORS as exc:  # truncated, damaged, pickled, or not an archive at all
+        reason = str(exc) or type(exc).__name__
+        raise ValidationError(f"{target} is not a readable {what} .npz file: {reason}") from None
 
 
 def write_npz(path: str | os.PathLike[str], arrays: Mapping[str, np.ndarray]) -> Path:

@@ -66,6 +66,7 @@ METADATA_KEY = b"mairl.demonstrations"
 SCHEMA_VERSION = 1
 DEFAULT_N_STATES = 81
 DEFAULT_N_ACTIONS = 4
+MAX_SIZE = 2**31 - 1  # states and actions are indexed by int32 in the learners' tables
 _EMPTY_ROWS = np.zeros(0, dtype=np.int64)
 
 Sizes = int | Mapping[str, int]
@@ -89,8 +90,10 @@ def sizes_for(
     else:
         values = [sizes] * len(names)
     for name, v in zip(names, values, strict=True):
-        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
-            raise ValidationError(f"{what} of agent {name!r} must be an integer >= 1; got {v!r}")
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 1 <= v <= MAX_SIZE:
+            raise ValidationError(
+                f"{what} of agent {name!r} must be an integer in 1..{MAX_SIZE}; got {v!r}"
+            )
     return tuple(int(v) for v in values)
 
 
@@ -578,8 +581,12 @@ def validate_table(
     if raw_meta:
         try:
             meta = json.loads(raw_meta)
-        except ValueError as exc:
-            raise ValidationError(f"unreadable {METADATA_KEY.decode()} metadata: {exc}") from exc
+        except (ValueError, RecursionError) as exc:
+            raise ValidationError(f"unreadable {METADATA_KEY.decode()} metadata: {exc}") from None
+        if not isinstance(meta, dict):
+            raise ValidationError(
+                f"{METADATA_KEY.decode()} metadata must be a JSON object; got {type(meta).__name__}"
+            )
     if n_states is None:
         n_states = _meta_sizes(meta.get("n_states"), "n_states")
     if n_actions is None:

@@ -12,7 +12,11 @@ import pyarrow as pa
 
 from mairl.data.atomic import atomic_path
 from mairl.data.demonstrations import Demonstrations, Sizes, validate_table
+from mairl.data.paths import readable_file
 from mairl.errors import ValidationError
+
+# what pyarrow raises on a damaged or foreign file (every Arrow error, I/O, decoding)
+ARROW_ERRORS = (pa.ArrowException, OSError, ValueError, MemoryError)
 
 
 def write_demonstrations(path: str | os.PathLike[str], demos: Demonstrations) -> Path:
@@ -39,9 +43,7 @@ def read_demonstrations(
     Raises ``ValidationError`` for an empty, unreadable or invalid file, naming the
     first bad row and column; ``FileNotFoundError`` if ``path`` does not exist.
     """
-    source = Path(path)
-    if not source.exists():
-        raise FileNotFoundError(f"demonstration file not found: {source}")
+    source = readable_file(path, "demonstration file")
     if source.stat().st_size == 0:
         raise ValidationError(f"{source} is empty")
     if source.suffix.lower() == ".csv":
@@ -50,8 +52,8 @@ def read_demonstrations(
 
     try:
         table = pq.read_table(source)
-    except (pa.ArrowInvalid, OSError) as exc:
-        raise ValidationError(f"{source} is not a readable Parquet file: {exc}") from exc
+    except ARROW_ERRORS as exc:
+        raise ValidationError(f"{source} is not a readable Parquet file: {exc}") from None
     try:
         return validate_table(table, n_states=n_states, n_actions=n_actions)
     except ValidationError as exc:
@@ -64,15 +66,16 @@ def read_csv(
     """Import a CSV log with a header row in the schema above (see module docstring)."""
     import pyarrow.csv as pacsv
 
-    source = Path(path)
+    source = readable_file(path, "demonstration file")
     if source.stat().st_size == 0:
         raise ValidationError(f"{source} is empty")
     # agent and source stay text even when they look numeric
     convert = pacsv.ConvertOptions(column_types={"agent": pa.string(), "source": pa.string()})
     try:
         table = pacsv.read_csv(source, convert_options=convert)
-    except pa.ArrowInvalid as exc:
-        raise ValidationError(f"{source} is not a readable CSV file: {exc}") from exc
+    except ARROW_ERRORS as exc:
+        reason = " ".join(str(exc).split())  # Arrow's messages may span lines
+        raise ValidationError(f"{source} is not a readable CSV file: {reason}") from None
     try:
         return validate_table(table, n_states=n_states, n_actions=n_actions, line_offset=2)
     except ValidationError as exc:
