@@ -105,6 +105,9 @@ def _tiny() -> ReproduceConfig:
 
 def test_interrupted_run_leaves_no_half_written_file(tmp_path, monkeypatch):
     results = run(_tiny())
+    previous = tmp_path / "previous"
+    write_outputs(dict(results), previous)
+    before = {p.name: p.read_bytes() for p in previous.iterdir()}
     calls = {"n": 0}
     real = mairl.experiments.plots.plot_match
 
@@ -119,11 +122,13 @@ def test_interrupted_run_leaves_no_half_written_file(tmp_path, monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         write_outputs(results, out)
     assert calls["n"] == 1
-    names = sorted(p.name for p in out.iterdir())
-    assert "fig3_match.png" not in names and "report.md" not in names
-    assert not [n for n in names if n.startswith(".") or n.endswith(".tmp")]
-    json.loads((out / "results.json").read_text())  # what was written is complete
-    _check_png(out / "fig2_rewards.png")
+    # the run was staged: nothing of it reached the (new) folder, which is removed again
+    assert not out.exists()
+    with pytest.raises(KeyboardInterrupt):  # a previous run stays whole when the next stops
+        write_outputs(results, previous)
+    assert {p.name: p.read_bytes() for p in previous.iterdir()} == before
+    json.loads((previous / "results.json").read_text())
+    _check_png(previous / "fig2_rewards.png")
 
 
 def test_config_presets_and_validation():

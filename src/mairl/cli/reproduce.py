@@ -11,6 +11,7 @@ from mairl.cli.common import (
     executor_session,
     nonnegative_float,
     opt,
+    output_folder,
     probability,
     progress,
     simulator_from,
@@ -32,7 +33,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_common(p)
     add_simulator(p)
     p.add_argument("--quick", action="store_true", help="small budgets (seconds, for a check)")
-    opt(p, "--out", None, "mairl-out", "output folder", metavar="DIR")
+    opt(p, "--out", output_folder("--out"), "mairl-out", "output folder (a run folder: "
+        "locked while written, manifest.json last)", metavar="DIR")  # fmt: skip
     # None: the preset's value (the simulator's settings, or --quick)
     opt(p, "--seeds", positive_int, None, "number of seeds (default 5; quick 3 / 2)")
     opt(p, "--examples", parse_int_list, None, "example counts of Figure 3, decisions per "

@@ -565,20 +565,40 @@ def check_results(results: Mapping[str, Any]) -> None:
                 raise ValidationError(f"results lack fig4.controllers.{name}.{key}")
 
 
-def write_outputs(results: dict[str, Any], out: str | os.PathLike[str]) -> dict[str, Path]:
-    """Write results.json, the figures, report.md / report.html and the seed-0 data."""
+RUN_FILES = (
+    "results.json",
+    "fig2_rewards.png",
+    "fig3_match.png",
+    "fig4_vehicles.png",
+    "report.md",
+    "report.html",
+    "demonstrations_seed0.parquet",
+    "rewards_l1_seed0.npz",
+)
+# what a run folder may hold: these, and the metadata files of older mairl versions
+RUN_FOLDER_FILES = (*RUN_FILES, "rewards_l1_seed0.json", "demonstrations_seed0.json")
+
+
+def write_outputs(results: dict[str, Any], out: Any) -> dict[str, Path]:
+    """Write results.json, the figures, report.md / report.html and the seed-0 data into
+    the run folder ``out`` (a path, or an open :class:`mairl.data.runs.RunFolder`): staged,
+    then moved into place with ``manifest.json`` last, which
+    :func:`mairl.data.runs.read_run` checks."""
     from mairl.data import write_demonstrations, write_json
+    from mairl.data.runs import RunFolder
     from mairl.experiments.plots import write_figures
     from mairl.experiments.report import write_report
     from mairl.irl.learned import save_rewards
 
-    folder = Path(out)
-    folder.mkdir(parents=True, exist_ok=True)
+    if not isinstance(out, RunFolder):
+        with RunFolder(out, allowed=RUN_FOLDER_FILES) as opened:
+            return write_outputs(results, opened)
+    folder = out.staging
     rewards = results.pop("_rewards_seed0", None)
     demos = results.pop("_demos_seed0", None)
     check_results(results)
-    written: dict[str, Path] = {}
-    written["results.json"] = write_json(folder / "results.json", results)
+    names = ["results.json"]
+    write_json(out.path("results.json"), results)
     try:
         figures = write_figures(results, folder)
     except ImportError as exc:
@@ -587,20 +607,22 @@ def write_outputs(results: dict[str, Any], out: str | os.PathLike[str]) -> dict[
 
         print(f"mairl: warning: no figures written: {exc}", file=sys.stderr)
         figures = {}
-    written.update(figures)
-    written.update(write_report(results, folder, figures=figures))
+    names += [*figures, *write_report(results, folder, figures=figures)]
     if demos is not None:
-        path = write_demonstrations(folder / "demonstrations_seed0.parquet", demos)
-        written[path.name] = path
+        names.append(write_demonstrations(out.path("demonstrations_seed0.parquet"), demos).name)
     if rewards is not None:
-        npz = save_rewards(folder / "rewards_l1_seed0.npz", rewards)
-        written[npz.name] = npz
-    return written
+        names.append(save_rewards(out.path("rewards_l1_seed0.npz"), rewards).name)
+    final = out.commit()
+    return {name: final[name] for name in [*names, "manifest.json"]}
 
 
 def reproduce(
     config: ReproduceConfig, *, out: str | os.PathLike[str] = "mairl-out", progress: bool = False
 ) -> dict[str, Path]:
-    """Run and write everything into ``out``; returns name -> path."""
-    results = run(config, progress=progress)
-    return write_outputs(results, out)
+    """Run and write everything into ``out``; returns name -> path. The folder is locked
+    before the run starts, so a second run into it is refused at once."""
+    from mairl.data.runs import RunFolder
+
+    with RunFolder(out, allowed=RUN_FOLDER_FILES) as folder:
+        results = run(config, progress=progress)
+        return write_outputs(results, folder)
