@@ -39,6 +39,10 @@ _TOKEN = re.compile(
 _VARIABLE = re.compile(r"(?:c|config)([0-9]+)")
 _LEVELS = {"l": 0, "low": 0, "m": 1, "medium": 1, "h": 2, "high": 2}
 _KEYWORDS = {"if", "then", "elif", "else", "and", "or", "not", "action"}
+# brackets and "not"s nested deeper than this are refused (a real list nests a few levels;
+# the parser recurses once per level, and Python's stack is finite)
+MAX_DEPTH = 100
+SHOWN = 40  # characters of the source line shown on each side of an error
 
 
 class DecisionListSyntaxError(ValidationError):
@@ -46,10 +50,16 @@ class DecisionListSyntaxError(ValidationError):
 
     def __init__(self, message: str, *, text: str, token: str, line: int, column: int) -> None:
         source_line = text.split("\n")[line - 1]
-        shown = "end of text" if token == "" else repr(token)
+        caret = column - 1
+        if len(source_line) > 2 * SHOWN:  # a long line: the part around the column
+            start = max(0, caret - SHOWN)
+            source_line = source_line[start : caret + SHOWN]
+            caret -= start
+        short = token if len(token) <= SHOWN else token[:SHOWN] + "..."
+        shown = "end of text" if token == "" else repr(short)
         super().__init__(
             f"{message} at {shown}, line {line}, column {column}:\n"
-            f"    {source_line}\n    {' ' * (column - 1)}^"
+            f"    {source_line}\n    {' ' * caret}^"
         )
         self.token = token
         self.line = line
@@ -97,6 +107,7 @@ class _Parser:
         self.k = n_phases
         self.tokens = tokenize(text)
         self.pos = 0
+        self.depth = 0
 
     @property
     def peek(self) -> Token:
@@ -187,12 +198,19 @@ class _Parser:
         return _flatten(And, terms)
 
     def negation(self) -> Condition:
-        if self.accept("not"):
-            return Not(self.negation())
-        if self.accept("("):
-            inner = self.condition()
-            self.expect(")", "')' to close the bracket")
-            return inner
+        if self.peek.value in ("not", "(") and self.peek.kind != "end":
+            if self.depth >= MAX_DEPTH:
+                self.error(f"brackets and 'not' nested more than {MAX_DEPTH} deep")
+            self.depth += 1
+            try:
+                if self.accept("not"):
+                    return Not(self.negation())
+                self.next()  # "("
+                inner = self.condition()
+                self.expect(")", "')' to close the bracket")
+                return inner
+            finally:
+                self.depth -= 1
         return self.comparison()
 
     def comparison(self) -> Compare:

@@ -255,25 +255,83 @@ def _model_arrays(agent: str, P: Any) -> dict[str, np.ndarray]:
     }
 
 
-def _read_model(arrays: dict, agent: str, n: int, na: int) -> Any:
-    if f"transitions/{agent}" in arrays:
-        P = np.asarray(arrays[f"transitions/{agent}"], dtype=np.float64)
-        if P.shape != (na, n, n):
+def _check_model(P: Any, agent: str, source: Path) -> None:
+    """A stored model is a transition model: finite, non-negative rows summing to 1
+    (``P`` dense ``(A, N, N)`` or A CSR matrices)."""
+    import scipy.sparse as sp
+
+    for a, m in enumerate(P):
+        data = m.data if sp.issparse(m) else np.asarray(m)
+        if not np.all(np.isfinite(data)) or np.any(data < 0):
+            raise ValidationError(f"{source}: transitions of {agent!r} must be finite and >= 0")
+        rows = np.asarray(m.sum(axis=1)).ravel()
+        bad = np.flatnonzero(~np.isclose(rows, 1.0, rtol=0, atol=1e-6))
+        if bad.size:
             raise ValidationError(
-                f"transitions of {agent!r} must be ({na}, {n}, {n}); got {P.shape}"
+                f"{source}: transitions of {agent!r}, action {a}, state {int(bad[0])} sum to "
+                f"{rows[bad[0]]:.6g}, not 1"
             )
+
+
+def _read_model(arrays: dict, agent: str, n: int, na: int, source: Path) -> Any:
+    if f"transitions/{agent}" in arrays:
+        P = arrays[f"transitions/{agent}"]
+        if P.dtype.kind not in "fiu" or P.shape != (na, n, n):
+            raise ValidationError(
+                f"{source}: transitions of {agent!r} must be ({na}, {n}, {n}) numbers; got "
+                f"{P.shape} {P.dtype}"
+            )
+        P = np.asarray(P, dtype=np.float64)
+        _check_model(P, agent, source)
         return P
     import scipy.sparse as sp
 
     key = f"transitions/{agent}"
-    try:
-        stacked = sp.csr_matrix(
-            (arrays[f"{key}/data"], arrays[f"{key}/indices"], arrays[f"{key}/indptr"]),
-            shape=(na * n, n),
+    parts = [arrays.get(f"{key}/{name}") for name in ("data", "indices", "indptr")]
+    if any(p is None for p in parts):
+        raise ValidationError(f"{source}: the file lacks the transitions of {agent!r}")
+    data, indices, indptr = parts
+    if (data.ndim != 1 or indices.shape != data.shape or indptr.shape != (na * n + 1,)
+            or indices.dtype.kind not in "iu" or indptr.dtype.kind not in "iu"
+            or data.dtype.kind not in "fiu"):  # fmt: skip
+        raise ValidationError(f"{source}: transitions of {agent!r} are not a CSR matrix of "
+                              f"{na * n} x {n}")  # fmt: skip
+    if (
+        (indices.size and (indices.min() < 0 or indices.max() >= n))
+        or indptr[0] != 0
+        or (indptr[-1] != data.size or np.any(np.diff(indptr) < 0))
+    ):
+        raise ValidationError(f"{source}: transitions of {agent!r} hold column indices or row "
+                              f"pointers out of range (n_states {n})")  # fmt: skip
+    stacked = sp.csr_matrix((data.astype(np.float64), indices, indptr), shape=(na * n, n))
+    model = [stacked[a * n : (a + 1) * n] for a in range(na)]
+    _check_model(model, agent, source)
+    return model
+
+
+def _check_agent_arrays(source: Path, a: str, th: np.ndarray, pi: np.ndarray,
+                        vis: np.ndarray) -> None:  # fmt: skip
+    """One agent's theta ``(N,)`` real, expert policy ``(N,)`` integers in -1..A-1 and
+    visits ``(N, A)`` non-negative integers."""
+    n = th.shape[0] if th.ndim == 1 else -1
+    if n < 1 or pi.shape != (n,) or vis.ndim != 2 or vis.shape[0] != n or vis.shape[1] < 1:
+        raise ValidationError(
+            f"{source}: agent {a!r} has theta {th.shape}, expert_policy {pi.shape} and "
+            f"visits {vis.shape}; expected (N,), (N,) and (N, A)"
         )
-    except (KeyError, ValueError) as exc:
-        raise ValidationError(f"unreadable transitions of {agent!r}: {exc}") from exc
-    return [stacked[a * n : (a + 1) * n] for a in range(na)]
+    for what, arr, kinds in (("theta", th, "fiu"), ("expert_policy", pi, "iu"),
+                             ("visits", vis, "iu")):  # fmt: skip
+        if arr.dtype.kind not in kinds:
+            raise ValidationError(f"{source}: {what} of agent {a!r} has dtype {arr.dtype}")
+    if not np.all(np.isfinite(th)):
+        raise ValidationError(f"{source}: theta of agent {a!r} is not finite")
+    if pi.min() < -1 or pi.max() >= vis.shape[1]:
+        raise ValidationError(
+            f"{source}: expert_policy of {a!r} holds {int(pi.min())}..{int(pi.max())}; "
+            f"expected -1 (unseen) or an action 0..{vis.shape[1] - 1}"
+        )
+    if vis.min() < 0:
+        raise ValidationError(f"{source}: visits of agent {a!r} are negative")
 
 
 def save_rewards(path: str | os.PathLike[str], rewards: LearnedRewards) -> Path:
@@ -299,35 +357,32 @@ def load_rewards(path: str | os.PathLike[str]) -> LearnedRewards:
     if source.suffix != ".npz" and source.with_name(source.name + ".npz").is_file():
         source = source.with_name(source.name + ".npz")
     meta, arrays = read_archive(source, KIND)
-    agents = tuple(str(a) for a in meta.get("agents", []))
-    if not agents:
-        raise ValidationError(f"{source}: the rewards file names no agents")
-    theta = [np.asarray(t, dtype=np.float64) for t in per_agent(arrays, "theta", agents)]
-    policy = [np.asarray(p, dtype=np.int64) for p in per_agent(arrays, "expert_policy", agents)]
-    visits = [np.asarray(v) for v in per_agent(arrays, "visits", agents)]
-    for a, th, pi, vis in zip(agents, theta, policy, visits, strict=True):
-        n = th.shape[0] if th.ndim == 1 else -1
-        if n < 1 or pi.shape != (n,) or vis.ndim != 2 or vis.shape[0] != n:
-            raise ValidationError(
-                f"{source}: agent {a!r} has theta {th.shape}, expert_policy {pi.shape} and "
-                f"visits {vis.shape}; expected (N,), (N,) and (N, A)"
-            )
-        if not np.all(np.isfinite(th)):
-            raise ValidationError(f"{source}: theta of agent {a!r} is not finite")
-        if pi.size and (pi.min() < -1 or pi.max() >= vis.shape[1]):
-            raise ValidationError(f"{source}: expert_policy of {a!r} is out of range")
-    objective = np.asarray(arrays.get("objective", np.full(len(agents), np.nan)), np.float64)
-    if objective.shape != (len(agents),):
-        raise ValidationError(f"{source}: objective must have shape ({len(agents)},)")
+    names = meta.get("agents")
+    if not isinstance(names, list) or not names or not all(isinstance(a, str) for a in names):
+        raise ValidationError(f"{source}: the rewards file must name its agents; got {names!r}")
+    agents = tuple(names)
+    try:
+        theta_raw = per_agent(arrays, "theta", agents)
+        policy_raw = per_agent(arrays, "expert_policy", agents)
+        visits = [np.asarray(v) for v in per_agent(arrays, "visits", agents)]
+    except ValidationError as exc:
+        raise ValidationError(f"{source}: {exc}") from None
+    for a, th, pi, vis in zip(agents, theta_raw, policy_raw, visits, strict=True):
+        _check_agent_arrays(source, a, th, pi, vis)
+    theta = [np.asarray(t, dtype=np.float64) for t in theta_raw]
+    policy = [np.asarray(p, dtype=np.int64) for p in policy_raw]
+    objective = np.asarray(arrays.get("objective", np.full(len(agents), np.nan)))
+    if objective.shape != (len(agents),) or objective.dtype.kind not in "fiu":
+        raise ValidationError(f"{source}: objective must be {len(agents)} numbers")
     models: tuple[Any, ...] = ()
     if meta.get("models"):
         models = tuple(
-            _read_model(arrays, a, th.size, vis.shape[1])
+            _read_model(arrays, a, th.size, vis.shape[1], source)
             for a, th, vis in zip(agents, theta, visits, strict=True)
         )
     return LearnedRewards(agents=agents, theta=tuple(theta), expert_policy=tuple(policy),
-                          visits=tuple(visits), objective=objective, transitions=models,
-                          meta=meta)  # fmt: skip
+                          visits=tuple(visits), objective=objective.astype(np.float64),
+                          transitions=models, meta=meta)  # fmt: skip
 
 
 def reward_summary(theta: np.ndarray, *, zero_tol: float = 1e-6) -> dict[str, float]:

@@ -60,12 +60,48 @@ def load_learner(
         raise ValidationError(f"{source}: the learner file has no learner metadata")
     l_arrays = {k[8:]: v for k, v in everything.items() if k.startswith("learner/")}
     extra = {k[6:]: v for k, v in everything.items() if k.startswith("extra/")}
+    _check_meta(l_meta, source)
     learner = into if into is not None else _rebuild(l_meta, source)
     try:
         learner.load_state_dict(l_arrays, l_meta)
-    except (KeyError, TypeError) as exc:
-        raise ValidationError(f"{source}: the learner state is incomplete: {exc!r}") from exc
-    return learner, extra, meta.get("extra", {})
+    except ValidationError as exc:
+        raise ValidationError(f"{source}: {exc}") from None
+    except (KeyError, TypeError, ValueError, OverflowError, AttributeError, IndexError) as exc:
+        # metadata of the right names but wrong shapes, e.g. a damaged RNG state
+        raise ValidationError(f"{source}: the learner state is incomplete or damaged: "
+                              f"{type(exc).__name__}: {exc}") from None  # fmt: skip
+    extra_meta = meta.get("extra", {})
+    return learner, extra, extra_meta if isinstance(extra_meta, dict) else {}
+
+
+def _is_count(value: Any, low: int) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= low
+
+
+def _check_meta(meta: dict[str, Any], source: Path) -> None:
+    """The learner metadata's fields that size arrays or seed the RNG, checked by type."""
+    steps = meta.get("steps")
+    if not _is_count(steps, 0):
+        raise ValidationError(f"{source}: learner steps must be an integer >= 0; got {steps!r}")
+    for key in ("rng", "selection"):
+        if not isinstance(meta.get(key), dict):
+            raise ValidationError(
+                f"{source}: the learner's {key} must be an object; got {meta.get(key)!r}"
+            )
+    if meta.get("class") != "FactoredController":
+        return  # restored into a caller's learner, which checks its own fields
+    agents, sizes = meta.get("agents"), (meta.get("n_states"), meta.get("n_actions"))
+    if not isinstance(agents, list) or not agents or not all(isinstance(a, str) for a in agents):
+        raise ValidationError(f"{source}: learner agents must be a list of names; got {agents!r}")
+    for what, values in zip(("n_states", "n_actions"), sizes, strict=True):
+        if not (isinstance(values, list) and len(values) == len(agents)
+                and all(_is_count(v, 1) for v in values)):  # fmt: skip
+            raise ValidationError(
+                f"{source}: learner {what} must be {len(agents)} integers >= 1; got {values!r}"
+            )
+    scale = meta.get("reward_scale")
+    if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not 0 < scale < np.inf:
+        raise ValidationError(f"{source}: reward_scale must be a number > 0; got {scale!r}")
 
 
 def _rebuild(meta: dict[str, Any], source: Path) -> Any:

@@ -113,11 +113,15 @@ def _is_list_of_arrays(obj: object) -> bool:
     return isinstance(obj, Sequence) and len(obj) > 0 and np.ndim(obj[0]) >= 1
 
 
+STATE_DTYPES = {"succ": np.int32, "nsucc": np.int32, "flags": np.bool_}  # the rest float64
+
+
 def check_state_arrays(
     arrays: dict[str, np.ndarray], n_agents: int, n_states: int, n_actions: int, *, where: str
 ) -> None:
     """Check a learner's saved arrays (leading agent axis) before any kernel reads them:
-    keys, shapes, dtypes, successor indices in range and finite values, naming the bad one."""
+    keys, shapes, exact dtypes (the compiled kernels' own), successor indices in range,
+    finite and non-negative counts whose totals agree, naming the bad array."""
     shapes = {
         "nsucc": (n_agents, n_states, n_actions), "total": (n_agents, n_states, n_actions),
         "rew": (n_agents, n_states, n_actions, None), "visits": (n_agents, n_states, n_actions),
@@ -128,22 +132,39 @@ def check_state_arrays(
     for key, want in shapes.items():
         if key not in arrays:
             raise ValidationError(f"{where}: the learner lacks array {key!r}")
-        got = np.shape(arrays[key])
+        arr = arrays[key]
+        got = np.shape(arr)
         if len(got) != len(want) or any(
             w is not None and g != w for g, w in zip(got, want, strict=True)
         ):
-            raise ValidationError(f"{where}: array {key!r} has shape {got}; expected {want}")
-        if key != "flags" and not np.all(np.isfinite(arrays[key])):
+            shown = tuple("any" if w is None else w for w in want)
+            raise ValidationError(f"{where}: array {key!r} has shape {got}; expected {shown}")
+        dtype = np.dtype(STATE_DTYPES.get(key, np.float64))
+        if np.asarray(arr).dtype != dtype:
+            raise ValidationError(
+                f"{where}: array {key!r} has dtype {np.asarray(arr).dtype}; expected {dtype}"
+            )
+        if dtype.kind == "f" and not np.all(np.isfinite(arr)):
             raise ValidationError(f"{where}: array {key!r} holds non-finite values")
     succ, cnt, nsucc = arrays["succ"], arrays["cnt"], arrays["nsucc"]
     if succ.shape != cnt.shape or succ.shape[3] < 1 or succ.shape[3] > n_states:
         raise ValidationError(f"{where}: succ {succ.shape} and cnt {cnt.shape} do not agree")
-    if not (np.issubdtype(succ.dtype, np.integer) and np.issubdtype(nsucc.dtype, np.integer)):
-        raise ValidationError(f"{where}: succ and nsucc must hold integers")
     if nsucc.min(initial=0) < 0 or nsucc.max(initial=0) > succ.shape[3]:
         raise ValidationError(f"{where}: nsucc must be in 0..{succ.shape[3]}")
     used = np.arange(succ.shape[3]) < nsucc[..., None]
     if np.any(used & ((succ < 0) | (succ >= n_states))):
         raise ValidationError(f"{where}: successor indices must be in 0..{n_states - 1}")
+    for key in ("cnt", "total", "visits", "scal"):
+        if np.any(arrays[key] < 0):
+            raise ValidationError(f"{where}: array {key!r} holds negative values")
+    # the total of each (s, a) is its successors' counts (or 1 for given probabilities)
+    sums = np.where(used, cnt, 0.0).sum(axis=3)
+    total = arrays["total"]
+    if not np.allclose(sums, total, rtol=1e-6, atol=1e-9):
+        bad = np.argwhere(~np.isclose(sums, total, rtol=1e-6, atol=1e-9))[0]
+        raise ValidationError(
+            f"{where}: total{tuple(int(i) for i in bad)} = {float(total[tuple(bad)])} is not the "
+            f"sum of its successor counts ({float(sums[tuple(bad)])})"
+        )
     if arrays["rew"].shape[3] != arrays["h"].shape[2]:
         raise ValidationError(f"{where}: rew and h differ in their number of reward components")

@@ -149,6 +149,40 @@ class GridConfig:
                 f"saturation_flow * step_seconds = {self.saturation_flow * self.step_seconds}"
                 " vehicles per movement and step is implausible (> 16); lower step_seconds"
             )
+        self._check_memory()
+
+    def table_bytes(self, batch_size: int = 1) -> tuple[int, str]:
+        """Bytes of the network's tables and of ``batch_size`` simulations' state arrays
+        (the dominant ones, as :mod:`mairl.envs.traffic.sim` allocates them) and which
+        table dominates; computed from the sizes alone, before anything is built."""
+        n, k = self.n_agents, 2 * (self.rows + self.cols)
+        links = 4 * n + k
+        capacity = math.floor(self.lanes * max(self.link_length, self.boundary_length)
+                              / self.jam_spacing + 1e-9)  # fmt: skip
+        exit_steps = max(1, math.ceil(self.boundary_length / self.speed / self.step_seconds))
+        exit_width = (
+            3 * math.ceil(max(1.0, self.saturation_flow * self.step_seconds)) * (exit_steps + 1)
+        )
+        travel = max(capacity, exit_width)
+        pool = 4 * n * capacity + exit_width * k
+        routes = links * k * 8  # the next movement of every link towards every exit
+        network = routes + links * 3 * 8 + k * k * 8
+        state = (links * (3 * 8 + travel * 4 + 3 * capacity * 4 + 3 * 3 * 8 + 4 * 8)
+                 + pool * 5 * 8 + k * self.entry_buffer * 2 * 8 + n * 40 * 8)  # fmt: skip
+        parts = {
+            f"route table: {links:,} links x {k:,} exits": routes,
+            f"link queues: {links:,} links x {capacity:,} vehicles": batch_size * links
+            * 4 * (travel + 3 * capacity),
+            f"entry buffers: {k:,} entries x {self.entry_buffer:,}": batch_size * k
+            * self.entry_buffer * 16,
+        }  # fmt: skip
+        return network + batch_size * state, max(parts, key=parts.__getitem__)
+
+    def _check_memory(self) -> None:
+        from mairl.data.limits import check_memory
+
+        need, largest = self.table_bytes()
+        check_memory(need, f"a {self.rows} x {self.cols} grid", detail=largest)
 
     def _check_thresholds(self) -> None:
         th = np.asarray(self.thresholds, dtype=float) if _is_numeric_seq(self.thresholds) else None
