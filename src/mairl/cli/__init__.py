@@ -2,9 +2,13 @@
 
 ``main(argv)`` is the entry point of the console script and of in-process tests. Every
 option can also come from a TOML file (``--config FILE``, see :mod:`mairl.cli.config`).
-Bad arguments exit with status 2 and a message that names the bad value; a failure of the
-run (a solver that reached no optimum, SUMO failing) exits with status 1. ``--backend`` is
-kept as an alias of ``--simulator`` for one release.
+
+Every failure ends with one line ``mairl: error: ...`` on stderr and no traceback
+(``--debug`` shows it) and one exit status: 2 for bad input (an argument, a file given to
+read, an output path that cannot be written), 1 for a failure of the run (a solver that
+reached no optimum, SUMO failing, the disk full, an internal error), 130 when interrupted
+(Ctrl-C) and 143 when terminated (SIGTERM); temporary files are removed on the way out.
+``--backend`` is kept as an alias of ``--simulator`` for one release.
 
 Commands: ``example``, ``simulate``, ``demonstrate``, ``irl``, ``train``, ``evaluate``,
 ``reproduce`` and ``bench`` (from :mod:`mairl.comparison.cli`).
@@ -13,23 +17,41 @@ Commands: ``example``, ``simulate``, ``demonstrate``, ``irl``, ``train``, ``eval
 from __future__ import annotations
 
 import argparse
+import errno
+import os
+import signal
 import sys
-from collections.abc import Sequence
+import threading
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 
 from mairl import __version__
 from mairl.cli import demonstrate, evaluate, example, irl, reproduce, simulate, train
 from mairl.cli.config import apply_config, load_toml
-from mairl.errors import MairlError, ValidationError
+from mairl.errors import MairlError
 
 COMMANDS = (example, simulate, demonstrate, irl, train, evaluate, reproduce)
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (``mairl: error: argument --seed: ...``), status 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"mairl: error: {message} (see '{self.prog} --help')\n")
+
+
+class Terminated(BaseException):
+    """SIGTERM, raised where the program is so that cleanup code runs (like Ctrl-C)."""
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="mairl",
         description="Multi-agent inverse reinforcement learning in the average-reward setting.",
     )
     parser.add_argument("--version", action="version", version=f"mairl {__version__}")
+    parser.add_argument("--debug", action="store_true", dest="debug_all",
+                        help="show the Python traceback of an error")  # fmt: skip
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for command in COMMANDS:
         command.add_parser(sub)
@@ -39,44 +61,98 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _subparser(parser: argparse.ArgumentParser, command: str) -> argparse.ArgumentParser:
+def _subparsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
     for action in parser._actions:
         if isinstance(action, argparse._SubParsersAction):
-            return action.choices[command]
-    raise KeyError(command)  # pragma: no cover - the parser always has sub-commands
+            return dict(action.choices)
+    raise KeyError("sub-commands")  # pragma: no cover - the parser always has sub-commands
+
+
+def _option_names(parser: argparse.ArgumentParser) -> set[str]:
+    return {
+        flag.lstrip("-").replace("-", "_") for a in parser._actions for flag in a.option_strings
+    }
 
 
 def _parse(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> argparse.Namespace:
     args = parser.parse_args(argv)
     if getattr(args, "config", None):
         config = load_toml(args.config)
-        sub = _subparser(parser, args.command)
-        env = apply_config(sub, config, command=args.command, source=str(args.config))
+        subs = _subparsers(parser)
+        known = set().union(*(_option_names(p) for p in subs.values()))
+        env = apply_config(subs[args.command], config, command=args.command,
+                           source=str(args.config), known=known, commands=set(subs))  # fmt: skip
         args = parser.parse_args(argv)  # again, now with the file's values as defaults
         args.env_config = env
     return args
 
 
+def _exit_status(exc: BaseException) -> tuple[int, str]:
+    """The exit status and the one-line message of an error."""
+    if isinstance(exc, KeyboardInterrupt):
+        return 130, "interrupted"
+    if isinstance(exc, Terminated):
+        return 143, "terminated"
+    text = " ".join(line.strip() for line in str(exc).splitlines()
+                    if line.strip() and line.strip() != "^") or type(exc).__name__  # fmt: skip
+    if isinstance(exc, ValueError):  # ValidationError and its kin name the bad value
+        return 2, text
+    if isinstance(exc, MairlError):  # a solver without an optimum, SUMO, a full disk
+        return 1, text
+    if isinstance(exc, FileNotFoundError):
+        return 2, text
+    if isinstance(exc, OSError):  # a path given on the command line, else the run failed
+        where = f": {exc.filename}" if exc.filename else ""
+        reason = f"{exc.strerror or text}{where}"
+        return (2 if exc.errno in (errno.EACCES, errno.EISDIR, errno.ENOTDIR, errno.EEXIST)
+                else 1), reason  # fmt: skip
+    if isinstance(exc, ImportError):  # a missing optional extra names what to install
+        return 1, text
+    if isinstance(exc, MemoryError):
+        return 1, "out of memory"
+    return 1, (f"internal error: {type(exc).__name__}: {text} (run again with --debug to see "
+               "where; please report it)")  # fmt: skip
+
+
+@contextmanager
+def _terminate_as_exception() -> Iterator[None]:
+    """Turn SIGTERM into :class:`Terminated` for the duration (main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: object) -> None:
+        raise Terminated
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    try:
-        args = _parse(parser, argv)
-    except SystemExit as exc:  # argparse: --help (0) or a bad argument (2)
-        return int(exc.code) if isinstance(exc.code, int) else 2
-    except ValidationError as exc:
-        print(f"mairl: error: {exc}", file=sys.stderr)
-        return 2
-    if getattr(args, "func", None) is None:
-        parser.print_help()
-        return 0
-    try:
-        return int(args.func(args))
-    except (ValueError, FileNotFoundError) as exc:  # validation errors name the bad value
-        print(f"mairl: error: {exc}", file=sys.stderr)
-        return 2
-    except MairlError as exc:  # e.g. a solver that did not reach an optimum
-        print(f"mairl: error: {exc}", file=sys.stderr)
-        return 1
-    except ImportError as exc:  # a missing optional extra names what to install
-        print(f"mairl: error: {exc}", file=sys.stderr)
-        return 1
+    raw = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in raw[: raw.index("--")] if "--" in raw else "--debug" in raw
+    with _terminate_as_exception():
+        try:
+            parser = build_parser()
+            args = _parse(parser, argv)
+            if getattr(args, "func", None) is None:
+                parser.print_help()
+                return 0
+            return int(args.func(args))
+        except SystemExit as exc:  # argparse: --help (0) or a bad argument (2)
+            return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
+        except BrokenPipeError:  # the reader of stdout went away (``| head``): stop quietly
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            return 1
+        except BaseException as exc:
+            status, message = _exit_status(exc)
+            if debug:
+                import traceback
+
+                traceback.print_exception(exc)
+            print(f"mairl: error: {message}", file=sys.stderr)
+            return status

@@ -18,6 +18,7 @@ from mairl.cli.config import (  # noqa: F401 (the number types, for the commands
     parse_grid,
     positive_int,
     probability,
+    seed_int,
 )
 from mairl.errors import ValidationError
 
@@ -40,10 +41,53 @@ def opt(p: argparse.ArgumentParser, flag: str, kind: Any, default: Any, text: st
 
 
 def add_common(p: argparse.ArgumentParser) -> None:
-    """``--config``, ``--seed`` and ``--no-progress`` (every command has them)."""
+    """``--config``, ``--seed``, ``--no-progress`` and ``--debug`` (every command has them)."""
     p.add_argument("--config", metavar="FILE", help="TOML file with option values")
-    opt(p, "--seed", nonnegative_int, 0, "random seed")
+    opt(p, "--seed", seed_int, 0, "random seed")
     p.add_argument("--no-progress", action="store_true", help="hide progress bars")
+    p.add_argument("--debug", action="store_true", help="show the Python traceback of an error")
+
+
+def input_file(what: str) -> Any:
+    """An argparse type: a path that names a regular, readable file (checked at once)."""
+    from mairl.data.paths import readable_file
+
+    def parse(text: str) -> str:
+        try:
+            readable_file(text, what)
+        except (ValidationError, FileNotFoundError) as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+        return text
+
+    return parse
+
+
+def output_file(what: str, suffixes: list[str] | None = None) -> Any:
+    """An argparse type: a path a file can be written to (not a folder, known suffix)."""
+    from mairl.data.paths import writable_file
+
+    def parse(text: str) -> str:
+        try:
+            writable_file(text, what, suffixes=suffixes)
+        except ValidationError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+        return text
+
+    return parse
+
+
+def output_folder(what: str) -> Any:
+    """An argparse type: a path that is, or can be made, a writable folder."""
+    from mairl.data.paths import writable_folder
+
+    def parse(text: str) -> str:
+        try:
+            writable_folder(text, what)
+        except ValidationError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+        return text
+
+    return parse
 
 
 def add_simulator(p: argparse.ArgumentParser) -> None:
@@ -68,10 +112,31 @@ def add_simulator(p: argparse.ArgumentParser) -> None:
         "max-pressure's hold (default 5), SUMO's signals' (default 10)")  # fmt: skip
 
 
+# built-in grid options the command line sets itself (the pipeline reads state indices)
+COMMAND_SET = {"observation": "the pipeline reads state indices", "rows": "use --grid",
+               "cols": "use --grid", "seed": "use --seed"}  # fmt: skip
+
+
 def env_options(args: argparse.Namespace) -> dict[str, Any]:
     options = dict(getattr(args, "env_config", {}) or {})
     options.update(parse_assignments(getattr(args, "env", []) or []))
     return options
+
+
+def _check_grid_options(grid: tuple[int, int], options: dict[str, Any]) -> None:
+    """Every built-in grid option checked now (names, types, ranges, memory), not when the
+    first environment is made."""
+    from mairl.envs.traffic.config import make_config
+
+    for key in sorted(options):
+        if key in COMMAND_SET:
+            raise ValidationError(f"--env {key}: set by the command ({COMMAND_SET[key]})")
+    try:
+        make_config(*grid, **options)
+    except TypeError as exc:  # a value of the wrong type: the config names it
+        raise ValidationError(f"--env: {exc}") from None
+    except ValidationError as exc:
+        raise ValidationError(f"--env / --grid: {exc}") from None
 
 
 def simulator_from(args: argparse.Namespace) -> Any:
@@ -98,6 +163,7 @@ def simulator_from(args: argparse.Namespace) -> Any:
         raise ValidationError("--scenario needs --simulator sumo")
     if args.decision_interval is not None:
         options["decision_interval"] = args.decision_interval
+    _check_grid_options(args.grid or (2, 2), options)
     return make_simulator(
         "builtin", grid=args.grid or (2, 2), options=options,
         green_time=10 if args.green_time is None else args.green_time,
@@ -110,6 +176,7 @@ def progress(args: argparse.Namespace) -> bool:
 
 
 def write_result(path: str | None, result: Any, what: str) -> None:
+    """Write ``result`` as JSON to ``path`` (atomically), when given."""
     if path:
         from mairl.data import write_json
 

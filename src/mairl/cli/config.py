@@ -21,10 +21,10 @@ Precedence: command-line flag > the command's table > top-level key > built-in d
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 from collections.abc import Iterable, Mapping
-from pathlib import Path
 from typing import Any
 
 from mairl.errors import ValidationError
@@ -37,16 +37,31 @@ else:  # pragma: no cover - Python 3.10
 ENV_TABLE = "env"
 
 
+MAX_CONFIG_BYTES = 1 << 20  # a config file is a few lines; a bigger one is no config
+
+
 def load_toml(path: str | os.PathLike[str]) -> dict[str, Any]:
     """Read a TOML file; raise ``ValidationError`` naming the file on any problem."""
-    source = Path(path)
+    from mairl.data.paths import readable_file
+
     try:
-        with open(source, "rb") as fh:
-            return tomllib.load(fh)
-    except FileNotFoundError:
-        raise ValidationError(f"config file not found: {source}") from None
+        source = readable_file(path, "config file")
+    except FileNotFoundError as exc:
+        raise ValidationError(str(exc)) from None
+    if source.stat().st_size > MAX_CONFIG_BYTES:
+        raise ValidationError(f"config file {source} is over {MAX_CONFIG_BYTES} bytes")
+    try:
+        text = source.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValidationError(
+            f"config file {source} is not UTF-8 text (byte {exc.start}): not a TOML file?"
+        ) from None
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValidationError(f"config file {source} is not valid TOML: {exc}") from None
+    except RecursionError:  # arrays or tables nested thousands deep
+        raise ValidationError(f"config file {source} nests values too deeply") from None
 
 
 def parse_grid(text: str) -> tuple[int, int]:
@@ -99,20 +114,28 @@ def parse_assignments(items: Iterable[str]) -> dict[str, Any]:
     return out
 
 
-def bounded(kind: type, *, low: float, strict: bool = False, high: float | None = None) -> Any:
+def bounded(
+    kind: type, *, low: float, strict: bool = False, high: float | None = None,
+    strict_high: bool = False,
+) -> Any:  # fmt: skip
     """An argparse type: text -> ``kind`` (int or float) in ``[low, high]`` (``low`` excluded
-    when ``strict``); floats must be finite. The error names what was expected."""
+    when ``strict``, ``high`` when ``strict_high``); floats must be finite (NaN is refused).
+    The error names what was expected."""
     word = "an integer" if kind is int else "a number"
-    where = f"> {low}" if strict else f">= {low}"
-    wanted = f"{word} in [{low}, {high}]" if high is not None else f"{word} {where}"
+    if high is None:
+        wanted = f"{word} {'>' if strict else '>='} {low}"
+    else:
+        wanted = f"{word} in {'(' if strict else '['}{low}, {high}{')' if strict_high else ']'}"
 
     def parse(text: str) -> Any:
         try:
-            value = kind(text)
+            value = kind(str(text).strip())
         except (ValueError, OverflowError):
             raise argparse.ArgumentTypeError(f"expected {wanted}; got {text!r}") from None
         ok = value > low if strict else value >= low
-        if not ok or (high is not None and value > high) or value in (float("inf"), -float("inf")):
+        if high is not None:
+            ok = ok and (value < high if strict_high else value <= high)
+        if not ok or not math.isfinite(value):
             raise argparse.ArgumentTypeError(f"expected {wanted}; got {value}")
         return value
 
@@ -124,6 +147,9 @@ nonnegative_int = bounded(int, low=0)
 positive_float = bounded(float, low=0, strict=True)
 nonnegative_float = bounded(float, low=0)
 probability = bounded(float, low=0, high=1)
+open_unit = bounded(float, low=0, strict=True, high=1, strict_high=True)
+# seeds also reach SUMO (a C int) and NumPy's uint64 streams: keep them to 31 bits
+seed_int = bounded(int, low=0, high=2**31 - 1)
 
 
 def _convert(action: argparse.Action, key: str, value: Any, where: str) -> Any:
@@ -160,12 +186,16 @@ def apply_config(
     *,
     command: str,
     source: str = "config",
+    known: set[str] | None = None,
+    commands: set[str] | None = None,
 ) -> dict[str, Any]:
     """Set ``parser`` defaults from a loaded TOML config for ``command``.
 
     Returns the ``[env]`` table (extra environment options). Unknown keys in the
     command's own table raise ``ValidationError``; top-level keys the command does
-    not have are ignored (they belong to other commands).
+    not have are ignored when they are options of another command (``known``: every
+    command's option names, underscores), and refused when no command has them; so is
+    a table that names no command (``commands``) and is not ``[env]``.
     """
     actions = {a.dest: a for a in parser._actions if a.dest not in ("help", "config")}
     by_flag = {}
@@ -189,6 +219,22 @@ def apply_config(
             defaults[action.dest] = _convert(action, raw_key, value, where)
 
     top = {k: v for k, v in config.items() if not isinstance(v, dict)}
+    if known is not None:
+        typos = sorted(k for k in top if k.replace("-", "_") not in known and k != ENV_TABLE
+                       and k not in (commands or ()))  # fmt: skip
+        if typos:
+            raise ValidationError(f"{source}: unknown option {typos[0]!r}: no command has it")
+        for key in top:
+            if key in (commands or ()):
+                raise ValidationError(f"{source}: [{key}] must be a table; got {top[key]!r}")
+    tables = sorted(k for k, v in config.items() if isinstance(v, dict) and k != ENV_TABLE)
+    if commands is not None:
+        unknown = [k for k in tables if k not in commands]
+        if unknown:
+            raise ValidationError(
+                f"{source}: unknown table [{unknown[0]}]; tables are [env] and the commands "
+                f"{sorted(commands)}"
+            )
     take(top, False, source)
     section = config.get(command, {})
     if not isinstance(section, dict):

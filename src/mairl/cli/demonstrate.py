@@ -4,7 +4,15 @@ from __future__ import annotations
 
 import argparse
 
-from mairl.cli.common import add_common, add_simulator, opt, probability, progress, simulator_from
+from mairl.cli.common import (
+    add_common,
+    add_simulator,
+    opt,
+    output_file,
+    probability,
+    progress,
+    simulator_from,
+)
 from mairl.cli.config import nonnegative_int, positive_int
 
 
@@ -24,7 +32,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     opt(p, "--episodes", positive_int, 1, "episodes")
     opt(p, "--epsilon", probability, 0.2, "probability of a random action per agent/decision")
     opt(p, "--exploration-steps", nonnegative_int, 0, "extra seconds of a random controller")
-    opt(p, "--out", None, "demonstrations.parquet", "output, .parquet or .csv", metavar="FILE")
+    opt(p, "--out", output_file("--out", [".parquet", ".csv"]), "demonstrations.parquet",
+        "output, .parquet or .csv", metavar="FILE")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -33,8 +42,10 @@ def run(args: argparse.Namespace) -> int:
     from mairl.experiments.demonstrate import record_demonstrations
 
     sim = simulator_from(args)
+    seconds = args.steps or sim.default_seconds or 16_000
+    _check_table_memory(sim, seconds, args)
     demos = record_demonstrations(
-        sim, seconds=args.steps or sim.default_seconds or 16_000, episodes=args.episodes,
+        sim, seconds=seconds, episodes=args.episodes,
         epsilon=args.epsilon, exploration_seconds=args.exploration_steps, seed=args.seed,
         progress=progress(args),
     )  # fmt: skip
@@ -47,3 +58,20 @@ def run(args: argparse.Namespace) -> int:
         f"{args.out}"
     )
     return 0
+
+
+# recording holds per row and agent states, actions, next states and 4 counts as int64,
+# then the compact table and its file: about this many bytes at the peak
+BYTES_PER_ROW = 120
+
+
+def _check_table_memory(sim, seconds: int, args: argparse.Namespace) -> None:
+    """Refuse, before recording, a table that would not fit in memory."""
+    from mairl.data.limits import check_memory
+
+    decisions = sim.steps(seconds) * args.episodes
+    if args.exploration_steps:
+        decisions += sim.steps(args.exploration_steps)
+    rows = decisions * len(sim.sizes)
+    check_memory(rows * BYTES_PER_ROW, f"a demonstration table of {rows:,} rows",
+                 detail=f"{len(sim.sizes)} agents x {decisions:,} decisions")  # fmt: skip

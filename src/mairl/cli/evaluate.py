@@ -4,7 +4,15 @@ from __future__ import annotations
 
 import argparse
 
-from mairl.cli.common import add_common, add_simulator, opt, progress, simulator_from, write_result
+from mairl.cli.common import (
+    add_common,
+    add_simulator,
+    opt,
+    output_file,
+    progress,
+    simulator_from,
+    write_result,
+)
 from mairl.cli.simulate import add_run_options, seconds_of
 
 
@@ -21,7 +29,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "comma-separated: expert, fixed-time, max-pressure, random, actuated (SUMO), "
         "[NAME:]learner=FILE")  # fmt: skip
     add_run_options(p, seeds=5)
-    opt(p, "--out", None, None, "write the comparison as JSON", metavar="FILE")
+    opt(p, "--out", output_file("--out"), None, "write the comparison as JSON", metavar="FILE")
     p.set_defaults(func=run)
 
 

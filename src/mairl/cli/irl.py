@@ -9,10 +9,12 @@ from mairl.cli.common import (
     add_common,
     add_executor,
     executor_session,
+    input_file,
     nonnegative_float,
     opt,
+    output_file,
 )
-from mairl.cli.config import positive_float, positive_int
+from mairl.cli.config import open_unit, positive_float, positive_int
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -23,7 +25,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "its average-reward IRL program; save the rewards as one .npz (metadata inside).",
     )
     add_common(p)
-    p.add_argument("--demos", metavar="FILE", required=True,
+    p.add_argument("--demos", metavar="FILE", required=True, type=input_file("demonstration file"),
                    help="demonstration table (.parquet or .csv)")  # fmt: skip
     opt(p, "--n-states", positive_int, None, "local states per agent (default: file "
         "metadata, else 81)")  # fmt: skip
@@ -31,7 +33,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "else 4)")  # fmt: skip
     opt(p, "--regularizer", REGULARIZERS, "l1", "regulariser")
     opt(p, "--lam", nonnegative_float, 0.1, "regularisation weight")
-    opt(p, "--eps", positive_float, 0.01, "conditioning of G = I - (1 - eps) P_pi")
+    opt(p, "--eps", open_unit, 0.01, "conditioning of G = I - (1 - eps) P_pi, in (0, 1)")
     opt(p, "--theta-max", positive_float, 1.0, "bound on every |theta|")
     opt(p, "--examples", positive_int, None, "use the first N tuples per agent (default all)")
     opt(p, "--prior", nonnegative_float, 0.0, "Dirichlet pseudo-count of the model")
@@ -39,7 +41,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     opt(p, "--unvisited", ["keep", "min"], "keep", "theta of states the expert never "
         "visited: the solver's, or the smallest of the visited")  # fmt: skip
     add_executor(p, "how the per-agent programs run")
-    opt(p, "--out", None, "rewards.npz", "output .npz", metavar="FILE")
+    opt(p, "--out", output_file("--out"), "rewards.npz", "output .npz", metavar="FILE")
     p.set_defaults(func=run)
 
 

@@ -7,7 +7,9 @@ import argparse
 from mairl.cli.common import (
     add_common,
     add_simulator,
+    input_file,
     opt,
+    output_file,
     progress,
     simulator_from,
     write_result,
@@ -40,12 +42,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_common(p)
     add_simulator(p)
     opt(p, "--controller", CONTROLLERS, "expert", "controller to run (actuated: SUMO only)")
-    opt(p, "--learner", None, None, "saved learner (.npz of mairl train)", metavar="FILE")
-    add_run_options(p, seeds=1)
-    opt(p, "--gif", None, None, "write an animation of the first seed (built-in grid)",
+    opt(p, "--learner", input_file("learner file"), None, "saved learner (.npz of mairl train)",
         metavar="FILE")  # fmt: skip
+    add_run_options(p, seeds=1)
+    opt(p, "--gif", output_file("--gif", [".gif"]), None, "write an animation of the first "
+        "seed (built-in grid)", metavar="FILE")  # fmt: skip
     opt(p, "--gif-steps", positive_int, 200, "steps shown in the animation")
-    opt(p, "--out", None, None, "write the measures as JSON", metavar="FILE")
+    opt(p, "--out", output_file("--out"), None, "write the measures as JSON", metavar="FILE")
     p.set_defaults(func=run)
 
 

@@ -7,7 +7,9 @@ import argparse
 from mairl.cli.common import (
     add_common,
     add_simulator,
+    input_file,
     opt,
+    output_file,
     probability,
     progress,
     simulator_from,
@@ -26,21 +28,22 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     add_common(p)
     add_simulator(p)
-    opt(p, "--rewards", None, None, "rewards .npz from mairl irl", metavar="FILE")
+    opt(p, "--rewards", input_file("rewards file"), None, "rewards .npz from mairl irl",
+        metavar="FILE")  # fmt: skip
     p.add_argument("--true-reward", action="store_true",
                    help="use the environment's reward (minus vehicles waiting)")  # fmt: skip
     opt(p, "--steps", positive_int, None, "simulated seconds per training run (default "
         "20000 on the built-in grid; SUMO: the scenario's run)")  # fmt: skip
     opt(p, "--episodes", positive_int, 1, "training runs (run e uses seed --seed + e)")
-    opt(p, "--demos", None, None, "demonstrations to warm-start from (with --rewards)",
-        metavar="FILE")  # fmt: skip
+    opt(p, "--demos", input_file("demonstration file"), None, "demonstrations to warm-start "
+        "from (with --rewards)", metavar="FILE")  # fmt: skip
     opt(p, "--reward-scale", positive_float, 10.0, "--true-reward: env reward divided by")
     opt(p, "--selection", SELECTIONS, "boltzmann", "action selection while learning")
     opt(p, "--temperature", positive_float, 0.002, "Boltzmann temperature while learning")
     opt(p, "--act-temperature", positive_float, None, "temperature the saved learner acts "
         "with (default --temperature)")  # fmt: skip
     opt(p, "--epsilon", probability, 0.1, "exploration probability of --selection epsilon")
-    opt(p, "--out", None, "learner.npz", "output .npz", metavar="FILE")
+    opt(p, "--out", output_file("--out"), "learner.npz", "output .npz", metavar="FILE")
     p.set_defaults(func=run)
 
 
