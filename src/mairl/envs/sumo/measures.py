@@ -7,6 +7,15 @@ inserted. The env runs SUMO with ``--tripinfo-output.write-unfinished`` and
 ``--tripinfo-output.write-undeparted``, so vehicles still driving at the end, and
 vehicles that never got into the network (their whole wait is ``departDelay``),
 are counted too; leaving them out would reward a controller for blocking entries.
+
+:func:`resco_delay` is the RESCO benchmark's scoring rule, reported beside it under the
+``resco`` protocol: the same ``timeLoss + departDelay`` averaged over the vehicles that
+departed (SUMO 1.9, which RESCO used, wrote no rows for the others), plus, for route files
+that list ``<vehicle>`` elements, one term ``end - scheduled depart`` for every vehicle
+scheduled later than the scheduled depart of the vehicle that entered last (and not after
+the end of the window). Vehicles
+scheduled earlier that never got in are not counted at all (the package's ``delay`` counts
+them), and ``<trip>`` files (cologne, ingolstadt) get no such term.
 """
 
 from __future__ import annotations
@@ -92,6 +101,53 @@ def trip_measures(trips: TripTable) -> dict[str, float]:
     }
 
 
+@dataclass(frozen=True)
+class RouteSchedule:
+    """The top-level entries of route files: ``depart`` maps every id with a numeric
+    ``depart`` to it (s); ``vehicles`` (n,) the departs of the ``<vehicle>`` entries."""
+
+    depart: dict[str, float]
+    vehicles: np.ndarray
+
+
+def read_schedule(route_files: Sequence[str | Path]) -> RouteSchedule:
+    """Scheduled departures of the ``<vehicle>`` / ``<trip>`` entries of route files."""
+    depart: dict[str, float] = {}
+    vehicles: list[float] = []
+    from mairl.envs.sumo.network import parse_xml
+
+    for route_file in route_files:
+        for elem in parse_xml(Path(route_file), "route"):
+            try:
+                t = float(elem.get("depart", ""))
+            except ValueError:
+                continue  # vTypes, routes, "triggered" departures
+            depart[elem.get("id", "")] = t
+            if elem.tag == "vehicle":
+                vehicles.append(t)
+    return RouteSchedule(depart, np.asarray(vehicles, dtype=np.float64))
+
+
+def resco_delay(trips: TripTable, schedule: RouteSchedule, *, end: float) -> float:
+    """RESCO's average delay (s) of one run (see the module doc); ``end``: the absolute
+    end of the window. Raises if no vehicle departed after time 0 or the last one is not
+    in ``schedule`` (the trip file belongs to other route files)."""
+    if not np.isfinite(end):
+        raise ValidationError(f"end must be a finite time; got {end!r}")
+    rows = np.flatnonzero(trips.departed)
+    if rows.size == 0 or trips.depart[rows].max() <= 0:
+        raise ValidationError("no vehicle departed after time 0: nothing to score")
+    last = trips.ids[rows[np.argmax(trips.depart[rows])]]  # the first row on ties, as RESCO
+    if last not in schedule.depart:
+        raise ValidationError(f"vehicle {last!r} of the trip file is not in the route files")
+    # RESCO's windows hold every scheduled vehicle; in a shorter window the vehicles due
+    # after its end are not due yet (RESCO's code would add negative delays for them).
+    due = schedule.vehicles[schedule.vehicles <= end]
+    late = due[due > schedule.depart[last]]
+    total = float((trips.time_loss[rows] + trips.depart_delay[rows]).sum() + (end - late).sum())
+    return total / (rows.size + late.size)
+
+
 def step_measures(infos_per_step: Sequence[Mapping[str, Mapping[str, object]]]) -> dict[str, float]:
     """Time averages from the env's infos: ``queue`` (vehicles halted at the lights, the
     paper's "waiting at the intersections") and ``in_network``, over the steps given."""
@@ -103,3 +159,24 @@ def step_measures(infos_per_step: Sequence[Mapping[str, Mapping[str, object]]]) 
         queue.append(float(first["waiting"]))  # type: ignore[arg-type]
         inside.append(float(first["in_network"]))  # type: ignore[arg-type]
     return {"queue": float(np.mean(queue)), "in_network": float(np.mean(inside))}
+
+
+def bootstrap_ci(
+    values: Sequence[float], *, level: float = 0.95, n_resamples: int = 10_000, seed: int = 0
+) -> tuple[float, float, float]:
+    """Mean and a percentile-bootstrap interval of the mean ``(mean, low, high)`` over
+    independent runs (resampled with a generator seeded by ``seed``). The interval stays
+    within the range of the values, so an interval of delays never reaches below zero;
+    with few runs it is narrower than it should be -- report the runs too."""
+    arr = np.asarray(values, dtype=np.float64)
+    if arr.ndim != 1 or arr.size == 0:
+        raise ValidationError(f"values must be a non-empty 1-D sequence; got shape {arr.shape}")
+    if not 0.0 < level < 1.0:
+        raise ValidationError(f"level must be in (0, 1); got {level!r}")
+    m = float(arr.mean())
+    if arr.size < 2:
+        return m, m, m
+    rng = np.random.default_rng(seed)
+    means = arr[rng.integers(arr.size, size=(n_resamples, arr.size))].mean(axis=1)
+    low, high = np.quantile(means, [(1 - level) / 2, (1 + level) / 2])
+    return m, float(low), float(high)
