@@ -20,6 +20,7 @@ regulariser apply to ``w``.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -212,6 +213,24 @@ class IRLProblem:
         return out
 
 
+class UninformativeProblemWarning(UserWarning):
+    """The expert policy constrains nothing, so every reward explains it: theta = 0."""
+
+
+def _warn_if_uninformative(policy: np.ndarray) -> None:
+    if policy.size == 1:
+        why = "the MDP has 1 state, where every reward explains the expert equally"
+    elif not np.any(policy >= 0):
+        why = f"the expert's action is unknown (-1) in all {policy.size} states"
+    else:
+        return
+    warnings.warn(
+        f"{why}: the program has no constraint and its solution is theta = 0",
+        UninformativeProblemWarning,
+        stacklevel=3,
+    )
+
+
 def build_problem(P: object, policy: object) -> IRLProblem:
     """Validate ``P`` and ``policy`` and build the sparse pieces of eq. 18.
 
@@ -226,6 +245,7 @@ def build_problem(P: object, policy: object) -> IRLProblem:
             f"inverse RL needs at least 2 actions to compare; P has shape ({n_actions}, {n}, {n})"
         )
     pol = validate_policy(policy, n, n_actions, allow_missing=True)
+    _warn_if_uninformative(pol)
     stack = stacked_rows(canon)
     known = pol >= 0
     constrained = np.flatnonzero(known)

@@ -102,9 +102,17 @@ def validate_policy(
     ``-1`` marks a state without a known action and is accepted only when
     ``allow_missing`` is true.
     """
-    arr = np.asarray(policy)
+    try:
+        arr = np.asarray(policy)
+    except ValueError:  # ragged nesting
+        raise ValidationError(f"policy must be ({n_states},) integer actions") from None
     if arr.shape != (n_states,):
         raise ValidationError(f"policy must have shape ({n_states},); got shape {arr.shape}")
+    if arr.dtype.kind not in "iuf":  # text, objects, booleans: not action numbers
+        first = repr(arr.tolist()[0]) if arr.size else "nothing"
+        raise ValidationError(
+            f"policy must hold integer actions; got dtype {arr.dtype} (policy[0] = {first})"
+        )
     if arr.size and not np.issubdtype(arr.dtype, np.integer):
         if not np.all(np.isfinite(arr)) or np.any(arr != np.round(arr)):
             first = int(np.flatnonzero(~np.isfinite(arr) | (arr != np.round(arr)))[0])

@@ -63,6 +63,7 @@ def load_learner(
     _check_meta(l_meta, source)
     learner = into if into is not None else _rebuild(l_meta, source)
     try:
+        _check_single_learner(learner, l_arrays, l_meta)
         learner.load_state_dict(l_arrays, l_meta)
     except ValidationError as exc:
         raise ValidationError(f"{source}: {exc}") from None
@@ -72,6 +73,34 @@ def load_learner(
                               f"{type(exc).__name__}: {exc}") from None  # fmt: skip
     extra_meta = meta.get("extra", {})
     return learner, extra, extra_meta if isinstance(extra_meta, dict) else {}
+
+
+def _check_single_learner(learner: Any, arrays: dict[str, np.ndarray], meta: dict) -> None:
+    """The arrays of a single (not factored) learner restored with ``into=``, checked
+    against that learner before any kernel reads them (the factored controller checks its
+    own groups)."""
+    from mairl.rl.hlearning import VectorHLearner
+    from mairl.rl.model_free import _TabularQ
+    from mairl.rl.tables import check_single_state_arrays
+
+    if meta.get("class") != type(learner).__name__:
+        return  # load_state_dict refuses the mismatch and names both classes
+    shape = [learner.n_states, learner.n_actions]
+    if isinstance(learner, VectorHLearner):
+        shape.append(learner.n_rewards)
+    if meta.get("shape") != shape:
+        return  # so does it a mismatch of shape
+    if isinstance(learner, VectorHLearner):
+        check_single_state_arrays(arrays, learner.n_states, learner.n_actions,
+                                  learner.n_rewards, where="learner")  # fmt: skip
+    elif isinstance(learner, _TabularQ):
+        for key, shape in (("q", (learner.n_states, learner.n_actions)), ("rho", (1,))):
+            arr = np.asarray(arrays.get(key))
+            if arr.shape != shape or arr.dtype.kind != "f" or not np.all(np.isfinite(arr)):
+                raise ValidationError(
+                    f"learner array {key!r} must be {shape} finite numbers; got {arr.shape} "
+                    f"{arr.dtype}"
+                )
 
 
 def _is_count(value: Any, low: int) -> bool:

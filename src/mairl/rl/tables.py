@@ -168,3 +168,24 @@ def check_state_arrays(
         )
     if arrays["rew"].shape[3] != arrays["h"].shape[2]:
         raise ValidationError(f"{where}: rew and h differ in their number of reward components")
+
+
+def check_single_state_arrays(
+    arrays: dict[str, np.ndarray], n_states: int, n_actions: int, n_rewards: int, *, where: str
+) -> None:
+    """:func:`check_state_arrays` for one learner's arrays (no agent axis; ``rho`` and ``w``
+    of shape ``(n_rewards,)``, as an :class:`~mairl.rl.HLearner` saves them)."""
+    for key in ("rho", "w"):
+        arr = np.asarray(arrays.get(key))
+        if arr.shape != (n_rewards,) or arr.dtype != np.float64 or not np.all(np.isfinite(arr)):
+            raise ValidationError(
+                f"{where}: array {key!r} must be {n_rewards} finite float64; got {arr.shape} "
+                f"{arr.dtype}"
+            )
+    stacked = {k: np.asarray(v)[None] for k, v in arrays.items() if k not in ("rho", "w", "flags")}
+    stacked.update(rho=np.zeros(1), w=np.zeros(1), flags=arrays.get("flags"))
+    if stacked["flags"] is None:
+        raise ValidationError(f"{where}: the learner lacks array 'flags'")
+    check_state_arrays(stacked, 1, n_states, n_actions, where=where)
+    if np.shape(arrays["rew"])[-1] != n_rewards:
+        raise ValidationError(f"{where}: array 'rew' must hold {n_rewards} reward components")
