@@ -247,6 +247,8 @@ def generic_file_cases() -> list[Case]:
             text = Path(good).suffix in (".csv", ".toml")
             lenient = variant.startswith("flipped") or (text and variant.startswith("truncated"))
             expect = "either" if lenient else "2"
+            if Path(good).suffix == ".toml" and variant == "empty":
+                expect = "ok"  # an empty TOML document is valid: it sets no option
             cases.append(Case(f"{reader} {variant}", "bad file", _argv(template, bad), expect,
                               needle=bad, setup=setup, prefix=prefix,
                               outputs=("out.npz", "out.parquet")))  # fmt: skip
@@ -496,7 +498,6 @@ def demos_cases() -> list[Case]:
     pq_edits = {
         "state-float-nan": column("state", lambda c: pa.array(
             np.where(np.arange(len(c)) == 4, np.nan, c.to_numpy().astype(float)))),
-        "state-as-text": column("state", lambda c: pc.cast(c, pa.string())),
         "state-as-list": column("state", lambda c: pa.array([[int(v)] for v in c.to_pylist()])),
         "state-null": column("state", lambda c: pa.array(
             [None if k == 2 else v for k, v in enumerate(c.to_pylist())], pa.int64())),
@@ -519,17 +520,27 @@ def demos_cases() -> list[Case]:
 
         cases.append(Case(f"parquet {name}", "bad file content", _argv(irl, "bad.parquet"), "2",
                           needle="bad.parquet", setup=setup, outputs=("out.npz",)))  # fmt: skip
+    # integers stored as text are read as the numbers they spell (the table's documented
+    # leniency): the rewards must be those of the original table
+    text_state = column("state", lambda c: pc.cast(c, pa.string()))
+    cases.append(Case("parquet state-as-text (read as numbers)", "bad file content",
+                      _argv(irl, "bad.parquet"), "ok", check=_same_rewards_as_fixture,
+                      setup=lambda d: (shutil.copy(d / "demos.parquet", d / "bad.parquet"),
+                                       parquet_edit(d / "bad.parquet", text_state))))  # fmt: skip
     cases.append(Case("parquet given as --rewards", "bad file content",
                       ["train", "--rewards", "demos.parquet", "--steps", "20"], "2",
                       needle="demos.parquet"))  # fmt: skip
     cases.append(Case("demos for 2x2 warm-starting a 3x3 learner", "bad file content",
                       ["train", "--rewards", "rewards.npz", "--grid", "3x3", "--demos",
                        "demos.parquet", "--steps", "20"], "2", needle="rewards"))  # fmt: skip
-    cases.append(Case("irl --n-states 10**6 (dense models would not fit)", "resource",
+    cases.append(Case("irl --n-states 10**6 (beyond the file's 81 states)", "resource",
                       ["irl", "--demos", "demos.parquet", "--n-states", "1000000", "--out",
-                       "out.npz"], "2", needle="GiB", timeout=120,
+                       "out.npz"], "2", needle="n_states", timeout=120,
                       outputs=("out.npz",)))  # fmt: skip
     return cases
+
+
+ENV_NEEDLES = {"env-bad-value": "arrival_rate", "env-wrong-type": "thresholds"}
 
 
 def toml_cases() -> list[Case]:
@@ -568,16 +579,30 @@ def toml_cases() -> list[Case]:
         "env-bad-value": "[env]\narrival_rate = -1\n",
         "env-wrong-type": "[env]\nthresholds = 'high'\n",
     }
-    for name, text in envs.items():
+    for name, text in envs.items():  # the needle: the option the message must name
+        needle = ENV_NEEDLES.get(name, name.split("-")[1])
         cases.append(Case(f"toml {name}", "bad config",
                           ["demonstrate", "--config", "bad.toml", "--steps", "20", "--out",
-                           "out.parquet"], "2", needle=name.split("-")[1] if name != "env-bad-value"
-                          else "arrival_rate", setup=lambda d, t=text: (d / "bad.toml")
-                          .write_text(t), outputs=("out.parquet",)))  # fmt: skip
+                           "out.parquet"], "2", needle=needle,
+                          setup=lambda d, t=text: (d / "bad.toml").write_text(t),
+                          outputs=("out.parquet",)))  # fmt: skip
     return cases
 
 
 # ---- bad arguments -----------------------------------------------------------------------
+
+
+def _same_rewards_as_fixture(d: Path, out: str) -> str | None:
+    """None when out.npz holds the thetas of the fixture's rewards.npz (same table)."""
+    if not (d / "out.npz").is_file():
+        return "no out.npz written"
+    with np.load(d / "out.npz") as new, np.load(d / "rewards.npz") as old:
+        keys = sorted(k for k in old.files if k.startswith("theta/"))
+        if sorted(k for k in new.files if k.startswith("theta/")) != keys:
+            return "other agents than the original table's"
+        if not all(np.allclose(new[k], old[k], atol=1e-9) for k in keys):
+            return "other rewards than the original table's"
+    return None
 
 
 def _rewards_ok(d: Path, out: str) -> str | None:
@@ -747,12 +772,14 @@ def output_cases() -> list[Case]:
                           prefix=prefix, check=check,
                           outputs=("x.txt", "anim.txt", "adir/x.parquet")))  # fmt: skip
     full = [
+        # each limit is below the size of the file the command writes (fixtures: ~10 KB
+        # demonstrations, ~12 KB rewards, ~6 KB learner)
         ("demonstrate, disk full", ["demonstrate", "--steps", "300", "--out", "x.parquet"],
-         20_000, "x.parquet"),
-        ("irl, disk full", ["irl", "--demos", "demos.parquet", "--out", "x.npz"], 40_000,
+         3_000, "x.parquet"),
+        ("irl, disk full", ["irl", "--demos", "demos.parquet", "--out", "x.npz"], 3_000,
          "x.npz"),
         ("train, disk full", ["train", "--rewards", "rewards.npz", "--steps", "50", "--out",
-                              "x.npz"], 20_000, "x.npz"),
+                              "x.npz"], 2_000, "x.npz"),
         ("simulate --out, disk full", ["simulate", "--steps", "50", "--out", "x.json"], 500,
          "x.json"),
         ("reproduce, disk full", ["reproduce", "--quick", "--out", "run"], 60_000, "run"),

@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 import pytest
-from mairl.metrics import gain_gap
 
 from mairl.comparison.mdps import grid_transitions
 from mairl.comparison.targets import cell_wins
@@ -16,6 +15,7 @@ from mairl.comparison.transfer import (
     task_demo_data,
     transfer_task,
 )
+from mairl.evaluation.metrics import gain_gap
 from mairl.mdp import policy_iteration
 
 

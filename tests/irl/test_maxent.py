@@ -8,12 +8,12 @@ import pytest
 import scipy.sparse as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from mairl.metrics import gain_gap
 
 from mairl.comparison.baselines import maxent_irl
 from mairl.comparison.demos import make_demo_data
 from mairl.comparison.mdps import gridworld
 from mairl.errors import ValidationError
+from mairl.evaluation.metrics import gain_gap
 from mairl.irl import PerAgentSolveError, maxent_value_and_grad, solve_maxent, solve_per_agent
 from mairl.mdp import policy_iteration, random_mdp
 from mairl.mdp.planning import plan_policy

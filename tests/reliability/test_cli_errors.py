@@ -134,6 +134,13 @@ CASES = {
                                      "o.parquet"], None, 2, "GiB"),
     "--env lanes=x": ([*SIM, "--env", "lanes=x"], None, 2, "lanes"),
     "unknown command": (["fly"], None, 2, "fly"),
+    "learner with a negative temperature": (LEARNER, _npz_case("learner.npz", lambda ar, me: me[
+        "learner"]["selection"]["schedule"].update(start=-1.0, end=-1.0)), 2, "bad.npz"),
+    "learner with a NaN decay": (LEARNER, _npz_case("learner.npz", lambda ar, me: me[
+        "learner"]["selection"]["schedule"].update(kind="exponential", rate="nan")), 2,
+        "decay"),
+    "--n-states beyond the file's": (["irl", "--demos", "demos.parquet", "--n-states",
+                                      "1000000"], None, 2, "exceeds the 81"),
 }  # fmt: skip
 
 
@@ -235,3 +242,9 @@ def test_unreadable_file_is_refused(here, capsys, monkeypatch):
     status, err = _run(["irl", "--demos", "demos.parquet"], capsys)
     line = _one_line(err)
     assert status == 2 and "demos.parquet cannot be read: Permission denied" in line
+
+
+def test_an_empty_config_sets_nothing(here, capsys):
+    (here / "empty.toml").write_text("")
+    assert main(["example", "--config", "empty.toml", "--no-progress"]) == 0
+    assert "error" not in capsys.readouterr().err

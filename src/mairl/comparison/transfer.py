@@ -97,8 +97,8 @@ def run_transfer(
     seconds)`` as the benchmark runner's learners do. A ``SolverError`` is a failed run
     (NaN gap, counted as no success)."""
     from mairl.errors import SolverError
+    from mairl.evaluation.metrics import gain_gap
     from mairl.mdp.planning import plan_policy
-    from mairl.metrics import gain_gap
 
     rows = []
     for run in range(runs):

@@ -562,6 +562,28 @@ def _meta_sizes(value: object, what: str) -> Sizes | None:
     return value
 
 
+def _check_against_metadata(
+    given: Mapping[str, Sizes | None],
+    meta: Mapping[str, object],
+    names: Sequence[str],
+    sizes: Mapping[str, tuple[int, ...]],
+) -> None:
+    """A size the caller gives may not exceed what the table's own metadata records: the
+    states beyond it cannot occur, and would only make every program larger (a smaller
+    size is caught by the rows' ranges, naming the first row beyond it)."""
+    for what, value in given.items():
+        recorded = _meta_sizes(meta.get(what), what)
+        if value is None or recorded is None:
+            continue
+        own = sizes_for(names, recorded, 1, f"metadata {what}")
+        for name, mine, theirs in zip(names, sizes[what], own, strict=True):
+            if mine > theirs:
+                raise ValidationError(
+                    f"{what} {mine} of agent {name!r} exceeds the {theirs} the file's "
+                    f"metadata records; omit it to use the file's own"
+                )
+
+
 def validate_table(
     table: pa.Table,
     *,
@@ -587,6 +609,7 @@ def validate_table(
             raise ValidationError(
                 f"{METADATA_KEY.decode()} metadata must be a JSON object; got {type(meta).__name__}"
             )
+    given = {"n_states": n_states, "n_actions": n_actions}
     if n_states is None:
         n_states = _meta_sizes(meta.get("n_states"), "n_states")
     if n_actions is None:
@@ -615,6 +638,7 @@ def validate_table(
     agent = remap[raw_codes]
     n_s = sizes_for(names, n_states, DEFAULT_N_STATES, "n_states")
     n_a = sizes_for(names, n_actions, DEFAULT_N_ACTIONS, "n_actions")
+    _check_against_metadata(given, meta, names, {"n_states": n_s, "n_actions": n_a})
     _check_columns(ints, agent, names, n_s, n_a, line_offset)
     for k, name in enumerate(count_names):
         _check_range(counts[:, k], name, 0, None, line_offset)

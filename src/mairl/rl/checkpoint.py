@@ -117,6 +117,7 @@ def _check_meta(meta: dict[str, Any], source: Path) -> None:
             raise ValidationError(
                 f"{source}: the learner's {key} must be an object; got {meta.get(key)!r}"
             )
+    _check_selection(meta["selection"], source)
     if meta.get("class") != "FactoredController":
         return  # restored into a caller's learner, which checks its own fields
     agents, sizes = meta.get("agents"), (meta.get("n_states"), meta.get("n_actions"))
@@ -131,6 +132,31 @@ def _check_meta(meta: dict[str, Any], source: Path) -> None:
     scale = meta.get("reward_scale")
     if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not 0 < scale < np.inf:
         raise ValidationError(f"{source}: reward_scale must be a number > 0; got {scale!r}")
+
+
+def _check_selection(data: dict[str, Any], source: Path) -> None:
+    """The stored action selection: a known mode and a schedule the named constructors
+    accept (decay, steps, scale), whose values are in range now and far ahead."""
+    from mairl.rl.schedules import Schedule
+    from mairl.rl.selection import selection_from_json
+
+    try:
+        sched = selection_from_json(data).schedule
+        remake = {
+            "constant": lambda: Schedule.constant(sched.start),
+            "exponential": lambda: Schedule.exponential(sched.start, decay=sched.rate,
+                                                        end=sched.end),
+            "linear": lambda: Schedule.linear(sched.start, sched.end, steps=sched.rate),
+            "inverse": lambda: Schedule.inverse(sched.start, scale=sched.rate, end=sched.end),
+        }  # fmt: skip
+        if sched.kind in remake:
+            remake[sched.kind]().with_bound(sched.upper, sched.name)
+    except ValidationError as exc:
+        raise ValidationError(f"{source}: the learner's action selection: {exc}") from None
+    except (KeyError, TypeError, ValueError, OverflowError) as exc:
+        raise ValidationError(
+            f"{source}: the learner's action selection is damaged: {type(exc).__name__}: {exc}"
+        ) from None
 
 
 def _rebuild(meta: dict[str, Any], source: Path) -> Any:
