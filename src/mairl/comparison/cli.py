@@ -26,9 +26,12 @@ def add_bench_parser(subparsers: argparse._SubParsersAction) -> argparse.Argumen
         ),
     )
     irl.add_argument("--quick", action="store_true", help="small MDPs, a few seconds")
+    from mairl.cli.common import output_folder
+
     irl.add_argument(
         "--out",
         metavar="DIR",
+        type=output_folder("--out"),  # checked before the benchmark runs
         default=None,
         help="folder for results.json and gain_gap.png (default: print only)",
     )

@@ -36,7 +36,10 @@ def write_archive(
 
 def read_archive(path: str | os.PathLike[str], kind: str) -> tuple[dict[str, Any], dict]:
     """``(meta, arrays)`` of a file written by :func:`write_archive` with this ``kind``."""
-    arrays = read_npz(path, what=kind.split(".")[-1].split("/")[0])
+    try:
+        arrays = read_npz(path, what=kind.split(".")[-1].split("/")[0])
+    except ValidationError as exc:
+        raise ValidationError(f"{exc} (expected a {kind} archive)") from None
     marker = arrays.pop("kind", None)
     found = str(marker) if marker is not None and marker.ndim == 0 else "no kind marker"
     if found != kind:

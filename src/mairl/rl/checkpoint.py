@@ -83,8 +83,10 @@ def _check_single_learner(learner: Any, arrays: dict[str, np.ndarray], meta: dic
     from mairl.rl.model_free import _TabularQ
     from mairl.rl.tables import check_single_state_arrays
 
-    if meta.get("class") != type(learner).__name__:
-        return  # load_state_dict refuses the mismatch and names both classes
+    if meta.get("class") != type(learner).__name__ or not isinstance(
+        learner, (VectorHLearner, _TabularQ)
+    ):
+        return  # load_state_dict refuses a mismatch of class and names both
     shape = [learner.n_states, learner.n_actions]
     if isinstance(learner, VectorHLearner):
         shape.append(learner.n_rewards)
