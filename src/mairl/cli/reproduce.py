@@ -11,6 +11,7 @@ from mairl.cli.common import (
     executor_session,
     nonnegative_float,
     opt,
+    output_folder,
     probability,
     progress,
     simulator_from,
@@ -36,7 +37,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="recommended: decisions every 5 s, capped margins, level features, "
                    "factored models, a planned learner (default); paper: the paper's exact "
                    "settings (decisions every second, eq. 18, a replayed learner)")  # fmt: skip
-    opt(p, "--out", None, "mairl-out", "output folder", metavar="DIR")
+    opt(p, "--out", output_folder("--out"), "mairl-out", "output folder (a run folder: "
+        "locked while written, manifest.json last)", metavar="DIR")  # fmt: skip
     # None: the preset's value (the simulator's settings, or --quick)
     opt(p, "--seeds", positive_int, None, "number of seeds (default 5; quick 3 / 2)")
     opt(p, "--examples", parse_int_list, None, "example counts of Figure 3, decisions per "

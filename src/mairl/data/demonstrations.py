@@ -66,6 +66,7 @@ METADATA_KEY = b"mairl.demonstrations"
 SCHEMA_VERSION = 1
 DEFAULT_N_STATES = 81
 DEFAULT_N_ACTIONS = 4
+MAX_SIZE = 2**31 - 1  # states and actions are indexed by int32 in the learners' tables
 _EMPTY_ROWS = np.zeros(0, dtype=np.int64)
 
 Sizes = int | Mapping[str, int]
@@ -89,8 +90,10 @@ def sizes_for(
     else:
         values = [sizes] * len(names)
     for name, v in zip(names, values, strict=True):
-        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
-            raise ValidationError(f"{what} of agent {name!r} must be an integer >= 1; got {v!r}")
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 1 <= v <= MAX_SIZE:
+            raise ValidationError(
+                f"{what} of agent {name!r} must be an integer in 1..{MAX_SIZE}; got {v!r}"
+            )
     return tuple(int(v) for v in values)
 
 
@@ -559,6 +562,28 @@ def _meta_sizes(value: object, what: str) -> Sizes | None:
     return value
 
 
+def _check_against_metadata(
+    given: Mapping[str, Sizes | None],
+    meta: Mapping[str, object],
+    names: Sequence[str],
+    sizes: Mapping[str, tuple[int, ...]],
+) -> None:
+    """A size the caller gives may not exceed what the table's own metadata records: the
+    states beyond it cannot occur, and would only make every program larger (a smaller
+    size is caught by the rows' ranges, naming the first row beyond it)."""
+    for what, value in given.items():
+        recorded = _meta_sizes(meta.get(what), what)
+        if value is None or recorded is None:
+            continue
+        own = sizes_for(names, recorded, 1, f"metadata {what}")
+        for name, mine, theirs in zip(names, sizes[what], own, strict=True):
+            if mine > theirs:
+                raise ValidationError(
+                    f"{what} {mine} of agent {name!r} exceeds the {theirs} the file's "
+                    f"metadata records; omit it to use the file's own"
+                )
+
+
 def validate_table(
     table: pa.Table,
     *,
@@ -578,8 +603,13 @@ def validate_table(
     if raw_meta:
         try:
             meta = json.loads(raw_meta)
-        except ValueError as exc:
-            raise ValidationError(f"unreadable {METADATA_KEY.decode()} metadata: {exc}") from exc
+        except (ValueError, RecursionError) as exc:
+            raise ValidationError(f"unreadable {METADATA_KEY.decode()} metadata: {exc}") from None
+        if not isinstance(meta, dict):
+            raise ValidationError(
+                f"{METADATA_KEY.decode()} metadata must be a JSON object; got {type(meta).__name__}"
+            )
+    given = {"n_states": n_states, "n_actions": n_actions}
     if n_states is None:
         n_states = _meta_sizes(meta.get("n_states"), "n_states")
     if n_actions is None:
@@ -608,6 +638,7 @@ def validate_table(
     agent = remap[raw_codes]
     n_s = sizes_for(names, n_states, DEFAULT_N_STATES, "n_states")
     n_a = sizes_for(names, n_actions, DEFAULT_N_ACTIONS, "n_actions")
+    _check_against_metadata(given, meta, names, {"n_states": n_s, "n_actions": n_a})
     _check_columns(ints, agent, names, n_s, n_a, line_offset)
     for k, name in enumerate(count_names):
         _check_range(counts[:, k], name, 0, None, line_offset)

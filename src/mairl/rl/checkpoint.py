@@ -60,12 +60,105 @@ def load_learner(
         raise ValidationError(f"{source}: the learner file has no learner metadata")
     l_arrays = {k[8:]: v for k, v in everything.items() if k.startswith("learner/")}
     extra = {k[6:]: v for k, v in everything.items() if k.startswith("extra/")}
+    _check_meta(l_meta, source)
     learner = into if into is not None else _rebuild(l_meta, source)
     try:
+        _check_single_learner(learner, l_arrays, l_meta)
         learner.load_state_dict(l_arrays, l_meta)
-    except (KeyError, TypeError) as exc:
-        raise ValidationError(f"{source}: the learner state is incomplete: {exc!r}") from exc
-    return learner, extra, meta.get("extra", {})
+    except ValidationError as exc:
+        raise ValidationError(f"{source}: {exc}") from None
+    except (KeyError, TypeError, ValueError, OverflowError, AttributeError, IndexError) as exc:
+        # metadata of the right names but wrong shapes, e.g. a damaged RNG state
+        raise ValidationError(f"{source}: the learner state is incomplete or damaged: "
+                              f"{type(exc).__name__}: {exc}") from None  # fmt: skip
+    extra_meta = meta.get("extra", {})
+    return learner, extra, extra_meta if isinstance(extra_meta, dict) else {}
+
+
+def _check_single_learner(learner: Any, arrays: dict[str, np.ndarray], meta: dict) -> None:
+    """The arrays of a single (not factored) learner restored with ``into=``, checked
+    against that learner before any kernel reads them (the factored controller checks its
+    own groups)."""
+    from mairl.rl.hlearning import VectorHLearner
+    from mairl.rl.model_free import _TabularQ
+    from mairl.rl.tables import check_single_state_arrays
+
+    if meta.get("class") != type(learner).__name__ or not isinstance(
+        learner, (VectorHLearner, _TabularQ)
+    ):
+        return  # load_state_dict refuses a mismatch of class and names both
+    shape = [learner.n_states, learner.n_actions]
+    if isinstance(learner, VectorHLearner):
+        shape.append(learner.n_rewards)
+    if meta.get("shape") != shape:
+        return  # so does it a mismatch of shape
+    if isinstance(learner, VectorHLearner):
+        check_single_state_arrays(arrays, learner.n_states, learner.n_actions,
+                                  learner.n_rewards, where="learner")  # fmt: skip
+    elif isinstance(learner, _TabularQ):
+        for key, shape in (("q", (learner.n_states, learner.n_actions)), ("rho", (1,))):
+            arr = np.asarray(arrays.get(key))
+            if arr.shape != shape or arr.dtype.kind != "f" or not np.all(np.isfinite(arr)):
+                raise ValidationError(
+                    f"learner array {key!r} must be {shape} finite numbers; got {arr.shape} "
+                    f"{arr.dtype}"
+                )
+
+
+def _is_count(value: Any, low: int) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= low
+
+
+def _check_meta(meta: dict[str, Any], source: Path) -> None:
+    """The learner metadata's fields that size arrays or seed the RNG, checked by type."""
+    steps = meta.get("steps")
+    if not _is_count(steps, 0):
+        raise ValidationError(f"{source}: learner steps must be an integer >= 0; got {steps!r}")
+    for key in ("rng", "selection"):
+        if not isinstance(meta.get(key), dict):
+            raise ValidationError(
+                f"{source}: the learner's {key} must be an object; got {meta.get(key)!r}"
+            )
+    _check_selection(meta["selection"], source)
+    if meta.get("class") != "FactoredController":
+        return  # restored into a caller's learner, which checks its own fields
+    agents, sizes = meta.get("agents"), (meta.get("n_states"), meta.get("n_actions"))
+    if not isinstance(agents, list) or not agents or not all(isinstance(a, str) for a in agents):
+        raise ValidationError(f"{source}: learner agents must be a list of names; got {agents!r}")
+    for what, values in zip(("n_states", "n_actions"), sizes, strict=True):
+        if not (isinstance(values, list) and len(values) == len(agents)
+                and all(_is_count(v, 1) for v in values)):  # fmt: skip
+            raise ValidationError(
+                f"{source}: learner {what} must be {len(agents)} integers >= 1; got {values!r}"
+            )
+    scale = meta.get("reward_scale")
+    if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not 0 < scale < np.inf:
+        raise ValidationError(f"{source}: reward_scale must be a number > 0; got {scale!r}")
+
+
+def _check_selection(data: dict[str, Any], source: Path) -> None:
+    """The stored action selection: a known mode and a schedule the named constructors
+    accept (decay, steps, scale), whose values are in range now and far ahead."""
+    from mairl.rl.schedules import Schedule
+    from mairl.rl.selection import selection_from_json
+
+    try:
+        sched = selection_from_json(data).schedule
+        remake = {
+            "constant": lambda: Schedule.constant(sched.start),
+            "exponential": lambda: Schedule.exponential(sched.start, decay=sched.rate,
+                                                        end=sched.end),
+            "linear": lambda: Schedule.linear(sched.start, sched.end, steps=sched.rate),
+            "inverse": lambda: Schedule.inverse(sched.start, scale=sched.rate, end=sched.end),
+        }  # fmt: skip
+        if sched.kind in remake:
+            remake[sched.kind]().with_bound(sched.upper, sched.name)
+    except ValidationError as exc:
+        raise ValidationError(f"{source}: the learner's action selection: {exc}") from None
+    except (KeyError, TypeError, ValueError, OverflowError) as exc:
+        raise ValidationError(
+            f"{source}: the learner's action selection is damaged: {type(exc).__name__}: {exc}"
+        ) from None
 
 
 def _rebuild(meta: dict[str, Any], source: Path) -> Any:
