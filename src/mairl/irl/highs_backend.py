@@ -101,7 +101,12 @@ class ColumnLayout:
 
 @dataclass(frozen=True)
 class SparseProgram:
-    """``min c.x + 0.5 x.Hx`` s.t. ``row_lower <= A x <= row_upper``, ``lower <= x <= upper``."""
+    """``min c.x + 0.5 x.Hx`` s.t. ``row_lower <= A x <= row_upper``, ``lower <= x <= upper``.
+
+    ``margin_rows``: ``(R,)`` the difference rows of the problem (indices into
+    ``IRLProblem.diff``) that the program's margin rows hold, in order; ``None``: all of
+    them (the full program).
+    """
 
     layout: ColumnLayout
     cost: np.ndarray
@@ -112,6 +117,34 @@ class SparseProgram:
     row_upper: np.ndarray
     hessian: sp.csc_matrix | None
     weights: np.ndarray | None = None
+    margin_rows: np.ndarray | None = None
+
+    @property
+    def n_eq_rows(self) -> int:
+        """The equality rows at the top: the value rows and (joint form) the combination rows."""
+        lay = self.layout
+        return lay.n_states + (lay.n_weights if lay.n_components else 0)
+
+    def tight_margin_rows(self) -> np.ndarray:
+        """Row index of each constrained state's first margin row (tight in the initial basis)."""
+        n_alt = self.layout.n_alternatives
+        if self.margin_rows is None:
+            return self.n_eq_rows + np.arange(self.layout.n_margins) * n_alt
+        owner = self.margin_rows // n_alt
+        _, first = np.unique(owner, return_index=True)
+        return self.n_eq_rows + first
+
+
+def _shifted(m: sp.spmatrix, row0: int, col0: int, scale: float = 1.0) -> tuple[np.ndarray, ...]:
+    """The entries of ``scale * m`` placed at offset ``(row0, col0)``, as COO arrays."""
+    c = m.tocoo()
+    vals = c.data if scale == 1.0 else scale * c.data
+    return c.row.astype(np.int64) + row0, c.col.astype(np.int64) + col0, vals
+
+
+def _identity(n: int, row0: int, col0: int, value: float = 1.0) -> tuple[np.ndarray, ...]:
+    idx = np.arange(n, dtype=np.int64)
+    return idx + row0, idx + col0, np.full(n, value)
 
 
 def build_program(
@@ -126,13 +159,16 @@ def build_program(
     margin_cap: float = math.inf,
     features: sp.csr_matrix | None = None,
     state_weights: np.ndarray | None = None,
+    margin_rows: np.ndarray | None = None,
 ) -> SparseProgram:
     """Assemble the sparse program (see the module docstring) without Python loops over states.
 
     ``state_weights``: ``(N,)`` normalised weights of the states' objective terms (the
-    margin ``t_s`` and its slack), or ``None`` for weight 1. The defaults
-    (``slack_penalty = margin_cap = inf``, no features, no weights) build the paper's
-    program exactly as it has always been built.
+    margin ``t_s`` and its slack), or ``None`` for weight 1. ``margin_rows``: ``(R,)``
+    indices of the difference rows to state as margin rows (constraint generation's
+    working set; every constrained state needs at least one), ``None`` for all of them.
+    The matrix is assembled from coordinate lists in one conversion; the defaults build
+    the paper's program exactly (same entries, same order) as it has always been built.
     """
     n = problem.n_states
     n_d = problem.constrained.size
@@ -147,78 +183,61 @@ def build_program(
         n, split, n_comp, n_d, has_z, n_alt, None if features is None else k, n_slack
     )
     inf = np.inf
+    if margin_rows is None:
+        diff = problem.diff
+        owner = np.repeat(np.arange(n_d, dtype=np.int64), n_alt)
+    else:
+        margin_rows = np.asarray(margin_rows, dtype=np.int64)
+        diff = problem.diff[margin_rows]
+        owner = margin_rows // n_alt
+    n_m = owner.size
+    z_col = lay.n_cols - 1
 
-    eye = sp.identity(n, format="csr", dtype=np.float64)
-    eye_k = eye if features is None else sp.identity(k, format="csr", dtype=np.float64)
-    # The parameter block as it appears in the value rows: the coefficient of theta = Phi w.
-    phi = eye if features is None else features
-    theta_block = sp.hstack([phi, -phi]) if split else phi
-    param_block = sp.hstack([eye_k, -eye_k]) if split else eye_k
-    g = problem.conditioning_matrix(eps)
-    n_k = n_d * n_alt
-    # Margin row k belongs to constrained state k // (A - 1): t selector.
-    t_select = sp.csr_matrix(
-        (np.ones(n_k), (np.arange(n_k), np.repeat(np.arange(n_d), n_alt))), shape=(n_k, n_d)
-    )
-
-    def zeros(r: int, c: int) -> sp.csr_matrix:
-        return sp.csr_matrix((r, c))
-
-    n_theta = lay.n_theta_cols
-    n_cmp_cols = n_comp * k
-    z_cols = int(has_z)
-
-    def row(*parts: sp.spmatrix, xi: sp.spmatrix | None = None) -> list[sp.spmatrix]:
-        """One block row (parameters, components, v, t, z); the slack block sits
-        before z and exists only when the program has slacks."""
-        if not n_slack:
-            return list(parts)
-        return [*parts[:4], xi if xi is not None else zeros(parts[0].shape[0], n_slack), parts[4]]
-
-    blocks = [row(-theta_block, zeros(n, n_cmp_cols), g, zeros(n, n_d), zeros(n, z_cols))]
-    row_lo = [np.zeros(n)]
-    row_hi = [np.zeros(n)]
-    if weights is not None and n_comp:
-        mix = sp.hstack([w * eye_k for w in weights])
-        blocks.append(row(param_block, -mix, zeros(k, n), zeros(k, n_d), zeros(k, z_cols)))
-        row_lo.append(np.zeros(k))
-        row_hi.append(np.zeros(k))
-    blocks.append(
-        row(
-            zeros(n_k, n_theta), zeros(n_k, n_cmp_cols), -problem.diff, t_select, zeros(n_k, z_cols)
-        )
-    )
-    row_lo.append(np.full(n_k, -inf))
-    row_hi.append(np.zeros(n_k))
+    parts: list[tuple[np.ndarray, ...]] = []
+    # Value rows: G v - Phi (p - q) = 0 (or G v - Phi w = 0).
+    phi = sp.identity(n, format="csr") if features is None else features
+    parts.append(_shifted(phi, 0, 0, -1.0))
+    if split:
+        parts.append(_shifted(phi, 0, k))
+    parts.append(_shifted(problem.conditioning_matrix(eps), 0, lay.v_start))
+    row0 = n
+    if n_comp:
+        # Combination rows: (p - q) - sum_i c_i w_i = 0.
+        parts.append(_identity(k, row0, 0))
+        if split:
+            parts.append(_identity(k, row0, k, -1.0))
+        for i, w in enumerate(weights):  # M components, not states
+            parts.append(_identity(k, row0, lay.components_start + i * k, -float(w)))
+        row0 += k
+    # Margin rows: t_s - (P_pi(s) - P_a(s)) v <= 0.
+    parts.append(_shifted(diff, row0, lay.v_start, -1.0))
+    parts.append((np.arange(n_m, dtype=np.int64) + row0, owner + lay.t_start, np.ones(n_m)))
+    margin_start = row0
+    row0 += n_m
     if n_slack:
-        eye_d = sp.identity(n_d, format="csr", dtype=np.float64)
-        blocks.append(
-            row(
-                zeros(n_d, n_theta),
-                zeros(n_d, n_cmp_cols),
-                zeros(n_d, n),
-                eye_d,
-                zeros(n_d, z_cols),
-                xi=eye_d,
-            )
-        )
-        row_lo.append(np.zeros(n_d))
-        row_hi.append(np.full(n_d, inf))
+        # Slack rows: t_s + xi_s >= 0.
+        parts.append(_identity(n_d, row0, lay.t_start))
+        parts.append(_identity(n_d, row0, lay.slack_start))
+        row0 += n_d
     if has_z:
-        blocks.append(
-            row(
-                sp.hstack([eye_k, eye_k]),
-                zeros(k, n_cmp_cols),
-                zeros(k, n),
-                zeros(k, n_d),
-                sp.csr_matrix(-np.ones((k, 1))),
-            )
-        )
-        row_lo.append(np.full(k, -inf))
-        row_hi.append(np.zeros(k))
-    matrix = sp.csc_matrix(sp.bmat(blocks, format="csr"))
+        # Linf rows: p_j + q_j - z <= 0.
+        parts.append(_identity(k, row0, 0))
+        parts.append(_identity(k, row0, k))
+        parts.append((np.arange(k, dtype=np.int64) + row0, np.full(k, z_col), -np.ones(k)))
+        row0 += k
+    rows, cols, vals = (np.concatenate(x) for x in zip(*parts, strict=True))
+    matrix = sp.csc_matrix((vals, (rows, cols)), shape=(row0, lay.n_cols))
     matrix.eliminate_zeros()
 
+    row_lo = np.zeros(row0)
+    row_hi = np.zeros(row0)
+    row_lo[margin_start : margin_start + n_m] = -inf
+    if n_slack:
+        row_hi[margin_start + n_m : margin_start + n_m + n_d] = inf
+    if has_z:
+        row_lo[row0 - k :] = -inf
+
+    n_theta = lay.n_theta_cols
     cost = np.zeros(lay.n_cols)
     lower = np.full(lay.n_cols, -inf)
     upper = np.full(lay.n_cols, inf)
@@ -251,20 +270,10 @@ def build_program(
     hessian = None
     if regularizer == "l2" and lam > 0:
         # HiGHS minimises 0.5 x.Hx, so H = 2 lam on the parameter diagonal gives lam * ||w||^2.
-        diag = np.zeros(lay.n_cols)
-        diag[:k] = 2.0 * lam
-        hessian = sp.csc_matrix(sp.diags(diag))
-        hessian.eliminate_zeros()
+        idx = np.arange(k)
+        hessian = sp.csc_matrix((np.full(k, 2.0 * lam), (idx, idx)), shape=(lay.n_cols,) * 2)
     return SparseProgram(
-        lay,
-        cost,
-        lower,
-        upper,
-        matrix,
-        np.concatenate(row_lo),
-        np.concatenate(row_hi),
-        hessian,
-        weights,
+        lay, cost, lower, upper, matrix, row_lo, row_hi, hessian, weights, margin_rows
     )
 
 
@@ -321,7 +330,7 @@ def _set_initial_basis(h: Any, program: SparseProgram) -> None:
     import highspy
 
     lay = program.layout
-    n, n_d, n_alt = lay.n_states, lay.n_margins, lay.n_alternatives
+    n_d = lay.n_margins
     status = highspy.HighsBasisStatus
     lookup = [status.kLower, status.kBasic, status.kUpper]
     col = np.zeros(lay.n_cols, dtype=np.int8)  # 0: at lower bound
@@ -332,9 +341,8 @@ def _set_initial_basis(h: Any, program: SparseProgram) -> None:
         col[start : start + k] = 1
     n_rows = program.matrix.shape[0]
     row = np.ones(n_rows, dtype=np.int8)
-    n_eq = n + (k if lay.n_components else 0)
-    row[:n_eq] = 0  # equality rows: nonbasic
-    row[n_eq + np.arange(n_d) * n_alt] = 2  # first alternative's margin row is tight
+    row[: program.n_eq_rows] = 0  # equality rows: nonbasic
+    row[program.tight_margin_rows()] = 2  # each state's first margin row is tight
     # Free v columns must not be "at lower"; they are basic. Bounds of the rest are finite.
     basis = highspy.HighsBasis()
     basis.col_status = [lookup[i] for i in col]

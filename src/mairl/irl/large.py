@@ -18,7 +18,6 @@ non-zeros: the difference rows, the working program and the solver's factorisati
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -89,33 +88,6 @@ def _initial_rows(problem: IRLProblem) -> np.ndarray:
     return np.arange(dist.shape[0]) * n_alt + np.argmin(dist, axis=1)
 
 
-def _program_for(
-    problem: IRLProblem, rows: np.ndarray, *, regularizer: str, lam: float, eps: float, tmax: float
-) -> SparseProgram:
-    """The program restricted to the margin ``rows`` (the first ``D`` of them one per state)."""
-    n_d = problem.constrained.size
-    base = dataclasses.replace(problem, n_actions=2, diff=problem.diff[rows[:n_d]])
-    program = build_program(base, regularizer=regularizer, lam=lam, eps=eps, theta_max=tmax)
-    extra = rows[n_d:]
-    if extra.size == 0:
-        return program
-    block = _margin_block(problem, extra, program)
-    n_rows = program.matrix.shape[0]
-    n_value_rows = problem.n_states
-    n_margin_end = n_value_rows + n_d
-    top = program.matrix[:n_margin_end]
-    rest = program.matrix[n_margin_end:]  # the Linf rows, if any
-    matrix = sp.csc_matrix(sp.vstack([top, block, rest]))
-    neg_inf = np.full(extra.size, -np.inf)
-    row_lower = np.concatenate(
-        [program.row_lower[:n_margin_end], neg_inf, program.row_lower[n_margin_end:n_rows]]
-    )
-    row_upper = np.concatenate(
-        [program.row_upper[:n_margin_end], np.zeros(extra.size), program.row_upper[n_margin_end:]]
-    )
-    return dataclasses.replace(program, matrix=matrix, row_lower=row_lower, row_upper=row_upper)
-
-
 def _margin_block(problem: IRLProblem, rows: np.ndarray, program: SparseProgram) -> sp.csr_matrix:
     """Rows ``t_s - (P_pi(s) - P_a(s)) v <= 0`` for the given difference-row indices."""
     lay = program.layout
@@ -128,6 +100,18 @@ def _margin_block(problem: IRLProblem, rows: np.ndarray, program: SparseProgram)
     return sp.csr_matrix((d, (r, c)), shape=(rows.size, lay.n_cols))
 
 
+def _row_slack(
+    problem: IRLProblem, x: np.ndarray, program: SparseProgram
+) -> tuple[np.ndarray, float]:
+    """``(P_pi(s) - P_a(s)) v - t_s`` over every difference row (``>= 0`` when satisfied),
+    and the largest violation."""
+    lay = program.layout
+    v = x[lay.v_start : lay.t_start]
+    t = x[lay.t_start : lay.t_start + problem.constrained.size]
+    slack = problem.diff @ v - np.repeat(t, problem.n_actions - 1)
+    return slack, float(max(0.0, -slack.min())) if slack.size else 0.0
+
+
 def _violated(
     problem: IRLProblem,
     x: np.ndarray,
@@ -138,12 +122,8 @@ def _violated(
     add: str,
 ) -> tuple[np.ndarray, float]:
     """Indices of the difference rows to add, and the largest violation over all rows."""
-    lay = program.layout
     n_alt = problem.n_actions - 1
-    v = x[lay.v_start : lay.t_start]
-    t = x[lay.t_start : lay.t_start + problem.constrained.size]
-    slack = problem.diff @ v - np.repeat(t, n_alt)  # >= 0 when satisfied
-    worst = float(max(0.0, -slack.min())) if slack.size else 0.0
+    slack, worst = _row_slack(problem, x, program)
     bad = (slack < -tol) & ~in_set
     if add == "most":
         per_state = np.where(bad, slack, np.inf).reshape(-1, n_alt)
@@ -151,6 +131,89 @@ def _violated(
         has = np.isfinite(per_state[np.arange(per_state.shape[0]), pick])
         return np.flatnonzero(has) * n_alt + pick[has], worst
     return np.flatnonzero(bad), worst
+
+
+def _solve_full(
+    problem: IRLProblem,
+    build: Mapping[str, Any],
+    *,
+    solver: str,
+    options: Mapping[str, object] | None,
+) -> GeneratedSolution:
+    """Every margin row at once, in one solve."""
+    program = build_program(problem, **build)
+    sol = _solve_once(program, solver, _backend_options(solver, options))
+    n_rows = problem.diff.shape[0]
+    worst = _row_slack(problem, sol.x, program)[1]
+    return GeneratedSolution(program, sol, "full", 1, n_rows, n_rows, worst, sol.iterations)
+
+
+@dataclass(frozen=True)
+class GeneratedSolution:
+    """What :func:`solve_generated` returns: the last working program and its solution."""
+
+    program: SparseProgram
+    solution: ProgramSolution
+    method: str
+    rounds: int
+    rows_used: int
+    rows_full: int
+    max_violation: float
+    iterations: int
+
+
+def solve_generated(
+    problem: IRLProblem,
+    build: Mapping[str, Any],
+    *,
+    solver: str,
+    options: Mapping[str, object] | None = None,
+    add: str = "all",
+    tol: float = 1e-9,
+    max_rounds: int = 100,
+) -> GeneratedSolution:
+    """Any member of the program family by constraint generation over its margin rows.
+
+    ``build``: keyword arguments of :func:`build_program` (all but ``margin_rows``);
+    ``solver``: ``"highs"`` (warm-started between rounds), ``"highs-ipm"``,
+    ``"highs-pdlp"`` or ``"clarabel"``. Dropping margin rows relaxes the program whatever
+    the member (the rows only bound ``t_s`` from above), so the last round, feasible for
+    every row, is the full program's optimum. Falls back to the full program when every
+    state has a single alternative (nothing to leave out).
+    """
+    if problem.constrained.size == 0 or problem.n_actions == 2:
+        return _solve_full(problem, build, solver=solver, options=options)
+    opts = _backend_options(solver, options)
+    rows_full = problem.diff.shape[0]
+    rows = _initial_rows(problem)
+    in_set = np.zeros(rows_full, dtype=bool)
+    in_set[rows] = True
+    program = build_program(problem, margin_rows=rows, **build)
+    warm = solver == "highs" and program.hessian is None
+    session = _HighsSession(program, opts) if warm else None
+    iters, rounds = 0, 0
+    while True:
+        rounds += 1
+        sol = session.solve() if session is not None else _solve_once(program, solver, opts)
+        iters += sol.iterations
+        new, worst = _violated(problem, sol.x, program, in_set, tol=tol, add=add)
+        if new.size == 0:
+            break
+        if rounds >= max_rounds:
+            raise SolverError(
+                f"constraint generation did not converge in {max_rounds} rounds "
+                f"({new.size} rows still violated, worst {worst:.3g})",
+                status="max rounds",
+            )
+        in_set[new] = True
+        rows = np.concatenate([rows, new])
+        if session is not None:
+            session.add_rows(_margin_block(problem, new, program))
+        else:
+            program = build_program(problem, margin_rows=rows, **build)
+    return GeneratedSolution(
+        program, sol, "generate", rounds, int(rows.size), rows_full, worst, iters
+    )
 
 
 class _HighsSession:
@@ -309,48 +372,15 @@ def solve_large(
         raise ValidationError(f"max_rounds must be a positive int; got {max_rounds!r}")
     problem = build_problem(P, policy)
     backend = choose_solver(problem.n_states, regularizer=reg) if solver == "auto" else solver
-    opts = _backend_options(backend, options)
-    rows_full = problem.diff.shape[0]
-
-    if method == "full" or problem.constrained.size == 0 or problem.n_actions == 2:
-        program = build_program(problem, regularizer=reg, lam=lam_f, eps=eps_f, theta_max=tmax)
-        sol = _solve_once(program, backend, opts)
-        x, rounds, iters, rows_used = sol.x, 1, sol.iterations, rows_full
-        worst = _violated(problem, x, program, np.ones(rows_full, bool), tol=tol, add=add)[1]
+    build = dict(regularizer=reg, lam=lam_f, eps=eps_f, theta_max=tmax)
+    if method == "full":
+        gen = _solve_full(problem, build, solver=backend, options=options)
     else:
-        rows = _initial_rows(problem)
-        in_set = np.zeros(rows_full, dtype=bool)
-        in_set[rows] = True
-        program = _program_for(problem, rows, regularizer=reg, lam=lam_f, eps=eps_f, tmax=tmax)
-        warm = backend == "highs" and program.hessian is None
-        session = _HighsSession(program, opts) if warm else None
-        iters, rounds = 0, 0
-        while True:
-            rounds += 1
-            sol = session.solve() if session is not None else _solve_once(program, backend, opts)
-            iters += sol.iterations
-            x = sol.x
-            new, worst = _violated(problem, x, program, in_set, tol=tol, add=add)
-            if new.size == 0:
-                break
-            if rounds >= max_rounds:
-                raise SolverError(
-                    f"constraint generation did not converge in {max_rounds} rounds "
-                    f"({new.size} rows still violated, worst {worst:.3g})",
-                    status="max rounds",
-                )
-            in_set[new] = True
-            rows = np.concatenate([rows, new])
-            if session is not None:
-                session.add_rows(_margin_block(problem, new, program))
-            else:
-                program = _program_for(
-                    problem, rows, regularizer=reg, lam=lam_f, eps=eps_f, tmax=tmax
-                )
-        rows_used = int(rows.size)
-
-    lay = program.layout
-    theta, v = lay.theta(x), lay.values(x)
+        gen = solve_generated(
+            problem, build, solver=backend, options=options, add=add, tol=tol, max_rounds=max_rounds
+        )
+    lay = gen.program.layout
+    theta, v = lay.theta(gen.solution.x), lay.values(gen.solution.x)
     margins = problem.margins_from_values(v)
     objective = -lam_f * regularizer_value(reg, theta) + float(np.nansum(margins))
     return LargeIRLResult(
@@ -360,10 +390,10 @@ def solve_large(
         objective=objective,
         solver=backend,
         method=method,
-        rounds=rounds,
-        rows_used=rows_used,
-        rows_full=rows_full,
-        max_violation=worst,
+        rounds=gen.rounds,
+        rows_used=gen.rows_used,
+        rows_full=gen.rows_full,
+        max_violation=gen.max_violation,
         solve_time=time.perf_counter() - started,
-        iterations=iters,
+        iterations=gen.iterations,
     )
