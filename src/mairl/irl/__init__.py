@@ -2,7 +2,9 @@
 
 ``solve`` builds the sparse value-variable program (the paper's, or a member of its
 family: soft or no sign constraints, capped margins, feature rewards, state weights) and
-solves it with HiGHS; ``solve_joint`` handles M reward components with fixed weights;
+solves it in full with HiGHS' dual simplex, or beyond ``LARGE_STATES`` states by
+constraint generation with Clarabel (``choose_method``; ``result.method`` and
+``result.solver`` say which); ``solve_joint`` handles M reward components with fixed weights;
 ``solve_per_agent`` solves the agent-wise decomposition serially or in a process pool;
 ``solve_maxent`` is maximum-entropy IRL on the average-reward criterion (from demonstrated pairs);
 ``select_settings`` chooses the program's settings from the tuples by cross-validation
@@ -20,10 +22,21 @@ from mairl.irl.selection import (
     select_settings,
     solve_from_tuples,
 )
-from mairl.irl.solve import SOLVERS, IRLResult, JointIRLResult, solve, solve_joint
+from mairl.irl.solve import (
+    LARGE_STATES,
+    METHODS,
+    SOLVERS,
+    IRLResult,
+    JointIRLResult,
+    choose_method,
+    solve,
+    solve_joint,
+)
 
 __all__ = [
     "DEFAULT_CANDIDATES",
+    "LARGE_STATES",
+    "METHODS",
     "PAPER_SETTINGS",
     "PER_AGENT_METHODS",
     "REGULARIZERS",
@@ -33,6 +46,7 @@ __all__ = [
     "MaxEntIRLResult",
     "PerAgentSolveError",
     "SettingsSelection",
+    "choose_method",
     "constraint_values",
     "maxent_value_and_grad",
     "objective_value",

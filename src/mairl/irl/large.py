@@ -1,4 +1,8 @@
-"""Eq. 18 on single MDPs with 10^4 - 10^5 states: solver choice and constraint generation.
+"""Constraint generation for the program family; :func:`mairl.irl.solve` routes here.
+
+:func:`mairl.irl.solve` uses :func:`solve_generated` beyond ``LARGE_STATES`` states (or
+with ``method="generate"``); :func:`solve_large` is the older entry point for the paper's
+program, kept for compatibility.
 
 The full sparse program (:mod:`mairl.irl.highs_backend`) has one margin row
 ``t_s <= (P_pi(s) - P_a(s)) v`` per constrained state and alternative action, i.e.
@@ -142,7 +146,7 @@ def _solve_full(
 ) -> GeneratedSolution:
     """Every margin row at once, in one solve."""
     program = build_program(problem, **build)
-    sol = _solve_once(program, solver, _backend_options(solver, options))
+    sol = solve_once(program, solver, backend_options(solver, options))
     n_rows = problem.diff.shape[0]
     worst = _row_slack(problem, sol.x, program)[1]
     return GeneratedSolution(program, sol, "full", 1, n_rows, n_rows, worst, sol.iterations)
@@ -183,7 +187,7 @@ def solve_generated(
     """
     if problem.constrained.size == 0 or problem.n_actions == 2:
         return _solve_full(problem, build, solver=solver, options=options)
-    opts = _backend_options(solver, options)
+    opts = backend_options(solver, options)
     rows_full = problem.diff.shape[0]
     rows = _initial_rows(problem)
     in_set = np.zeros(rows_full, dtype=bool)
@@ -194,7 +198,7 @@ def solve_generated(
     iters, rounds = 0, 0
     while True:
         rounds += 1
-        sol = session.solve() if session is not None else _solve_once(program, solver, opts)
+        sol = session.solve() if session is not None else solve_once(program, solver, opts)
         iters += sol.iterations
         new, worst = _violated(problem, sol.x, program, in_set, tol=tol, add=add)
         if new.size == 0:
@@ -300,7 +304,7 @@ def _rerun(h: Any) -> ProgramSolution:
     return ProgramSolution(x, float(info.objective_function_value), "optimal", iters, elapsed)
 
 
-def _backend_options(solver: str, options: Mapping[str, object] | None) -> dict[str, object]:
+def backend_options(solver: str, options: Mapping[str, object] | None) -> dict[str, object]:
     chosen: dict[str, object] = {}
     if solver == "clarabel":
         # Clarabel 0.11's "auto" picks the multithreaded faer LDL here, which we measured
@@ -314,7 +318,7 @@ def _backend_options(solver: str, options: Mapping[str, object] | None) -> dict[
     return chosen
 
 
-def _solve_once(program: SparseProgram, solver: str, options: dict[str, object]) -> ProgramSolution:
+def solve_once(program: SparseProgram, solver: str, options: dict[str, object]) -> ProgramSolution:
     if solver == "clarabel":
         from mairl.irl.clarabel_backend import solve_program_clarabel
 

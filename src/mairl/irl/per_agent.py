@@ -21,7 +21,7 @@ from mairl.parallel.executors import (
     get_executor,
 )
 
-PER_AGENT_METHODS = ("lp", "maxent")
+PER_AGENT_METHODS = ("lp", "full", "generate", "maxent")
 
 
 class PerAgentSolveError(MairlError):
@@ -54,10 +54,11 @@ def _solve_one(item: tuple[Any, Any], kwargs: dict[str, Any]) -> IRLResult | Max
     P, data = item
     model = P.expand() if isinstance(P, _StackedRows) else P
     options = dict(kwargs)
-    if options.pop("method", "lp") == "maxent":
+    method = options.pop("method", "lp")
+    if method == "maxent":
         states, actions = data
         return solve_maxent(model, states, actions, **options)
-    return solve(model, data, **options)
+    return solve(model, data, method="auto" if method == "lp" else method, **options)
 
 
 @dataclass(frozen=True)
@@ -96,7 +97,9 @@ def solve_per_agent(
         problems: agent name -> ``(P_i, policy_i)`` (each as accepted by :func:`solve`) for
             ``method="lp"``; ``(P_i, (states_i, actions_i))`` (the demonstrated pairs, as
             accepted by :func:`mairl.irl.solve_maxent`) for ``method="maxent"``.
-        method: ``"lp"`` (eq. 18, :class:`IRLResult`; the default) or ``"maxent"``
+        method: ``"lp"`` (eq. 18, :class:`IRLResult`; the default: :func:`solve` picks the
+            formulation and solver per agent by size), ``"full"`` or ``"generate"`` (eq. 18
+            with that formulation forced, see :func:`solve`), or ``"maxent"``
             (average-reward maximum-entropy IRL, :class:`MaxEntIRLResult`).
         executor: ``"serial"`` (in this process, in order), ``"process"`` (a pool of
             ``n_jobs`` worker processes started with ``spawn``; the agents are split into

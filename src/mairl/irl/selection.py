@@ -263,7 +263,7 @@ def select_settings(
     rule: str = "one_se",
     prior: float = 0.0,
     unseen: str = "pool",
-    solver: str = "highs",
+    solver: str = "auto",
 ) -> SettingsSelection:
     """Choose the program's settings by cross-validation on held-out expert actions.
 
@@ -428,6 +428,6 @@ def solve_from_tuples(
         prior=float(options.get("prior", 0.0)), unseen=str(options.get("unseen", "pool")),
     )  # fmt: skip
     policy = expert_policy(s[flags], a[flags], n_states=n_states, n_actions=n_actions)
-    solver = str(options.get("solver", "highs"))
+    solver = str(options.get("solver", "auto"))
     result = solve(model.P, policy, **selection.solve_kwargs(), solver=solver)
     return result, selection

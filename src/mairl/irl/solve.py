@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Mapping
@@ -25,7 +26,38 @@ from mairl.irl.problem import (
 if TYPE_CHECKING:
     from mairl.irl.highs_backend import ProgramSolution, SparseProgram
 
-SOLVERS = ("highs", "clarabel", "cvxpy")
+SOLVERS = ("auto", "highs", "highs-ipm", "clarabel", "cvxpy")
+METHODS = ("auto", "full", "generate")
+# Above this many states ``solve`` switches from the full program by HiGHS' dual simplex
+# to constraint generation with Clarabel's sparse interior point: the simplex needs about
+# 3.5 N iterations (20-60 s at N = 4,096; 206 s at N = 10^4, against about 4 s for
+# generation with Clarabel). See docs/guide/irl.md, "How solve chooses its method".
+LARGE_STATES = 2_000
+
+
+def choose_method(
+    n_states: int,
+    *,
+    method: str = "auto",
+    solver: str = "auto",
+    large_states: int | None = None,
+) -> tuple[str, str]:
+    """``(method, solver)`` that :func:`solve` uses for a problem of ``n_states`` states.
+
+    Up to ``large_states`` (default :data:`LARGE_STATES`) states: ``("full", "highs")``
+    (every margin row, dual simplex from a theta = 0 basis: vertex solutions, a few
+    milliseconds for traffic-sized agents); beyond: ``("generate", "clarabel")``
+    (constraint generation over the margin rows, each round by a direct sparse interior
+    point). A forced ``method`` or
+    ``solver`` replaces only its own half of the choice; ``"cvxpy"`` is always ``"full"``.
+    """
+    large = n_states > (LARGE_STATES if large_states is None else large_states)
+    chosen_solver = ("clarabel" if large else "highs") if solver == "auto" else solver
+    if method != "auto":
+        return method, chosen_solver
+    if chosen_solver == "cvxpy":
+        return "full", chosen_solver
+    return ("generate" if large else "full"), chosen_solver
 
 
 @dataclass(frozen=True)
@@ -46,8 +78,12 @@ class IRLResult:
         solve_time: wall-clock seconds, model building included.
         iterations: solver iterations (simplex + ipm + qp).
         regularizer, lam, eps, theta_max: the options used.
-        solver: the backend that produced the solution; ``"clarabel (after HiGHS: ...)"``
-            when HiGHS failed and the same sparse program was re-solved by Clarabel.
+        solver: the backend that produced the solution (``"highs"``, ``"highs-ipm"``,
+            ``"clarabel"``, ``"cvxpy"``); ``"clarabel (after HiGHS: ...)"`` when HiGHS
+            failed and the same sparse program was re-solved by Clarabel.
+        method: ``"full"`` (every margin row in one solve) or ``"generate"`` (constraint
+            generation over the margin rows; same optimum).
+        rounds: solves performed (1 for ``"full"``).
         slack_penalty, margin_cap: the program family's options (``inf``, ``inf``: the paper).
         feature_weights: ``(K,)`` weights ``w`` with ``theta = features @ w``; ``None`` for
             the table form.
@@ -68,6 +104,8 @@ class IRLResult:
     eps: float
     theta_max: float
     solver: str = "highs"
+    method: str = "full"
+    rounds: int = 1
     slack_penalty: float = math.inf
     margin_cap: float = math.inf
     feature_weights: np.ndarray | None = None
@@ -105,10 +143,14 @@ class JointIRLResult(IRLResult):
     component_weights: np.ndarray | None = None
 
 
-def _validate_solver(solver: object) -> str:
+def _validate_solver(solver: object, method: object) -> tuple[str, str]:
     if not isinstance(solver, str) or solver.lower() not in SOLVERS:
         raise ValidationError(f"solver must be one of {', '.join(SOLVERS)}; got {solver!r}")
-    return solver.lower()
+    if not isinstance(method, str) or method.lower() not in METHODS:
+        raise ValidationError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
+    if solver.lower() == "cvxpy" and method.lower() == "generate":
+        raise ValidationError("method='generate' needs a sparse backend, not solver='cvxpy'")
+    return solver.lower(), method.lower()
 
 
 def validate_weights(weights: object, n_components: object) -> np.ndarray:
@@ -192,6 +234,7 @@ def _solve_any(
     features: object,
     state_weights: object,
     solver: object,
+    method: object,
     options: Mapping[str, object] | None,
     problem: IRLProblem | None = None,
 ) -> tuple[dict[str, object], np.ndarray | None, np.ndarray | None]:
@@ -205,16 +248,15 @@ def _solve_any(
         regularizer=regularizer, lam=lam, eps=eps, theta_max=theta_max
     )
     penalty, cap = validate_family(slack_penalty=slack_penalty, margin_cap=margin_cap)
-    backend = _validate_solver(solver)
+    solver_name, method_name = _validate_solver(solver, method)
     if problem is None:
         problem = build_problem(P, policy)
     phi = validate_features(features, problem.n_states)
     weights_s = validate_state_weights(state_weights, problem.policy)
-    if backend in ("highs", "clarabel"):
-        from mairl.irl.highs_backend import build_program
-
-        program = build_program(
-            problem,
+    how, backend = choose_method(problem.n_states, method=method_name, solver=solver_name)
+    rounds = 1
+    if backend != "cvxpy":
+        build = dict(
             regularizer=reg,
             lam=lam_f,
             eps=eps_f,
@@ -225,12 +267,7 @@ def _solve_any(
             features=phi,
             state_weights=weights_s,
         )
-        if backend == "highs":
-            sol, used = _solve_highs_then_clarabel(program, options)
-        else:
-            from mairl.irl.clarabel_backend import solve_program_clarabel
-
-            sol, used = solve_program_clarabel(program, options), "clarabel"
+        program, sol, used, how, rounds = _solve_sparse(problem, build, backend, how, options)
         lay = program.layout
         params, v = lay.theta(sol.x), lay.values(sol.x)
         comp_params = lay.components(sol.x) if weights is not None else None
@@ -277,8 +314,35 @@ def _solve_any(
         params=params,
         state_weights=weights_s,
     )
-    fields["solver"] = used
+    fields.update(solver=used, method=how, rounds=rounds)
     return fields, comps, None if phi is None else comp_params
+
+
+def _solve_sparse(
+    problem: IRLProblem,
+    build: dict[str, object],
+    backend: str,
+    how: str,
+    options: Mapping[str, object] | None,
+) -> tuple[SparseProgram, ProgramSolution, str, str, int]:
+    """The sparse program by ``backend`` in full or by constraint generation; returns the
+    (last) program, its solution, the solver's name, the method and the rounds."""
+    from mairl.irl.highs_backend import build_program
+
+    if how == "generate":
+        from mairl.irl.large import solve_generated
+
+        gen = solve_generated(problem, build, solver=backend, options=options)
+        sol = dataclasses.replace(gen.solution, iterations=gen.iterations)
+        return gen.program, sol, backend, gen.method, gen.rounds
+    program = build_program(problem, **build)  # type: ignore[arg-type]
+    if backend == "highs":
+        sol, used = _solve_highs_then_clarabel(program, options)
+        return program, sol, used, how, 1
+    from mairl.irl.large import backend_options, solve_once
+
+    sol = solve_once(program, backend, backend_options(backend, options))
+    return program, sol, backend, how, 1
 
 
 # HiGHS' QP solver may stall on some L2 programs (a 10 x 10 windy grid world never
@@ -332,7 +396,8 @@ def solve(
     margin_cap: float = math.inf,
     features: object = None,
     state_weights: object = None,
-    solver: str = "highs",
+    solver: str = "auto",
+    method: str = "auto",
     options: Mapping[str, object] | None = None,
 ) -> IRLResult:
     """Solve the inverse average-reward program, eq. 18, or a member of its family, for one agent.
@@ -372,10 +437,17 @@ def solve(
             ``>= 0`` of the states' terms, e.g. the expert's visit counts (then the sum runs
             over demonstrations rather than states); normalised to mean 1 over the
             constrained states, so ``lam`` keeps its scale.
-        solver: ``"highs"`` (default: the sparse value-variable program, dual simplex from a
-            theta = 0 basis, vertex solutions), ``"clarabel"`` (the same sparse program by a
-            direct sparse interior-point method; much faster beyond a few thousand states) or
-            ``"cvxpy"`` (an independent dense-inverse formulation; small problems only).
+        solver: ``"auto"`` (default: chosen by size, see :func:`choose_method`),
+            ``"highs"`` (the sparse value-variable program by the dual simplex from a
+            theta = 0 basis: vertex solutions), ``"highs-ipm"`` (HiGHS' interior point),
+            ``"clarabel"`` (the same sparse program by a direct sparse interior-point
+            method; much faster beyond a few thousand states) or ``"cvxpy"`` (an
+            independent dense-inverse formulation; small problems only).
+        method: ``"auto"`` (default: ``"full"`` up to :data:`LARGE_STATES` states,
+            ``"generate"`` beyond), ``"full"`` (every margin row in one program) or
+            ``"generate"`` (constraint generation: start from one margin row per state,
+            add the violated ones, re-solve; the same optimum with far fewer rows).
+            ``result.solver`` and ``result.method`` record the choice.
         options: backend options: HiGHS option names (e.g. ``{"solver": "ipm"}``,
             ``"simplex"``, ``"pdlp"``, ``"time_limit"``), Clarabel settings
             (``{"tol_gap_rel": 1e-9}``) or keyword arguments of cvxpy's solve.
@@ -397,6 +469,7 @@ def solve(
         features=features,
         state_weights=state_weights,
         solver=solver,
+        method=method,
         options=options,
     )
     return IRLResult(**fields)  # type: ignore[arg-type]
@@ -415,7 +488,8 @@ def solve_prepared(problem: IRLProblem, P: object, **kwargs: object) -> IRLResul
         "margin_cap": math.inf,
         "features": None,
         "state_weights": None,
-        "solver": "highs",
+        "solver": "auto",
+        "method": "auto",
         "options": None,
         **kwargs,
     }
@@ -437,7 +511,8 @@ def solve_joint(
     margin_cap: float = math.inf,
     features: object = None,
     state_weights: object = None,
-    solver: str = "highs",
+    solver: str = "auto",
+    method: str = "auto",
     options: Mapping[str, object] | None = None,
 ) -> JointIRLResult:
     """Solve the joint multi-agent program, eq. 17, with fixed weights.
@@ -467,6 +542,7 @@ def solve_joint(
         features=features,
         state_weights=state_weights,
         solver=solver,
+        method=method,
         options=options,
     )
     return JointIRLResult(
