@@ -13,7 +13,12 @@ and ``solve_from_tuples`` does both (the recommended default, docs/guide/irl.md)
 
 from mairl.irl.evaluate import constraint_values, objective_value
 from mairl.irl.maxent import MaxEntIRLResult, maxent_value_and_grad, solve_maxent
-from mairl.irl.per_agent import PER_AGENT_METHODS, PerAgentSolveError, solve_per_agent
+from mairl.irl.per_agent import (
+    PER_AGENT_METHODS,
+    PerAgentSolveError,
+    WorkerStartError,
+    solve_per_agent,
+)
 from mairl.irl.problem import REGULARIZERS
 from mairl.irl.selection import (
     DEFAULT_CANDIDATES,
@@ -46,6 +51,7 @@ __all__ = [
     "MaxEntIRLResult",
     "PerAgentSolveError",
     "SettingsSelection",
+    "WorkerStartError",
     "choose_method",
     "constraint_values",
     "maxent_value_and_grad",

@@ -3,7 +3,9 @@ default, or average-reward maximum-entropy IRL with ``method="maxent"``)."""
 
 from __future__ import annotations
 
+import os
 from collections.abc import Hashable, Mapping
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any
 
@@ -47,6 +49,38 @@ class PerAgentSolveError(MairlError):
         )
         self.results = results
         self.failures = failures
+
+
+class WorkerStartError(MairlError, RuntimeError):
+    """The process pool's workers could not start (they re-import ``__main__``)."""
+
+
+_FIX = (
+    "run the code from a file whose entry point is guarded by "
+    "'if __name__ == \"__main__\":', or pass executor='serial' or executor='ray'"
+)
+
+
+def _check_spawnable_main() -> None:
+    """Raise :class:`WorkerStartError` before starting workers that cannot start.
+
+    Spawned workers run the main module's file again (as ``__mp_main__``) before they
+    take a task; a main module read from standard input (``python - < script.py``) has
+    no file to run, so every worker would die and the pool report only
+    ``BrokenProcessPool``.
+    """
+    import sys
+
+    main = sys.modules.get("__main__")
+    if getattr(getattr(main, "__spec__", None), "name", None):
+        return  # ``python -m pkg.mod``: workers import it by name
+    path = getattr(main, "__file__", None)
+    if path is not None and not os.path.isfile(path):
+        raise WorkerStartError(
+            f"executor='process' cannot start its workers: each worker re-imports the main "
+            f"module from {path!r}, which is not a file (a script read from standard input?); "
+            + _FIX
+        )
 
 
 def _solve_one(item: tuple[Any, Any], kwargs: dict[str, Any]) -> IRLResult | MaxEntIRLResult:
@@ -164,9 +198,17 @@ def solve_per_agent(
         )
     if runner.name != "serial":
         items = [(_compact(P), pol) for P, pol in items]
+    if runner.name == "process":
+        _check_spawnable_main()
     try:
         shared = dict(solve_kwargs, method=method)
         values = runner.map(_solve_one, items, shared=shared, names=agents)
+    except BrokenProcessPool as exc:
+        raise WorkerStartError(
+            "executor='process': a worker process died (the workers' own output above "
+            "says why). The usual cause: spawned workers re-import the main script, and an "
+            "unguarded script starts the pool again inside each worker; " + _FIX
+        ) from exc
     except TaskFailures as exc:
         results = {a: r for a, r in zip(agents, exc.results, strict=True) if a not in exc.failures}
         raise PerAgentSolveError(results, dict(exc.failures)) from None
