@@ -1,18 +1,22 @@
-"""Speed of the inverse average-reward programs (mairl.irl).
+"""Speed of the inverse average-reward programs (mairl.irl), through ``mairl.irl.solve``.
 
 Rows:
 
 1. one traffic-sized problem (81 states, 4 actions, full policy, L1), median over repeats,
-   model building included: a traffic-like factored MDP with a decision-list expert, and a
-   random MDP (10 successors per row) with an expert optimal for a planted reward;
+   model building included, through ``solve`` with its defaults and, side by side in the
+   same run, through ``solve(..., solver="cvxpy")`` (the dense formulation: explicit
+   ``G^{-1}``, cvxpy + Clarabel): a random MDP with 5 successors per row (the issue's
+   instance), a traffic-like factored MDP with a decision-list expert, and a random MDP
+   (10 successors) with an expert optimal for a planted reward;
 2. 1,024 traffic-sized problems through ``solve_per_agent``, serial and with a process pool;
-3. windy grid worlds (wind 0.3, 4 actions), N = 1,024 .. 10,000, each in a fresh subprocess
-   that reports wall time and peak memory (``ru_maxrss``, minus the RSS after imports),
-   for the sparse program (HiGHS simplex, HiGHS IPM, Clarabel) and for a dense
-   single-inverse formulation (dense ``G^{-1}``, then an LP in theta only).
+3. windy grid worlds (wind 0.3, 4 actions, lam 0.05) through ``solve`` with its defaults
+   (it picks the method: ``result.method`` / ``result.solver``), N = 1,024 .. 10^5, each in
+   a fresh subprocess that reports wall time and peak memory (VmHWM, and minus the RSS
+   after imports); ``--compare`` adds rows per forced backend and a dense single-inverse
+   formulation.
 
-Usage: ``PYTHONPATH=src python benchmarks/irl.py [--quick]``. Prints a table and writes
-``benchmarks/results/irl.json`` (atomically).
+Usage: ``PYTHONPATH=src python benchmarks/irl.py [--quick] [--compare]``. Prints a table
+and writes ``benchmarks/results/irl.json`` (atomically, after every row).
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results" / "irl.json"
+GRID_LAM = 0.05
 
 
 # --- instances -------------------------------------------------------------------------
@@ -82,6 +87,15 @@ def random_planted(seed: int) -> tuple[np.ndarray, np.ndarray]:
 # --- timing helpers --------------------------------------------------------------------
 
 
+def random_sparse(seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """A random MDP with 5 successors per row and an expert optimal for a planted reward."""
+    from mairl.mdp import policy_iteration, random_mdp
+
+    P, _ = random_mdp(81, 4, seed=seed, branching=5)
+    reward = np.random.default_rng(seed).normal(size=81)
+    return P, policy_iteration(P, reward).policy
+
+
 def time_single(P, policy, *, repeats: int, **kw) -> dict:
     from mairl.irl import solve
 
@@ -97,6 +111,8 @@ def time_single(P, policy, *, repeats: int, **kw) -> dict:
         "median_cpu_ms": 1e3 * statistics.median(cpu),
         "iterations": res.iterations,
         "objective": res.objective,
+        "method": res.method,
+        "solver": res.solver,
     }
 
 
@@ -161,15 +177,21 @@ def grid_row(side: int, method: str) -> dict:
     base = _peak_rss_mb()
     t = time.perf_counter()
     if method == "dense-inverse":
-        out = dense_inverse_solve(g.P, g.expert, lam=1.0, eps=0.01)
+        out = dense_inverse_solve(g.P, g.expert, lam=GRID_LAM, eps=0.01)
     else:
         kw = {
-            "highs-simplex": {"solver": "highs"},
-            "highs-ipm": {"solver": "highs", "options": {"solver": "ipm"}},
-            "clarabel": {"solver": "clarabel"},
+            "auto": {},
+            "highs-simplex": {"solver": "highs", "method": "full"},
+            "highs-ipm": {"solver": "highs-ipm", "method": "full"},
+            "clarabel-full": {"solver": "clarabel", "method": "full"},
+            "clarabel-generate": {"solver": "clarabel", "method": "generate"},
         }[method]
-        res = solve(g.P, g.expert, lam=1.0, eps=0.01, **kw)
-        out = {"objective": res.objective, "iterations": res.iterations}
+        res = solve(g.P, g.expert, lam=GRID_LAM, eps=0.01, **kw)
+        out = {
+            "objective": res.objective,
+            "iterations": res.iterations,
+            "chosen": f"{res.method}/{res.solver}/{res.rounds}",
+        }
     out["seconds"] = time.perf_counter() - t
     out["peak_rss_mb"] = _peak_rss_mb()
     out["rss_after_imports_mb"] = base
@@ -206,7 +228,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats, smaller grids")
     parser.add_argument("--grid-row", nargs=2, metavar=("SIDE", "METHOD"), help=argparse.SUPPRESS)
-    parser.add_argument("--timeout", type=float, default=240.0, help="seconds per grid row")
+    parser.add_argument("--compare", action="store_true", help="add rows per forced backend")
+    parser.add_argument(
+        "--timeout", type=float, default=240.0, help="seconds per grid row (x4 for 10^5)"
+    )
     args = parser.parse_args(argv)
     if args.grid_row:
         print(json.dumps(grid_row(int(args.grid_row[0]), args.grid_row[1])))
@@ -222,20 +247,30 @@ def main(argv: list[str] | None = None) -> int:
         "grid": [],
     }
     print(f"load average at start: {load:.1f} on {os.cpu_count()} cores (timings are wall clock)")
-    print("\n1. one 81-state, 4-action problem, L1, eps 0.01 (build + solve)")
-    print(f"{'instance':<34}{'lam':>6}{'median ms':>11}{'cpu ms':>9}{'iters':>7}{'objective':>12}")
+    print("\n1. one 81-state, 4-action problem, L1, eps 0.01 (build + solve), median ms")
+    head = f"{'instance':<30}{'lam':>5}{'solve':>8}{'cpu':>7}{'iters':>6}{'cvxpy':>9}{'ratio':>7}"
+    print(head + f"{'objective':>12}{'rel diff':>10}  chosen")
     for name, maker in (
+        ("random 5-successor, planted", random_sparse),
         ("traffic-like, decision list", traffic_like_mdp),
         ("random 10-successor, planted", random_planted),
     ):
         P, pol = maker(0)
         for lam in (1.0, 0.1):
             row = {"instance": name, "lam": lam, **time_single(P, pol, repeats=repeats, lam=lam)}
+            dense = time_single(P, pol, repeats=max(3, repeats // 8), lam=lam, solver="cvxpy")
+            row["cvxpy_median_ms"] = dense["median_ms"]
+            row["cvxpy_objective"] = dense["objective"]
+            row["speedup"] = dense["median_ms"] / row["median_ms"]
+            gap = abs(row["objective"] - dense["objective"]) / max(1.0, abs(dense["objective"]))
+            row["relative_difference"] = gap
             data["single"].append(row)
             print(
-                f"{name:<34}{lam:>6}{row['median_ms']:>11.2f}{row['median_cpu_ms']:>9.2f}"
-                f"{row['iterations']:>7}{row['objective']:>12.4f}"
+                f"{name:<30}{lam:>5}{row['median_ms']:>8.2f}{row['median_cpu_ms']:>7.2f}"
+                f"{row['iterations']:>6}{row['cvxpy_median_ms']:>9.1f}{row['speedup']:>6.0f}x"
+                f"{row['objective']:>12.4f}{gap:>10.1e}  {row['method']}/{row['solver']}"
             )
+            write_json(data)
 
     n_many = 256 if args.quick else 1024
     print(f"\n2. {n_many} traffic-like problems through solve_per_agent (lam 1, L1)")
@@ -246,29 +281,34 @@ def main(argv: list[str] | None = None) -> int:
             f"{executor:<10} total {row['total_s']:7.2f} s "
             f"  {row['per_problem_ms']:6.2f} ms/problem"
         )
+        write_json(data)
 
-    print("\n3. windy grid world, wind 0.3, lam 1, eps 0.01 (fresh subprocess per row)")
+    print(f"\n3. windy grid world, wind 0.3, lam {GRID_LAM}, eps 0.01 (fresh subprocess per row)")
     print(
-        f"{'method':<16}{'N':>7}{'seconds':>10}{'peak MB':>10}{'+MB':>8}{'objective':>13}  status"
+        f"{'method':<18}{'N':>7}{'seconds':>10}{'peak MB':>10}{'+MB':>8}{'objective':>14}"
+        "  chosen (method/solver/rounds)"
     )
-    sides = (16, 32, 64) if args.quick else (32, 64, 100)
-    plan = [(m, s) for s in sides for m in ("clarabel", "highs-ipm", "highs-simplex")]
-    plan += [("dense-inverse", s) for s in ((16, 32) if args.quick else (16, 32, 45))]
+    sides = (32, 64, 100) if args.quick else (32, 64, 100, 317)
+    plan = [("auto", s) for s in sides]
+    if args.compare:
+        for side in (32, 64, 100):
+            plan += [(m, side) for m in ("clarabel-full", "highs-ipm", "highs-simplex")]
+        plan += [("dense-inverse", s) for s in (16, 32, 45)]
     for method, side in plan:
         if method == "highs-simplex" and side >= 100:
-            row = {"status": "skipped: simplex iterations grow ~3.5 N (20-60 s at N = 4,096)"}
+            row = {"status": "skipped: simplex iterations grow ~3.5 N (206 s at N = 10^4)"}
         else:
-            row = run_grid_row(side, method, args.timeout)
+            row = run_grid_row(side, method, args.timeout * (4 if side > 200 else 1))
         row.update(method=method, n_states=side * side)
         data["grid"].append(row)
         if row["status"] == "ok":
             extra = row["peak_rss_mb"] - row["rss_after_imports_mb"]
             print(
-                f"{method:<16}{side * side:>7}{row['seconds']:>10.2f}{row['peak_rss_mb']:>10.0f}"
-                f"{extra:>8.0f}{row['objective']:>13.4f}  ok"
+                f"{method:<18}{side * side:>7}{row['seconds']:>10.2f}{row['peak_rss_mb']:>10.0f}"
+                f"{extra:>8.0f}{row['objective']:>14.4f}  {row.get('chosen', '')}"
             )
         else:
-            print(f"{method:<16}{side * side:>7}{'':>41}  {row['status']}")
+            print(f"{method:<18}{side * side:>7}{'':>42}  {row['status']}")
         write_json(data)
     data["load_average_at_end"] = os.getloadavg()[0]
     write_json(data)

@@ -137,14 +137,29 @@ class SparseProgram:
 
 def _shifted(m: sp.spmatrix, row0: int, col0: int, scale: float = 1.0) -> tuple[np.ndarray, ...]:
     """The entries of ``scale * m`` placed at offset ``(row0, col0)``, as COO arrays."""
-    c = m.tocoo()
-    vals = c.data if scale == 1.0 else scale * c.data
-    return c.row.astype(np.int64) + row0, c.col.astype(np.int64) + col0, vals
+    if not (sp.isspmatrix_csr(m) and m.has_canonical_format):
+        m = sp.csr_matrix(m, copy=True)
+        m.sum_duplicates()
+    rows = np.repeat(np.arange(row0, row0 + m.shape[0], dtype=np.int64), np.diff(m.indptr))
+    vals = m.data if scale == 1.0 else scale * m.data
+    return rows, m.indices.astype(np.int64) + col0, vals
 
 
 def _identity(n: int, row0: int, col0: int, value: float = 1.0) -> tuple[np.ndarray, ...]:
     idx = np.arange(n, dtype=np.int64)
     return idx + row0, idx + col0, np.full(n, value)
+
+
+def _csc_from_entries(
+    rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, shape: tuple[int, int]
+) -> sp.csc_matrix:
+    """The CSC matrix of distinct ``(row, col)`` entries, zeros dropped, sorted indices."""
+    keep = vals != 0
+    rows, cols, vals = rows[keep], cols[keep], vals[keep]
+    order = np.lexsort((rows, cols))
+    indptr = np.zeros(shape[1] + 1, dtype=np.int64)
+    np.cumsum(np.bincount(cols, minlength=shape[1]), out=indptr[1:])
+    return sp.csc_matrix((vals[order], rows[order], indptr), shape=shape)
 
 
 def build_program(
@@ -195,10 +210,14 @@ def build_program(
 
     parts: list[tuple[np.ndarray, ...]] = []
     # Value rows: G v - Phi (p - q) = 0 (or G v - Phi w = 0).
-    phi = sp.identity(n, format="csr") if features is None else features
-    parts.append(_shifted(phi, 0, 0, -1.0))
-    if split:
-        parts.append(_shifted(phi, 0, k))
+    if features is None:
+        parts.append(_identity(n, 0, 0, -1.0))
+        if split:
+            parts.append(_identity(n, 0, k))
+    else:
+        parts.append(_shifted(features, 0, 0, -1.0))
+        if split:
+            parts.append(_shifted(features, 0, k))
     parts.append(_shifted(problem.conditioning_matrix(eps), 0, lay.v_start))
     row0 = n
     if n_comp:
@@ -226,8 +245,7 @@ def build_program(
         parts.append((np.arange(k, dtype=np.int64) + row0, np.full(k, z_col), -np.ones(k)))
         row0 += k
     rows, cols, vals = (np.concatenate(x) for x in zip(*parts, strict=True))
-    matrix = sp.csc_matrix((vals, (rows, cols)), shape=(row0, lay.n_cols))
-    matrix.eliminate_zeros()
+    matrix = _csc_from_entries(rows, cols, vals, (row0, lay.n_cols))
 
     row_lo = np.zeros(row0)
     row_hi = np.zeros(row0)

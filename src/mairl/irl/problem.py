@@ -177,6 +177,17 @@ def stacked_rows(P: Transitions) -> sp.csr_matrix:
     return sp.csr_matrix(sp.vstack(P, format="csr"))
 
 
+def take_rows(m: sp.csr_matrix, rows: np.ndarray) -> sp.csr_matrix:
+    """``m[rows]`` for a CSR ``m`` and an int array ``rows``: the same matrix as scipy's
+    fancy indexing, built with a few numpy calls (this runs for every small program)."""
+    starts = m.indptr[rows]
+    lengths = m.indptr[rows + 1] - starts
+    indptr = np.zeros(rows.size + 1, dtype=np.int64)
+    np.cumsum(lengths, out=indptr[1:])
+    picks = np.repeat(starts - indptr[:-1], lengths) + np.arange(indptr[-1])
+    return sp.csr_matrix((m.data[picks], m.indices[picks], indptr), shape=(rows.size, m.shape[1]))
+
+
 @dataclass(frozen=True)
 class IRLProblem:
     """The sparse data of eq. 18 for one MDP and one (possibly partial) expert policy.
@@ -233,7 +244,7 @@ def build_problem(P: object, policy: object) -> IRLProblem:
 
     # P_pi: expert rows where known; the mean of all actions' rows elsewhere.
     row_index = np.where(known, pol, 0) * n + states
-    p_pi = stack[row_index]
+    p_pi = take_rows(stack, row_index)
     unknown = np.flatnonzero(~known)
     if unknown.size:
         mix = sp.csr_matrix(
@@ -258,7 +269,9 @@ def build_problem(P: object, policy: object) -> IRLProblem:
     rep_states = np.repeat(constrained, n_actions - 1)
     offsets = np.tile(np.arange(1, n_actions), constrained.size)
     alt = (pol[rep_states] + offsets) % n_actions
-    diff = sp.csr_matrix(stack[pol[rep_states] * n + rep_states] - stack[alt * n + rep_states])
+    diff = sp.csr_matrix(
+        take_rows(stack, pol[rep_states] * n + rep_states) - take_rows(stack, alt * n + rep_states)
+    )
     diff.eliminate_zeros()
     return IRLProblem(
         n_states=n, n_actions=n_actions, policy=pol, constrained=constrained, p_pi=p_pi, diff=diff
