@@ -15,7 +15,7 @@ Rows:
    after imports); ``--compare`` adds rows per forced backend and a dense single-inverse
    formulation.
 
-Usage: ``PYTHONPATH=src python benchmarks/irl.py [--quick] [--compare]``. Prints a table
+Usage: ``PYTHONPATH=src python benchmarks/irl.py [--quick] [--compare] [--sides 32,100]``. Prints a table
 and writes ``benchmarks/results/irl.json`` (atomically, after every row).
 """
 
@@ -126,6 +126,77 @@ def time_many(n: int, executor: str) -> dict:
     return {"n_problems": len(out), "total_s": wall, "per_problem_ms": 1e3 * wall / n}
 
 
+def time_parts(P, policy, *, repeats: int, lam: float) -> dict:
+    """Median ms of each step of one ``solve`` (the profile of a small program)."""
+    from mairl.irl import solve
+    from mairl.irl.highs_backend import build_program, solve_program
+    from mairl.irl.problem import build_problem
+
+    parts: dict[str, list[float]] = {"build_problem": [], "build_program": [], "highs": []}
+    parts.update({"highs_run": [], "solve_total": []})
+    kw = dict(regularizer="l1", lam=lam, eps=0.01, theta_max=1.0)
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        problem = build_problem(P, policy)
+        t1 = time.perf_counter()
+        program = build_program(problem, **kw)
+        t2 = time.perf_counter()
+        sol = solve_program(program)
+        t3 = time.perf_counter()
+        solve(P, policy, lam=lam)
+        t4 = time.perf_counter()
+        parts["build_problem"].append(t1 - t0)
+        parts["build_program"].append(t2 - t1)
+        parts["highs"].append(t3 - t2)
+        parts["highs_run"].append(sol.solver_time)
+        parts["solve_total"].append(t4 - t3)
+    out = {k: 1e3 * statistics.median(v) for k, v in parts.items()}
+    out["iterations"] = sol.iterations
+    return out
+
+
+# HiGHS options tried on the small programs; the defaults stay unless one is faster at the
+# same vertex (the paper's program must give the same solution as before).
+OPTION_TRIALS: tuple[dict, ...] = (
+    {},
+    {"presolve": "off"},
+    {"simplex_strategy": 1},
+    {"simplex_strategy": 4},
+    {"simplex_price_strategy": 1},
+    {"simplex_dual_edge_weight_strategy": 0},
+    {"simplex_dual_edge_weight_strategy": 1},
+    {"solver": "ipm"},
+)
+
+
+def time_options(P, policy, *, repeats: int, lam: float) -> list[dict]:
+    from mairl.irl.highs_backend import build_program, solve_program
+    from mairl.irl.problem import build_problem
+
+    program = build_program(
+        build_problem(P, policy), regularizer="l1", lam=lam, eps=0.01, theta_max=1.0
+    )
+    base = solve_program(program)
+    rows = []
+    for opts in OPTION_TRIALS:
+        cpu = []
+        for _ in range(repeats):
+            c = time.process_time()
+            sol = solve_program(program, opts)
+            cpu.append(time.process_time() - c)
+        rows.append(
+            {
+                "options": opts,
+                "median_cpu_ms": 1e3 * statistics.median(cpu),
+                "iterations": sol.iterations,
+                "same_solution": bool(np.array_equal(sol.x, base.x)),
+                "relative_objective_difference": abs(sol.objective - base.objective)
+                / max(1.0, abs(base.objective)),
+            }
+        )
+    return rows
+
+
 # --- grid rows, one subprocess each ----------------------------------------------------
 
 
@@ -229,6 +300,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quick", action="store_true", help="fewer repeats, smaller grids")
     parser.add_argument("--grid-row", nargs=2, metavar=("SIDE", "METHOD"), help=argparse.SUPPRESS)
     parser.add_argument("--compare", action="store_true", help="add rows per forced backend")
+    parser.add_argument("--sides", help="grid sides, e.g. 32,64,100,317 (the default)")
     parser.add_argument(
         "--timeout", type=float, default=240.0, help="seconds per grid row (x4 for 10^5)"
     )
@@ -272,6 +344,23 @@ def main(argv: list[str] | None = None) -> int:
             )
             write_json(data)
 
+    print("\n1b. where one solve's time goes (random 5-successor, lam 1), median ms")
+    P, pol = random_sparse(0)
+    parts = time_parts(P, pol, repeats=repeats, lam=1.0)
+    data["profile"] = parts
+    print("  ".join(f"{k} {v:.2f}" for k, v in parts.items() if k != "iterations"))
+    print(f"(iterations {parts['iterations']}; 'highs' = load + basis + run + read-back)")
+
+    print("\n1c. HiGHS options on the same program (traffic-like, lam 1), median cpu ms")
+    P, pol = traffic_like_mdp(0)
+    data["options"] = time_options(P, pol, repeats=repeats, lam=1.0)
+    for row in data["options"]:
+        print(
+            f"{str(row['options']) or 'defaults':<48}{row['median_cpu_ms']:>8.2f}"
+            f"{row['iterations']:>6}  same solution: {row['same_solution']}"
+        )
+    write_json(data)
+
     n_many = 256 if args.quick else 1024
     print(f"\n2. {n_many} traffic-like problems through solve_per_agent (lam 1, L1)")
     for executor in ("serial", "process"):
@@ -288,7 +377,9 @@ def main(argv: list[str] | None = None) -> int:
         f"{'method':<18}{'N':>7}{'seconds':>10}{'peak MB':>10}{'+MB':>8}{'objective':>14}"
         "  chosen (method/solver/rounds)"
     )
-    sides = (32, 64, 100) if args.quick else (32, 64, 100, 317)
+    sides = tuple(int(x) for x in args.sides.split(",")) if args.sides else (32, 64, 100, 317)
+    if args.quick and not args.sides:
+        sides = (32, 64, 100)
     plan = [("auto", s) for s in sides]
     if args.compare:
         for side in (32, 64, 100):
