@@ -15,8 +15,8 @@ Rows:
    after imports); ``--compare`` adds rows per forced backend and a dense single-inverse
    formulation.
 
-Usage: ``PYTHONPATH=src python benchmarks/irl.py [--quick] [--compare] [--sides 32,100]``. Prints a table
-and writes ``benchmarks/results/irl.json`` (atomically, after every row).
+Usage: ``PYTHONPATH=src python benchmarks/irl.py [--quick] [--compare] [--sides 32,100]``.
+Prints a table and writes ``benchmarks/results/irl.json`` (atomically, after every row).
 """
 
 from __future__ import annotations
