@@ -49,12 +49,12 @@ def grid():
 
 def test_each_size_class_picks_its_method() -> None:
     assert choose_method(LARGE_STATES) == ("full", "highs")
-    assert choose_method(LARGE_STATES + 1) == ("generate", "clarabel")
-    assert choose_method(100, large_states=50) == ("generate", "clarabel")
+    assert choose_method(LARGE_STATES + 1) == ("full", "clarabel")
+    assert choose_method(100, large_states=50) == ("full", "clarabel")
     # A forced half keeps the other half of the automatic choice.
     assert choose_method(10, method="generate") == ("generate", "highs")
-    assert choose_method(10**5, solver="highs") == ("generate", "highs")
-    assert choose_method(10**5, method="full") == ("full", "clarabel")
+    assert choose_method(10**5, method="generate") == ("generate", "clarabel")
+    assert choose_method(10**5, solver="highs") == ("full", "highs")
     assert choose_method(10**5, solver="cvxpy") == ("full", "cvxpy")
 
 
@@ -63,11 +63,13 @@ def test_solve_routes_by_size_and_records_it(grid, monkeypatch) -> None:
     assert (small.method, small.solver, small.rounds) == ("full", "highs", 1)
     monkeypatch.setattr(solve_module, "LARGE_STATES", 100)  # the grid has 144 states
     large = solve(grid.P, grid.expert, lam=0.1)
-    assert (large.method, large.solver) == ("generate", "clarabel")
-    assert large.rounds >= 1
+    assert (large.method, large.solver, large.rounds) == ("full", "clarabel", 1)
     assert close(large.objective, small.objective)
+    forced = solve(grid.P, grid.expert, lam=0.1, method="generate")
+    assert (forced.method, forced.solver) == ("generate", "clarabel") and forced.rounds >= 1
+    assert close(forced.objective, small.objective)
     # Feasible for every margin row, not only the generated ones.
-    assert np.nanmin(large.margins) >= -1e-6
+    assert np.nanmin(forced.margins) >= -1e-6
 
 
 @pytest.mark.parametrize("member", MEMBERS, ids=lambda m: ",".join(map(str, m.items())) or "paper")

@@ -2,9 +2,10 @@
 
 ``solve`` builds the sparse value-variable program (the paper's, or a member of its
 family: soft or no sign constraints, capped margins, feature rewards, state weights) and
-solves it in full with HiGHS' dual simplex, or beyond ``LARGE_STATES`` states by
-constraint generation with Clarabel (``choose_method``; ``result.method`` and
-``result.solver`` say which); ``solve_joint`` handles M reward components with fixed weights;
+solves it with HiGHS' dual simplex, or beyond ``LARGE_STATES`` states with Clarabel's
+sparse interior point (``choose_method``; ``result.method`` and ``result.solver`` say
+which; ``method="generate"`` asks for constraint generation); ``solve_joint`` handles M
+reward components with fixed weights;
 ``solve_per_agent`` solves the agent-wise decomposition serially or in a process pool;
 ``solve_maxent`` is maximum-entropy IRL on the average-reward criterion (from demonstrated pairs);
 ``select_settings`` chooses the program's settings from the tuples by cross-validation

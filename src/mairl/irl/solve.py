@@ -28,11 +28,12 @@ if TYPE_CHECKING:
 
 SOLVERS = ("auto", "highs", "highs-ipm", "clarabel", "cvxpy")
 METHODS = ("auto", "full", "generate")
-# Above this many states ``solve`` switches from the full program by HiGHS' dual simplex
-# to constraint generation with Clarabel's sparse interior point: the simplex needs about
-# 3.5 N iterations (20-60 s at N = 4,096; 206 s at N = 10^4, against about 4 s for
-# generation with Clarabel). See docs/guide/irl.md, "How solve chooses its method".
-LARGE_STATES = 2_000
+# Above this many states ``solve`` switches from HiGHS' dual simplex to Clarabel's direct
+# sparse interior point (both on the full program). Measured (benchmarks/irl.py, CPU s,
+# windy grid worlds, lam 0.05): N = 256 0.10 vs 0.06, N = 576 0.27 vs 0.11, N = 1,024
+# 1.13 vs 0.29, N = 10^4 206 s (issue 15) vs 10.5 s. Below it the simplex is kept: its
+# vertex solutions (an exactly sparse L1 reward) and a few milliseconds per traffic agent.
+LARGE_STATES = 500
 
 
 def choose_method(
@@ -44,20 +45,16 @@ def choose_method(
 ) -> tuple[str, str]:
     """``(method, solver)`` that :func:`solve` uses for a problem of ``n_states`` states.
 
-    Up to ``large_states`` (default :data:`LARGE_STATES`) states: ``("full", "highs")``
-    (every margin row, dual simplex from a theta = 0 basis: vertex solutions, a few
-    milliseconds for traffic-sized agents); beyond: ``("generate", "clarabel")``
-    (constraint generation over the margin rows, each round by a direct sparse interior
-    point). A forced ``method`` or
-    ``solver`` replaces only its own half of the choice; ``"cvxpy"`` is always ``"full"``.
+    Up to ``large_states`` (default :data:`LARGE_STATES`) states ``("full", "highs")``
+    (dual simplex from a theta = 0 basis), beyond ``("full", "clarabel")`` (direct sparse
+    interior point). ``"generate"`` (constraint generation) is used only when asked for:
+    it was slower on every family measured (grid worlds: after the first round ~99% of
+    the remaining margin rows are violated; random MDPs: five rounds). A forced
+    ``method`` or ``solver`` replaces only its own half of the choice.
     """
     large = n_states > (LARGE_STATES if large_states is None else large_states)
     chosen_solver = ("clarabel" if large else "highs") if solver == "auto" else solver
-    if method != "auto":
-        return method, chosen_solver
-    if chosen_solver == "cvxpy":
-        return "full", chosen_solver
-    return ("generate" if large else "full"), chosen_solver
+    return ("full" if method == "auto" else method), chosen_solver
 
 
 @dataclass(frozen=True)
@@ -443,10 +440,9 @@ def solve(
             ``"clarabel"`` (the same sparse program by a direct sparse interior-point
             method; much faster beyond a few thousand states) or ``"cvxpy"`` (an
             independent dense-inverse formulation; small problems only).
-        method: ``"auto"`` (default: ``"full"`` up to :data:`LARGE_STATES` states,
-            ``"generate"`` beyond), ``"full"`` (every margin row in one program) or
-            ``"generate"`` (constraint generation: start from one margin row per state,
-            add the violated ones, re-solve; the same optimum with far fewer rows).
+        method: ``"auto"`` (default: ``"full"``), ``"full"`` (every margin row in one
+            program) or ``"generate"`` (constraint generation: start from one margin row
+            per state, add the violated ones, re-solve; the same optimum, fewer rows).
             ``result.solver`` and ``result.method`` record the choice.
         options: backend options: HiGHS option names (e.g. ``{"solver": "ipm"}``,
             ``"simplex"``, ``"pdlp"``, ``"time_limit"``), Clarabel settings
