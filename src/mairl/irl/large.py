@@ -1,7 +1,7 @@
 """Constraint generation for the program family; :func:`mairl.irl.solve` routes here.
 
-:func:`mairl.irl.solve` uses :func:`solve_generated` beyond ``LARGE_STATES`` states (or
-with ``method="generate"``); :func:`solve_large` is the older entry point for the paper's
+:func:`mairl.irl.solve` uses :func:`solve_generated` when asked for
+``method="generate"``; :func:`solve_large` is the older entry point for the paper's
 program, kept for compatibility.
 
 The full sparse program (:mod:`mairl.irl.highs_backend`) has one margin row
