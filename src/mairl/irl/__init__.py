@@ -2,7 +2,10 @@
 
 ``solve`` builds the sparse value-variable program (the paper's, or a member of its
 family: soft or no sign constraints, capped margins, feature rewards, state weights) and
-solves it with HiGHS; ``solve_joint`` handles M reward components with fixed weights;
+solves it with HiGHS' dual simplex, or beyond ``LARGE_STATES`` states with Clarabel's
+sparse interior point (``choose_method``; ``result.method`` and ``result.solver`` say
+which; ``method="generate"`` asks for constraint generation); ``solve_joint`` handles M
+reward components with fixed weights;
 ``solve_per_agent`` solves the agent-wise decomposition serially or in a process pool;
 ``solve_maxent`` is maximum-entropy IRL on the average-reward criterion (from demonstrated pairs);
 ``select_settings`` chooses the program's settings from the tuples by cross-validation
@@ -11,7 +14,12 @@ and ``solve_from_tuples`` does both (the recommended default, docs/guide/irl.md)
 
 from mairl.irl.evaluate import constraint_values, objective_value
 from mairl.irl.maxent import MaxEntIRLResult, maxent_value_and_grad, solve_maxent
-from mairl.irl.per_agent import PER_AGENT_METHODS, PerAgentSolveError, solve_per_agent
+from mairl.irl.per_agent import (
+    PER_AGENT_METHODS,
+    PerAgentSolveError,
+    WorkerStartError,
+    solve_per_agent,
+)
 from mairl.irl.problem import REGULARIZERS
 from mairl.irl.selection import (
     DEFAULT_CANDIDATES,
@@ -20,10 +28,21 @@ from mairl.irl.selection import (
     select_settings,
     solve_from_tuples,
 )
-from mairl.irl.solve import SOLVERS, IRLResult, JointIRLResult, solve, solve_joint
+from mairl.irl.solve import (
+    LARGE_STATES,
+    METHODS,
+    SOLVERS,
+    IRLResult,
+    JointIRLResult,
+    choose_method,
+    solve,
+    solve_joint,
+)
 
 __all__ = [
     "DEFAULT_CANDIDATES",
+    "LARGE_STATES",
+    "METHODS",
     "PAPER_SETTINGS",
     "PER_AGENT_METHODS",
     "REGULARIZERS",
@@ -33,6 +52,8 @@ __all__ = [
     "MaxEntIRLResult",
     "PerAgentSolveError",
     "SettingsSelection",
+    "WorkerStartError",
+    "choose_method",
     "constraint_values",
     "maxent_value_and_grad",
     "objective_value",

@@ -3,7 +3,9 @@ default, or average-reward maximum-entropy IRL with ``method="maxent"``)."""
 
 from __future__ import annotations
 
+import os
 from collections.abc import Hashable, Mapping
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any
 
@@ -21,7 +23,7 @@ from mairl.parallel.executors import (
     get_executor,
 )
 
-PER_AGENT_METHODS = ("lp", "maxent")
+PER_AGENT_METHODS = ("lp", "full", "generate", "maxent")
 
 
 class PerAgentSolveError(MairlError):
@@ -49,15 +51,48 @@ class PerAgentSolveError(MairlError):
         self.failures = failures
 
 
+class WorkerStartError(MairlError, RuntimeError):
+    """The process pool's workers could not start (they re-import ``__main__``)."""
+
+
+_FIX = (
+    "run the code from a file whose entry point is guarded by "
+    "'if __name__ == \"__main__\":', or pass executor='serial' or executor='ray'"
+)
+
+
+def _check_spawnable_main() -> None:
+    """Raise :class:`WorkerStartError` before starting workers that cannot start.
+
+    Spawned workers run the main module's file again (as ``__mp_main__``) before they
+    take a task; a main module read from standard input (``python - < script.py``) has
+    no file to run, so every worker would die and the pool report only
+    ``BrokenProcessPool``.
+    """
+    import sys
+
+    main = sys.modules.get("__main__")
+    if getattr(getattr(main, "__spec__", None), "name", None):
+        return  # ``python -m pkg.mod``: workers import it by name
+    path = getattr(main, "__file__", None)
+    if path is not None and not os.path.isfile(path):
+        raise WorkerStartError(
+            f"executor='process' cannot start its workers: each worker re-imports the main "
+            f"module from {path!r}, which is not a file (a script read from standard input?); "
+            + _FIX
+        )
+
+
 def _solve_one(item: tuple[Any, Any], kwargs: dict[str, Any]) -> IRLResult | MaxEntIRLResult:
     """One agent's problem (a module-level function, so every executor can ship it)."""
     P, data = item
     model = P.expand() if isinstance(P, _StackedRows) else P
     options = dict(kwargs)
-    if options.pop("method", "lp") == "maxent":
+    method = options.pop("method", "lp")
+    if method == "maxent":
         states, actions = data
         return solve_maxent(model, states, actions, **options)
-    return solve(model, data, **options)
+    return solve(model, data, method="auto" if method == "lp" else method, **options)
 
 
 @dataclass(frozen=True)
@@ -96,7 +131,9 @@ def solve_per_agent(
         problems: agent name -> ``(P_i, policy_i)`` (each as accepted by :func:`solve`) for
             ``method="lp"``; ``(P_i, (states_i, actions_i))`` (the demonstrated pairs, as
             accepted by :func:`mairl.irl.solve_maxent`) for ``method="maxent"``.
-        method: ``"lp"`` (eq. 18, :class:`IRLResult`; the default) or ``"maxent"``
+        method: ``"lp"`` (eq. 18, :class:`IRLResult`; the default: :func:`solve` picks the
+            formulation and solver per agent by size), ``"full"`` or ``"generate"`` (eq. 18
+            with that formulation forced, see :func:`solve`), or ``"maxent"``
             (average-reward maximum-entropy IRL, :class:`MaxEntIRLResult`).
         executor: ``"serial"`` (in this process, in order), ``"process"`` (a pool of
             ``n_jobs`` worker processes started with ``spawn``; the agents are split into
@@ -161,9 +198,17 @@ def solve_per_agent(
         )
     if runner.name != "serial":
         items = [(_compact(P), pol) for P, pol in items]
+    if runner.name == "process":
+        _check_spawnable_main()
     try:
         shared = dict(solve_kwargs, method=method)
         values = runner.map(_solve_one, items, shared=shared, names=agents)
+    except BrokenProcessPool as exc:
+        raise WorkerStartError(
+            "executor='process': a worker process died (the workers' own output above "
+            "says why). The usual cause: spawned workers re-import the main script, and an "
+            "unguarded script starts the pool again inside each worker; " + _FIX
+        ) from exc
     except TaskFailures as exc:
         results = {a: r for a, r in zip(agents, exc.results, strict=True) if a not in exc.failures}
         raise PerAgentSolveError(results, dict(exc.failures)) from None
