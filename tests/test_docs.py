@@ -154,8 +154,15 @@ SHELL = [(p, c) for p in DOCS for c in _shell_commands(p)]
 
 
 @pytest.mark.parametrize(("path", "line"), SHELL, ids=[f"{_rel(p)}: {c}" for p, c in SHELL])
-def test_every_shown_command_parses(path, line):
+def test_every_shown_command_parses(path, line, tmp_path, monkeypatch):
     argv = shlex.split(line)[1:]
+    # the CLI checks that input files exist while parsing: give the example's inputs
+    monkeypatch.chdir(tmp_path)
+    for word in argv:
+        if not word.startswith("-") and Path(word).suffix in {".parquet", ".npz", ".csv", ".toml"}:
+            target = tmp_path / word
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.touch()
     try:
         build_parser().parse_args(argv)
     except SystemExit as exc:  # argparse exits 2 on an unknown command, option or value
