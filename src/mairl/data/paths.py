@@ -60,14 +60,15 @@ def _check_folder_writable(folder: Path, what: str, target: Path) -> None:
     """``folder`` (the nearest existing ancestor of an output) is a writable directory."""
     if not folder.is_dir():
         raise ValidationError(f"{what} {target}: {folder} is not a directory")
-    try:  # a real probe: access() is wrong for root without capabilities, or on NFS
-        fd, probe = tempfile.mkstemp(dir=folder, prefix=".mairl-probe-", suffix=".tmp")
+    # a real probe (access() is wrong for root without capabilities, or on NFS); on Linux
+    # an unnamed file (O_TMPFILE), so a process killed here leaves nothing behind
+    try:
+        with tempfile.TemporaryFile(dir=folder, prefix=".mairl-probe-", suffix=".tmp"):
+            pass
     except OSError as exc:
         raise ValidationError(
             f"{what} {target}: cannot write in {folder}: {exc.strerror}"
         ) from None
-    os.close(fd)
-    os.unlink(probe)
 
 
 def writable_file(
