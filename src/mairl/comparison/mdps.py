@@ -15,7 +15,7 @@ import scipy.sparse as sp
 
 from mairl.errors import ValidationError
 from mairl.mdp.gridworld import windy_gridworld
-from mairl.mdp.model import Transitions, shape_of, validate_transitions
+from mairl.mdp.model import ModelSizes, Transitions, validate_transitions
 
 ACTION_NAMES = ("up", "down", "left", "right", "stay")
 # Above this many states generators return CSR matrices.
@@ -23,7 +23,7 @@ DENSE_LIMIT = 400
 
 
 @dataclass(frozen=True)
-class BenchmarkMDP:
+class BenchmarkMDP(ModelSizes):
     """An MDP with a known reward.
 
     ``P``: canonical transitions, ``(A, N, N)`` ndarray or list of ``A`` CSR
@@ -37,14 +37,6 @@ class BenchmarkMDP:
     reward: np.ndarray
     features: np.ndarray | None = None
     metadata: dict = field(default_factory=dict)
-
-    @property
-    def n_states(self) -> int:
-        return shape_of(self.P)[1]
-
-    @property
-    def n_actions(self) -> int:
-        return shape_of(self.P)[0]
 
 
 def _finish(mats: list[sp.csr_matrix], sparse: bool | None) -> Transitions:

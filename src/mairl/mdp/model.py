@@ -165,8 +165,23 @@ def expected_next(P: Transitions, h: np.ndarray) -> np.ndarray:
     return np.stack([m @ h for m in P], axis=1)
 
 
+class ModelSizes:
+    """``n_states`` and ``n_actions`` of a class holding transitions ``P`` (``(A, N, N)``
+    or ``A`` matrices)."""
+
+    P: Transitions
+
+    @property
+    def n_states(self) -> int:
+        return shape_of(self.P)[1]
+
+    @property
+    def n_actions(self) -> int:
+        return shape_of(self.P)[0]
+
+
 @dataclass(frozen=True)
-class TabularMDP:
+class TabularMDP(ModelSizes):
     """A validated tabular MDP: transitions and (optionally) rewards.
 
     ``P`` is canonical (see :func:`validate_transitions`); ``reward`` is ``(N, A)``
@@ -182,14 +197,6 @@ class TabularMDP:
         n_actions, n_states = shape_of(canon)
         r = None if reward is None else validate_reward(reward, n_states, n_actions)
         return cls(canon, r)
-
-    @property
-    def n_states(self) -> int:
-        return shape_of(self.P)[1]
-
-    @property
-    def n_actions(self) -> int:
-        return shape_of(self.P)[0]
 
     @property
     def sparse(self) -> bool:

@@ -23,7 +23,7 @@ from scipy.linalg import lapack
 
 from mairl.errors import SolverError, ValidationError
 from mairl.mdp.end_components import maximal_end_components
-from mairl.mdp.model import Transitions, is_sparse, shape_of, validate_transitions
+from mairl.mdp.model import ModelSizes, Transitions, is_sparse, shape_of, validate_transitions
 
 
 class PoissonFactor:
@@ -120,7 +120,7 @@ class _BorderedPattern:
 
 
 @dataclass(frozen=True)
-class SoftModel:
+class SoftModel(ModelSizes):
     """A transition model ready for the soft equations, with restart rows where needed.
 
     ``P``: the canonical model with each row ``s`` scaled by ``1 - rate[s]``; ``rate``: ``(N,)``
@@ -221,14 +221,6 @@ class SoftModel:
     def opened(self) -> np.ndarray:
         """``(N,)`` bool: the states that restart (the non-kept end components)."""
         return self.rate > 0
-
-    @property
-    def n_states(self) -> int:
-        return shape_of(self.P)[1]
-
-    @property
-    def n_actions(self) -> int:
-        return shape_of(self.P)[0]
 
     def expected_next(self, h: np.ndarray) -> np.ndarray:
         """``(N, A)``: ``sum_s' P_a(s, s') h(s')`` under the repaired model."""

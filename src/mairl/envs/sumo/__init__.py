@@ -14,9 +14,7 @@ not import or start SUMO.
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
-
+from mairl.envs.lazy import lazy_attributes
 from mairl.envs.sumo.backend import SumoError, SumoNotInstalledError, sumo_home
 
 # Loaded on first use (PEP 562), so that importing the package (its errors, sumo_home)
@@ -29,12 +27,7 @@ _LAZY = {
 }
 
 
-def __getattr__(name: str) -> Any:
-    if name in _LAZY:
-        value = getattr(importlib.import_module(f"{__name__}.{_LAZY[name]}"), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+__getattr__ = lazy_attributes(__name__, _LAZY)
 
 
 __all__ = [

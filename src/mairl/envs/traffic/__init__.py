@@ -7,8 +7,7 @@ registers nothing.
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from mairl.envs.lazy import lazy_attributes
 
 # Public names and the submodule each lives in; loaded on first use (PEP 562) so that
 # `from mairl.envs.traffic.state_codec import ...` does not pull in Numba and the front ends.
@@ -29,12 +28,7 @@ _LAZY = {
 }
 
 
-def __getattr__(name: str) -> Any:
-    if name in _LAZY:
-        value = getattr(importlib.import_module(f"{__name__}.{_LAZY[name]}"), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+__getattr__ = lazy_attributes(__name__, _LAZY)
 
 
 ENV_IDS = ("mairl/Intersection-v0", "mairl/TrafficGrid-v0")
