@@ -445,6 +445,14 @@ def solve_program(
         raise SolverError("HiGHS rejected the model (passModel error)", status="load error")
     if program.hessian is None and chosen.get("solver", "choose") in ("choose", "simplex"):
         _set_initial_basis(h, program)
+    return run_loaded(h)
+
+
+def run_loaded(h: Any) -> ProgramSolution:
+    """Run a loaded HiGHS model (again, after rows were added, from its last basis) and read
+    the solution; :class:`SolverError` naming the status unless it is optimal."""
+    import highspy
+
     start = time.perf_counter()
     h.run()
     elapsed = time.perf_counter() - start

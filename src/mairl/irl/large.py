@@ -289,19 +289,9 @@ def _load_highs(program: SparseProgram, options: Mapping[str, object]) -> Any:
 
 
 def _rerun(h: Any) -> ProgramSolution:
-    import highspy
+    from mairl.irl.highs_backend import run_loaded
 
-    start = time.perf_counter()
-    h.run()
-    elapsed = time.perf_counter() - start
-    model_status = h.getModelStatus()
-    name = h.modelStatusToString(model_status)
-    if model_status != highspy.HighsModelStatus.kOptimal:
-        raise SolverError(f"HiGHS did not reach an optimal solution: status {name!r}", status=name)
-    info = h.getInfo()
-    x = np.asarray(h.getSolution().col_value, dtype=np.float64)
-    iters = int(info.simplex_iteration_count) + int(info.ipm_iteration_count)
-    return ProgramSolution(x, float(info.objective_function_value), "optimal", iters, elapsed)
+    return run_loaded(h)
 
 
 def backend_options(solver: str, options: Mapping[str, object] | None) -> dict[str, object]:
