@@ -104,8 +104,9 @@ def add_simulator(p: argparse.ArgumentParser) -> None:
         "delta_time=10 (SUMO); repeatable; also the [env] table of --config",
     )  # fmt: skip
     opt(p, "--decision-interval", positive_int, None, "seconds between the signals' "
-        "decisions, the phase held in between (default 1 on the built-in grid, as in the "
-        "paper; SUMO 5)")  # fmt: skip
+        "decisions, the phase held in between (default on the built-in grid 1, as in the "
+        "paper, but 5 for reproduce's recommended form; SUMO: the scenario's protocol, "
+        "5 or 10)")  # fmt: skip
     opt(p, "--green-time", nonnegative_int, None, "built-in grid: steps per phase of the "
         "fixed-time baseline (default 10; SUMO's runs the network's own program)")  # fmt: skip
     opt(p, "--min-green", nonnegative_int, None, "minimum green in seconds: the built-in "

@@ -21,7 +21,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "evaluate",
         help="compare controllers over several seeds with confidence intervals",
         description="Run every controller on the same seeds and report the mean of each "
-        "measure with a 95%% Student-t confidence interval over seeds.",
+        "measure with a 95% Student-t confidence interval over seeds.",
     )
     add_common(p)
     add_simulator(p)

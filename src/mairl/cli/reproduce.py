@@ -25,9 +25,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="run the paper's whole experiment and write figures and a report",
         description="Demonstrations, IRL under L1/L2/L-infinity, H-learning and the "
         "comparison with the baselines, on the built-in grid or a SUMO scenario; writes "
-        "fig2_rewards.png, fig3_match.png, fig4_vehicles.png, results.json, report.md, "
-        "report.html, the seed-0 demonstrations and rewards into --out. Defaults: the "
-        "paper's settings on the built-in grid, the SUMO study's on SUMO (shown as "
+        "fig2_rewards.png, fig3_match.png, the Figure 4 plot, results.json, report.md, "
+        "report.html, the seed-0 demonstrations and rewards and manifest.json into --out. "
+        "Defaults: the recommended form (--program recommended; --program paper for the "
+        "paper's exact settings) with the built-in grid's / SUMO's budgets (shown as "
         "built-in / SUMO).",
     )
     add_common(p)
@@ -49,13 +50,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "the scenario's)", aliases=["--eval-seconds"])  # fmt: skip
     opt(p, "--demo-episodes", positive_int, None, "demonstration runs per seed (default 1 / 8)")
     opt(p, "--train-episodes", nonnegative_int, None, "online training runs of the learners "
-        "before Figure 4 (default 0: the learner learns while evaluated / 4)")  # fmt: skip
+        "before Figure 4 (default 0; --program paper: 0, the learner learning while evaluated "
+        "/ 4)")  # fmt: skip
     opt(p, "--epsilon", probability, None, "exploration while demonstrating (default 0.2 / 0.3)")
     opt(p, "--lam", nonnegative_float, None, "IRL regularisation weight (default 0.1)")
     opt(p, "--temperature", positive_float, None, "learners' temperature while learning "
         "(default 0.002 / 0.05)")  # fmt: skip
     opt(p, "--act-temperature", positive_float, None, "learners' temperature in Figure 4 "
-        "(default --temperature / 0.005)")  # fmt: skip
+        "(default 0.1 / 0.01; --program paper: --temperature / 0.005)")  # fmt: skip
     add_executor(p, "how the tasks run")
     p.set_defaults(func=run)
 
