@@ -72,6 +72,8 @@ def fit_temperature(
     """
     from scipy.optimize import minimize_scalar
 
+    from mairl.mdp.soft_average_reward import logsumexp_rows
+
     gaps, chosen = [], []
     for agent in learner.agents:
         s, a, _ = demos.tuples(agent, source="expert")
@@ -91,9 +93,7 @@ def fit_temperature(
 
     def nll(log_t: float) -> float:
         z = gap / np.exp(log_t)
-        top = z.max(axis=1)
-        log_norm = top + np.log(np.exp(z - top[:, None]).sum(axis=1))
-        return float(np.mean(log_norm - z[rows, act]))
+        return float(np.mean(logsumexp_rows(z) - z[rows, act]))
 
     lo, hi = np.log(bounds[0]), np.log(bounds[1])
     res = minimize_scalar(nll, bounds=(lo, hi), method="bounded", options={"xatol": 1e-3})

@@ -34,6 +34,7 @@ from mairl.mdp.model import (
     shape_of,
     validate_transitions,
 )
+from mairl.mdp.soft_average_reward import logsumexp_rows
 
 
 @dataclass(frozen=True)
@@ -49,12 +50,6 @@ class MaxEntResult:
     iterations: int
     converged: bool
     solve_time: float
-
-
-def _logsumexp_rows(q: np.ndarray) -> np.ndarray:
-    """``log sum_a exp q[s, a]`` per row, stable (scipy's version is slow on small arrays)."""
-    top = q.max(axis=1)
-    return top + np.log(np.exp(q - top[:, None]).sum(axis=1))
 
 
 def _soft_policy_matrix(P: Transitions, pi: np.ndarray) -> np.ndarray | sp.spmatrix:
@@ -96,7 +91,7 @@ def soft_value_iteration(
     v = np.zeros(n) if v0 is None else np.array(v0, dtype=np.float64)
     for _ in range(max_iter):
         q = reward[:, None] + gamma * expected_next(P, v)
-        log_pi = q - _logsumexp_rows(q)[:, None]
+        log_pi = q - logsumexp_rows(q)[:, None]
         pi = np.exp(log_pi)
         entropy = -np.sum(pi * log_pi, axis=1)
         v_new = _solve_shifted(_soft_policy_matrix(P, pi), gamma, reward + entropy)
@@ -105,7 +100,7 @@ def soft_value_iteration(
         if done:
             break
     q = reward[:, None] + gamma * expected_next(P, v)
-    return _logsumexp_rows(q), q
+    return logsumexp_rows(q), q
 
 
 def _counts(states, actions, n: int, n_actions: int) -> np.ndarray:
