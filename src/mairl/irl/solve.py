@@ -252,18 +252,18 @@ def _solve_any(
     weights_s = validate_state_weights(state_weights, problem.policy)
     how, backend = choose_method(problem.n_states, method=method_name, solver=solver_name)
     rounds = 1
+    build = dict(
+        regularizer=reg,
+        lam=lam_f,
+        eps=eps_f,
+        theta_max=tmax,
+        weights=weights,
+        slack_penalty=penalty,
+        margin_cap=cap,
+        features=phi,
+        state_weights=weights_s,
+    )
     if backend != "cvxpy":
-        build = dict(
-            regularizer=reg,
-            lam=lam_f,
-            eps=eps_f,
-            theta_max=tmax,
-            weights=weights,
-            slack_penalty=penalty,
-            margin_cap=cap,
-            features=phi,
-            state_weights=weights_s,
-        )
         program, sol, used, how, rounds = _solve_sparse(problem, build, backend, how, options)
         lay = program.layout
         params, v = lay.theta(sol.x), lay.values(sol.x)
@@ -272,20 +272,9 @@ def _solve_any(
     else:
         from mairl.irl.reference import solve_reference
 
-        ref = solve_reference(
-            P,
-            problem.policy,
-            regularizer=reg,
-            lam=lam_f,
-            eps=eps_f,
-            theta_max=tmax,
-            weights=weights,
-            slack_penalty=penalty,
-            margin_cap=cap,
-            features=None if phi is None else phi.toarray(),
-            state_weights=weights_s,
-            options=options,
-        )
+        # the independent check takes the features dense
+        dense = None if phi is None else phi.toarray()
+        ref = solve_reference(P, problem.policy, **{**build, "features": dense}, options=options)
         params, v, comp_params = ref.params, ref.v, ref.components
         obj, status, iters = ref.objective, ref.status, ref.iterations
         used = "cvxpy"
