@@ -18,6 +18,7 @@ from __future__ import annotations
 import contextlib
 import io
 import json
+import math
 import os
 import tempfile
 import zipfile
@@ -149,6 +150,14 @@ def _json_default(obj: Any) -> Any:
     if isinstance(obj, Path):
         return str(obj)
     raise TypeError(f"cannot store a {type(obj).__name__} in JSON")
+
+
+def json_number(value: float) -> float | str:
+    """``value`` as JSON can hold it: JSON has no infinity, ``"inf"`` / ``"-inf"`` stand in
+    (e.g. the hard constraints' ``slack_penalty``, an absent ``margin_cap``)."""
+    if math.isinf(value):
+        return "inf" if value > 0 else "-inf"
+    return float(value)
 
 
 def to_json(obj: Any) -> str:

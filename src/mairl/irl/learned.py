@@ -23,6 +23,7 @@ import numpy as np
 
 from mairl.data import Demonstrations
 from mairl.data.archive import per_agent, read_archive, write_archive
+from mairl.data.atomic import json_number
 from mairl.errors import ValidationError
 
 KIND = "mairl.rewards/2"
@@ -231,9 +232,8 @@ def learn_rewards(
         "lam": lam,
         "eps": eps,
         "theta_max": theta_max,
-        # JSON has no infinity: "inf" marks the paper's hard constraints / no cap
-        "slack_penalty": _json_number(slack_penalty),
-        "margin_cap": _json_number(margin_cap),
+        "slack_penalty": json_number(slack_penalty),
+        "margin_cap": json_number(margin_cap),
         "features": _feature_names(features, agents),
         "state_weights": state_weights,
         "examples": examples,
@@ -267,10 +267,6 @@ def learn_rewards(
         meta=meta,
         planned_policy=tuple(per[a]["planned"] for a in agents) if plan else None,
     )
-
-
-def _json_number(value: float) -> float | str:
-    return "inf" if math.isinf(value) else float(value)
 
 
 def _feature_names(features: Mapping[str, Any] | None, agents: Sequence[str]) -> Any:
