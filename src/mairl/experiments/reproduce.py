@@ -265,11 +265,12 @@ class ReproduceConfig:
         }  # fmt: skip
 
     def to_json(self) -> dict[str, Any]:
+        from mairl.data.atomic import json_number
+
         out = dataclasses.asdict(self)
         out["grid"] = f"{self.grid[0]}x{self.grid[1]}"
-        for name in ("slack_penalty", "margin_cap"):  # JSON has no infinity
-            if out[name] == float("inf"):
-                out[name] = "inf"
+        for name in ("slack_penalty", "margin_cap"):
+            out[name] = json_number(out[name])
         return out
 
 
@@ -382,16 +383,23 @@ def _record_seed(item: tuple[int, bool], kw: dict[str, Any]) -> Any:
                                  episodes=kw["episodes"], epsilon=kw["epsilon"])  # fmt: skip
 
 
-def _new_learner(kw: dict[str, Any], rewards: Any, seed: int, **options: Any) -> Any:
+def _new_learner(
+    kw: dict[str, Any], rewards: Any, seed: int, steps: Any = None, **options: Any
+) -> Any:
+    """A started learner: from the values planned on the rewards' models (``kw["start"]``
+    ``"plan"``; rewards without models, the paper's learner's and the true reward, learn
+    theirs), else by replaying the aligned warm-start ``steps`` ``(3, T, G)`` when given."""
     from mairl.experiments.training import build_learner
 
     sim = kw["sim"]
-    # the planned start needs the rewards' models; the paper's learner (and the true
-    # reward) learn theirs
-    start = kw["start"] if rewards is not None and rewards.transitions else "replay"
-    return build_learner(agents=sim.agents, rewards=rewards, n_states=sim.n_states(),
-                         n_actions=sim.n_actions(), seed=seed, reward_scale=kw["reward_scale"],
-                         start=start, **options)  # fmt: skip
+    planned = kw["start"] == "plan" and rewards is not None and bool(rewards.transitions)
+    learner = build_learner(agents=sim.agents, rewards=rewards, n_states=sim.n_states(),
+                            n_actions=sim.n_actions(), seed=seed,
+                            reward_scale=kw["reward_scale"],
+                            start="plan" if planned else "replay", **options)  # fmt: skip
+    if steps is not None and not planned:
+        learner.update_batch(steps[0], steps[1], None, steps[2])
+    return learner
 
 
 def _train_seed(item: tuple[int, Any, Any], kw: dict[str, Any]) -> Any:
@@ -400,9 +408,7 @@ def _train_seed(item: tuple[int, Any, Any], kw: dict[str, Any]) -> Any:
     from mairl.evaluation.rollout import run as run_sim
 
     seed, rewards, steps = item
-    learner = _new_learner(kw, rewards, seed, temperature=kw["temperature"])
-    if steps is not None and not (rewards is not None and rewards.transitions):
-        learner.update_batch(steps[0], steps[1], None, steps[2])
+    learner = _new_learner(kw, rewards, seed, steps, temperature=kw["temperature"])
     for e in range(kw["episodes"]):
         run_sim(kw["sim"], learner, seed=seed + e, seconds=kw["seconds"], env=_env(kw))
     return learner.state_dict()
@@ -453,20 +459,17 @@ def _fig4_controller(name: str, seed: int, data: Any, kw: dict[str, Any]) -> Any
     if name not in LEARNERS:
         return sim.controller(name, seed=seed)
     if name == "learner-paper":  # the paper's learner: replayed start, learning on
-        learner = _new_learner(kw, data[0], seed, temperature=kw["paper_temperature"])
-        learner.update_batch(data[1][0], data[1][1], None, data[1][2])
-        return learner
+        return _new_learner(kw, data[0], seed, data[1], temperature=kw["paper_temperature"])
     greedy = name == "learner-greedy"
     rewards = None if name == "true-reward" else data[0]
-    learner = _new_learner(kw, rewards, seed, temperature=kw["temperature"],
-                           **({"selection": "greedy"} if greedy else {}))  # fmt: skip
     state = data if name == "true-reward" else data[1]
-    if isinstance(state, tuple) and len(state) == 2 and isinstance(state[1], dict):
-        learner.load_state_dict(*state)  # a trained learner's state
-    elif not (rewards is not None and rewards.transitions):
-        # warm-started from the seed's demonstrations (aligned steps replayed); a planned
-        # start has its values already
-        learner.update_batch(state[0], state[1], None, state[2])
+    # a trained learner's state, or the seed's aligned demonstration steps to start from
+    trained = isinstance(state, tuple) and len(state) == 2 and isinstance(state[1], dict)
+    learner = _new_learner(kw, rewards, seed, None if trained else state,
+                           temperature=kw["temperature"],
+                           **({"selection": "greedy"} if greedy else {}))  # fmt: skip
+    if trained:
+        learner.load_state_dict(*state)
     if greedy:
         learner.set_greedy()
         if kw["greedy_ties"] != "lowest":
