@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -20,6 +21,16 @@ print("solved", len(solve_per_agent(problems, executor="process", n_jobs=2)))
 """
 
 
+def error_line(stderr: str) -> str:
+    """The traceback's last line, ``module.ErrorName: message`` (at exit, multiprocessing's
+    resource tracker may print a warning after it)."""
+    lines = [
+        ln for ln in stderr.strip().splitlines() if re.match(r"^[\w.]+(Error|Exception)\b", ln)
+    ]
+    assert lines, f"no exception line in stderr:\n{stderr}"
+    return lines[-1]
+
+
 def run(args: list[str], stdin: str | None = None) -> subprocess.CompletedProcess:
     env = dict(os.environ, PYTHONPATH=str(SRC))
     return subprocess.run(
@@ -31,7 +42,7 @@ def run(args: list[str], stdin: str | None = None) -> subprocess.CompletedProces
 def test_script_from_stdin_gets_the_cause_and_the_fix() -> None:
     proc = run(["-"], stdin=SCRIPT)
     assert proc.returncode != 0
-    last = proc.stderr.strip().splitlines()[-1]
+    last = error_line(proc.stderr)
     assert "WorkerStartError" in last and "'<stdin>', which is not a file" in last
     assert "if __name__" in last and "executor='serial'" in last
     assert "BrokenProcessPool" not in last
@@ -43,7 +54,7 @@ def test_unguarded_script_gets_the_cause_and_the_fix(tmp_path) -> None:
     script.write_text(SCRIPT)
     proc = run([str(script)])
     assert proc.returncode != 0
-    last = proc.stderr.strip().splitlines()[-1]
+    last = error_line(proc.stderr)
     assert "WorkerStartError" in last and "unguarded script" in last
 
 
