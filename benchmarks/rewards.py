@@ -93,6 +93,10 @@ def main() -> None:
     runs: dict[str, Any] = {}
     configs = {
         "recommended": ReproduceConfig.preset(quick=args.quick, seeds=args.seeds, seed=args.seed),
+        # the previous recommendation: per-phase level features, free signs (reproduces the
+        # experts' priorities between phases)
+        "phase-levels": ReproduceConfig.preset(quick=args.quick, seeds=args.seeds, seed=args.seed,
+                                               reward_features="phase-levels", known_signs=False),
         "paper": ReproduceConfig.preset(quick=args.quick, seeds=args.seeds, seed=args.seed,
                                         program="paper"),
     }  # fmt: skip

@@ -101,11 +101,19 @@ class Simulator:
 
         return {a: phase_factors(k) for a, k in self.n_actions().items()}
 
-    def reward_features(self) -> dict[str, np.ndarray]:
-        """agent -> ``(N, 3K)`` one-hot features of each phase's level (``theta = Phi w``)."""
-        from mairl.envs.traffic.state_codec import level_features
+    def reward_features(self, kind: str = "phase-levels") -> dict[str, np.ndarray]:
+        """agent -> its reward features (``theta = Phi w``): ``"phase-levels"``, the
+        ``(N, 3K)`` one-hot of each phase's level
+        (:func:`~mairl.envs.traffic.state_codec.level_features`), or ``"congestion"``, the
+        ``(N, 2)`` phase-blind congestion costs
+        (:func:`~mairl.envs.traffic.state_codec.congestion_features`)."""
+        from mairl.envs.traffic import state_codec
 
-        return {a: level_features(k) for a, k in self.n_actions().items()}
+        make = {"phase-levels": state_codec.level_features,
+                "congestion": state_codec.congestion_features}  # fmt: skip
+        if kind not in make:
+            raise ValidationError(f"reward features must be one of {tuple(make)}; got {kind!r}")
+        return {a: make[kind](k) for a, k in self.n_actions().items()}
 
     def blocked(self, infos: Mapping[str, Mapping[str, Any]]) -> dict[str, bool]:
         """Per agent: its choice at this decision cannot take effect."""

@@ -5,6 +5,7 @@ import pytest
 
 from mairl.envs.traffic.state_codec import (
     N_STATES,
+    congestion_features,
     decode_state,
     encode_levels,
     level_features,
@@ -63,6 +64,32 @@ def test_k_phase_level_features_shape_and_blocks(k):
     assert phi.shape == (3**k, 3 * k)
     levels = decode_state(np.arange(3**k), k)
     np.testing.assert_array_equal(phi.reshape(-1, k, 3).argmax(axis=2), levels)
+
+
+@pytest.mark.parametrize("k", [1, 2, 4, 5])
+def test_congestion_features_count_crowded_phases_whatever_the_phase(k):
+    phi = congestion_features(k)
+    assert phi.shape == (3**k, 2)
+    levels = decode_state(np.arange(3**k), k)
+    for s in range(0, 3**k, max(1, 3**k // 17)):
+        lv = levels[s]
+        assert phi[s].tolist() == [-float(np.sum(lv >= 1)), -float(np.sum(lv == 2))]
+    # phase-blind: permuting the phases' levels leaves the features as they were
+    rng = np.random.default_rng(k)
+    perm = rng.permutation(k)
+    np.testing.assert_array_equal(phi[encode_levels(levels[:, perm], k)], phi)
+    # signed as costs: a state one level worse in any phase never scores higher
+    assert np.all(phi <= 0) and phi[0].tolist() == [0.0, 0.0]
+
+
+def test_simulator_names_its_feature_sets():
+    from mairl.simulators import make_simulator
+
+    sim = make_simulator("builtin", grid=(1, 1))
+    assert sim.reward_features("congestion")["S1"].shape == (81, 2)
+    assert sim.reward_features()["S1"].shape == (81, 12)
+    with pytest.raises(ValidationError, match=r"reward features must be one of .* got 'counts'"):
+        sim.reward_features("counts")
 
 
 def test_served_or_waiting_model_on_the_four_phase_light():

@@ -161,11 +161,20 @@ def test_config_presets_and_validation():
     assert full.make_simulator().step_seconds == 5 and full.learner_start == "plan"
     irl = full.irl_options(full.make_simulator())
     assert irl["margin_cap"] == 0.05 and irl["slack_penalty"] == 0.0
-    assert irl["features"]["S1"].shape == (81, 12) and irl["structures"] is not None
+    assert irl["features"]["S1"].shape == (81, 2) and irl["structures"] is not None
+    assert irl["known_signs"] and np.all(irl["features"]["S1"] <= 0)
+    levels = full.replace(reward_features="phase-levels", known_signs=False)
+    assert levels.irl_options(levels.make_simulator())["features"]["S1"].shape == (81, 12)
+    # results written before named feature sets said True / False
+    assert full.replace(reward_features=True, known_signs=False).reward_features == "phase-levels"
+    with pytest.raises(ValueError, match="reward_features must be one of"):
+        full.replace(reward_features="counts")
+    with pytest.raises(ValueError, match="known_signs needs reward features"):
+        full.replace(reward_features="table")
     paper = ReproduceConfig.preset(program="paper")
     assert paper.make_simulator().step_seconds == 1 and paper.learner_start == "replay"
     irl = paper.irl_options(paper.make_simulator())
-    assert irl["features"] is None and irl["structures"] is None
+    assert irl["features"] is None and irl["structures"] is None and not irl["known_signs"]
     assert irl["margin_cap"] == irl["slack_penalty"] == float("inf")
     # an interval given with the simulator's options wins over the preset's
     given = ReproduceConfig.preset(env_options={"decision_interval": 3})

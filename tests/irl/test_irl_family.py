@@ -215,6 +215,7 @@ def test_reported_objective_is_the_members_objective(planted) -> None:
                     "margin_cap": cap,
                     "n_features": None if features is None else phi.shape[1],
                     "weighted": False,
+                    "known_signs": False,
                 }
 
 

@@ -295,11 +295,15 @@ def _program(cfg: Mapping[str, Any]) -> str:
     """The IRL program the run used, in words."""
     if cfg.get("program", "paper") == "paper":
         return "eq. 18 (the paper's program: hard constraints, a table reward, tabular models)"
+    features = cfg.get("reward_features")
+    if isinstance(features, bool):  # results written before named feature sets
+        features = "phase-levels" if features else "table"
     return (
         f"the recommended member of eq. 18's family (margins without a sign constraint, each "
         f"counted up to {cfg.get('margin_cap')}; "
-        + ("a reward linear in one-hot phase levels" if cfg.get("reward_features") else
-           "a table reward")
+        + {"phase-levels": "a reward linear in one-hot phase levels",
+           "congestion": "a reward of phase-blind congestion costs"}.get(features, "a table reward")
+        + ("; known signs: weights >= 0 summing to 1" if cfg.get("known_signs") else "")
         + ("; factored models" if cfg.get("factored") else "; tabular models")
         + ")"
     )  # fmt: skip

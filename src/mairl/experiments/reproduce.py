@@ -74,15 +74,18 @@ FIG4_ORDER = ("expert", "learner", "learner-greedy", "fixed-time", "max-pressure
 BUILTIN_ORDER = ("expert", "expert-1s", "learner", "learner-greedy", "learner-paper",
                  "learner-maxent", "fixed-time", "max-pressure", "true-reward")  # fmt: skip
 PROGRAMS = ("recommended", "paper")
-# The recommended program (docs/guide/irl.md, "the traffic study"): no sign constraint on
-# the margins, each counted up to 0.05, a reward linear in one-hot phase levels, on the
-# factored model. The paper's: hard constraints, a table reward, the tabular model.
+# The recommended program (docs/guide/learned_rewards.md): no sign constraint on the
+# margins, each counted up to 0.05, a reward of the phase-blind congestion costs with known
+# signs (weights >= 0, sum 1), on the factored model. The paper's: hard constraints, a
+# table reward, the tabular model.
 PROGRAM_SETTINGS = {
-    "recommended": {"slack_penalty": 0.0, "margin_cap": 0.05, "reward_features": True,
-                    "factored": True},
+    "recommended": {"slack_penalty": 0.0, "margin_cap": 0.05, "reward_features": "congestion",
+                    "known_signs": True, "factored": True},
     "paper": {"slack_penalty": float("inf"), "margin_cap": float("inf"),
-              "reward_features": False, "factored": False},
+              "reward_features": "table", "known_signs": False, "factored": False},
 }  # fmt: skip
+# reward features: a table reward, or those of Simulator.reward_features
+REWARD_FEATURES = ("table", "phase-levels", "congestion")
 SUMO_ORDER = ("expert", "learner", "learner-greedy", "true-reward", "fixed-time", "actuated",
               "max-pressure")  # fmt: skip
 LEARNERS = ("learner", "learner-greedy", "learner-paper", "learner-maxent", "true-reward")
@@ -131,7 +134,8 @@ class ReproduceConfig:
     decision_interval: int | None = None
     slack_penalty: float = float("inf")
     margin_cap: float = float("inf")
-    reward_features: bool = False
+    reward_features: str = "table"
+    known_signs: bool = False
     factored: bool = False
     learner_start: str = "replay"
 
@@ -160,7 +164,8 @@ class ReproduceConfig:
         (:data:`PROGRAM_SETTINGS`), the learner starting from the values planned on the IRL
         model and acting on them (Boltzmann at temperature 0.1, not learning on during the
         evaluation), greedy ties to the expert's action. On SUMO: the same program and
-        planned start, acting at temperature 0.01 without online training. The paper's:
+        planned start but per-phase level features with free signs, acting at temperature
+        0.01 without online training. The paper's:
         decisions every second (on SUMO the scenario's interval), its program, a learner
         replaying the demonstrations and learning on (on SUMO: trained online for 4 runs)."""
         if program not in PROGRAMS:
@@ -184,6 +189,10 @@ class ReproduceConfig:
                 # (quick budgets, 5 seeds) 28.4 s delay against 40.8 for the replayed learner
                 # trained online (docs/guide/learned_rewards.md)
                 base.update(learner_start="plan", train_episodes=0, act_temperature=0.01)
+                # per-phase level features: SUMO's phases are not alike (turn phases, lane
+                # counts), and the phase-blind costs lost there (grid2x2, quick budgets,
+                # 5 seeds: 46.1 s delay against 28.4)
+                base.update(reward_features="phase-levels", known_signs=False)
         elif quick:
             base.update(seeds=3, examples=(500, 1000, 2000), eval_seconds=400)
         base.update({k: v for k, v in overrides.items() if v is not None})
@@ -195,6 +204,15 @@ class ReproduceConfig:
         return dataclasses.replace(self, **changes).validated()
 
     def validated(self) -> ReproduceConfig:
+        if isinstance(self.reward_features, bool):  # the form before named feature sets
+            named = "phase-levels" if self.reward_features else "table"
+            return dataclasses.replace(self, reward_features=named).validated()
+        if self.reward_features not in REWARD_FEATURES:
+            raise ValidationError(
+                f"reward_features must be one of {REWARD_FEATURES}; got {self.reward_features!r}"
+            )
+        if self.known_signs and self.reward_features == "table":
+            raise ValidationError("known_signs needs reward features (not reward_features='table')")
         for name in ("seeds", "demo_episodes", "pretrain_episodes"):
             if getattr(self, name) < 1:
                 raise ValidationError(f"{name} must be >= 1; got {getattr(self, name)}")
@@ -260,7 +278,9 @@ class ReproduceConfig:
             "lam": self.lam, "eps": self.eps, "theta_max": self.theta_max,
             "unvisited": self.unvisited, "slack_penalty": self.slack_penalty,
             "margin_cap": self.margin_cap, "prefer_expert": self.program != "paper",
-            "features": sim.reward_features() if self.reward_features else None,
+            "features": (None if self.reward_features == "table"
+                         else sim.reward_features(self.reward_features)),
+            "known_signs": self.known_signs,
             "structures": sim.factor_structures() if self.factored else None,
         }  # fmt: skip
 

@@ -17,7 +17,8 @@ Columns (in this order):
 
 Rows: ``G v - Phi w = 0``; (joint) ``w - sum_i c_i w_i = 0``;
 ``t_s - (P_pi(s) - P_a(s)) v <= 0`` for every constrained ``s`` and ``a != pi(s)``;
-(slacks) ``t_s + xi_s >= 0``; (Linf) ``p_j + q_j - z <= 0``. Under hard constraints
+(slacks) ``t_s + xi_s >= 0``; (Linf) ``p_j + q_j - z <= 0``; (known signs) ``sum_j w_j = 1``
+with every ``w_j >= 0`` (``q = 0``). Under hard constraints
 ``t_s >= 0`` makes the margin rows enforce ``(P_pi(s) - P_a(s)) v >= 0``; no duplicate
 rows are needed. HiGHS minimises ``lam * R(w) - sum_s c_s (t_s - slack_penalty * xi_s)``
 (``c_s`` the state weights, 1 by default), the negation of the family's objective (so
@@ -175,8 +176,12 @@ def build_program(
     features: sp.csr_matrix | None = None,
     state_weights: np.ndarray | None = None,
     margin_rows: np.ndarray | None = None,
+    known_signs: bool = False,
 ) -> SparseProgram:
     """Assemble the sparse program (see the module docstring) without Python loops over states.
+
+    ``known_signs``: every reward parameter ``w_j >= 0`` and ``sum_j w_j = 1`` (one more
+    row, the last); see :func:`mairl.irl.solve`.
 
     ``state_weights``: ``(N,)`` normalised weights of the states' objective terms (the
     margin ``t_s`` and its slack), or ``None`` for weight 1. ``margin_rows``: ``(R,)``
@@ -244,6 +249,10 @@ def build_program(
         parts.append(_identity(k, row0, k))
         parts.append((np.arange(k, dtype=np.int64) + row0, np.full(k, z_col), -np.ones(k)))
         row0 += k
+    if known_signs:
+        # Normalisation row: sum_j p_j = 1 (q = 0 below), or sum_j w_j = 1.
+        parts.append((np.full(k, row0, dtype=np.int64), np.arange(k, dtype=np.int64), np.ones(k)))
+        row0 += 1
     rows, cols, vals = (np.concatenate(x) for x in zip(*parts, strict=True))
     matrix = _csc_from_entries(rows, cols, vals, (row0, lay.n_cols))
 
@@ -253,7 +262,9 @@ def build_program(
     if n_slack:
         row_hi[margin_start + n_m : margin_start + n_m + n_d] = inf
     if has_z:
-        row_lo[row0 - k :] = -inf
+        row_lo[row0 - k - known_signs : row0 - known_signs] = -inf
+    if known_signs:
+        row_lo[-1] = row_hi[-1] = 1.0
 
     n_theta = lay.n_theta_cols
     cost = np.zeros(lay.n_cols)
@@ -267,6 +278,11 @@ def build_program(
     else:
         lower[:k] = -theta_max
         upper[:k] = theta_max
+    if known_signs:
+        if split:
+            upper[k:n_theta] = 0.0  # q = 0: w = p
+        else:
+            lower[:k] = 0.0
     lower[lay.components_start : lay.v_start] = -theta_max
     upper[lay.components_start : lay.v_start] = theta_max
     # |v| <= max|theta| / eps is implied (||G^{-1}||_inf = 1 / eps); stating it keeps every

@@ -98,6 +98,7 @@ def learn_rewards(
     slack_penalty: float = math.inf,
     margin_cap: float = math.inf,
     features: Mapping[str, Any] | None = None,
+    known_signs: bool = False,
     state_weights: str | None = None,
     prefer_expert: bool = False,
     examples: int | None = None,
@@ -125,6 +126,7 @@ def learn_rewards(
     ``regularizer``, ``lam``, ``eps``, ``theta_max``, ``slack_penalty``, ``margin_cap``:
     the program (:func:`mairl.irl.solve`; the defaults are the paper's eq. 18);
     ``features``: agent -> ``(N, K)`` reward features (``theta = Phi w``) or None;
+    ``known_signs``: the weights ``w >= 0`` with sum 1 (:func:`mairl.irl.solve`);
     ``state_weights``: ``None``, ``"visits"`` or ``"sqrt_visits"`` (each constrained
     state weighed by its expert tuples, or their square root). ``prefer_expert``: the
     planned policy's ties go to the expert's action (:func:`mairl.mdp.planning.plan_policy`).
@@ -186,7 +188,8 @@ def learn_rewards(
         missing = [a for a in agents if a not in features]
         if missing:
             raise ValidationError(f"features lack agents {missing}")
-    options.update(slack_penalty=float(slack_penalty), margin_cap=float(margin_cap))
+    options.update(slack_penalty=float(slack_penalty), margin_cap=float(margin_cap),
+                   known_signs=bool(known_signs))  # fmt: skip
     shared = {"solve": options, "prior": float(prior), "unseen": unseen,
               "features": {a: features[a] for a in agents} if features else None,
               "state_weights": state_weights, "prefer": bool(prefer_expert),
@@ -235,6 +238,7 @@ def learn_rewards(
         "slack_penalty": json_number(slack_penalty),
         "margin_cap": json_number(margin_cap),
         "features": _feature_names(features, agents),
+        "known_signs": bool(known_signs),
         "state_weights": state_weights,
         "examples": examples,
         "tuples_per_agent": {a: int(r.size) for a, r in zip(agents, rows, strict=True)},

@@ -104,6 +104,22 @@ def validate_features(features: object, n_states: int) -> sp.csr_matrix | None:
     return phi
 
 
+def validate_known_signs(
+    known_signs: object, features: sp.csr_matrix | None, n_states: int, theta_max: float
+) -> bool:
+    """Check ``known_signs`` (a bool); with it the ``K`` weights (``N`` for the table form)
+    lie on the simplex, which needs ``theta_max >= 1 / K``."""
+    if not isinstance(known_signs, (bool, np.bool_)):
+        raise ValidationError(f"known_signs must be True or False; got {known_signs!r}")
+    k = n_states if features is None else features.shape[1]
+    if known_signs and theta_max * k < 1.0:
+        raise ValidationError(
+            f"known_signs puts {k} weights on the simplex (sum 1), which theta_max="
+            f"{theta_max} forbids: need theta_max >= 1/{k}"
+        )
+    return bool(known_signs)
+
+
 def feature_scale(phi: sp.csr_matrix | None) -> float:
     """``max_s sum_k |Phi[s, k]|``: ``|theta_s| <= theta_max * feature_scale`` when
     ``|w_k| <= theta_max`` (1 for the table form)."""

@@ -48,6 +48,7 @@ def solve_reference(
     margin_cap: float = math.inf,
     features: np.ndarray | None = None,
     state_weights: np.ndarray | None = None,
+    known_signs: bool = False,
     options: Mapping[str, object] | None = None,
 ) -> ReferenceSolution:
     """Solve eq. 18 (or eq. 17 when ``weights`` is given) densely; inputs already validated.
@@ -57,7 +58,7 @@ def solve_reference(
     ``(N, K)`` array or ``None``; ``state_weights`` ``(N,)`` (normalised) or ``None``. The
     objective is ``sum_s c_s [min(m_s, margin_cap) - slack_penalty * pos(-m_s)] - lam * R(w)``,
     with the hard constraints ``gaps >= 0`` instead of the penalty when ``slack_penalty``
-    is infinite.
+    is infinite; ``known_signs`` adds ``w >= 0, sum(w) = 1``.
     """
     try:
         import cvxpy as cp
@@ -90,6 +91,8 @@ def solve_reference(
 
     hard = math.isinf(slack_penalty)
     constraints = list(bounds)
+    if known_signs:
+        constraints += [w >= 0, cp.sum(w) == 1]
     terms = []
     for s in range(n):
         if policy[s] < 0:

@@ -19,6 +19,7 @@ from mairl.irl.problem import (
     regularizer_value,
     validate_family,
     validate_features,
+    validate_known_signs,
     validate_options,
     validate_state_weights,
 )
@@ -107,12 +108,13 @@ class IRLResult:
     margin_cap: float = math.inf
     feature_weights: np.ndarray | None = None
     state_weights: np.ndarray | None = None
+    known_signs: bool = False
 
     @property
     def settings(self) -> dict[str, object]:
         """The program's settings: ``regularizer``, ``lam``, ``eps``, ``theta_max``,
         ``slack_penalty``, ``margin_cap``, ``n_features`` (``None``: table form) and
-        ``weighted`` (whether ``state_weights`` were given)."""
+        ``weighted`` (whether ``state_weights`` were given) and ``known_signs``."""
         return {
             "regularizer": self.regularizer,
             "lam": self.lam,
@@ -122,6 +124,7 @@ class IRLResult:
             "margin_cap": self.margin_cap,
             "n_features": None if self.feature_weights is None else int(self.feature_weights.size),
             "weighted": self.state_weights is not None,
+            "known_signs": self.known_signs,
         }
 
 
@@ -230,6 +233,7 @@ def _solve_any(
     margin_cap: object,
     features: object,
     state_weights: object,
+    known_signs: object,
     solver: object,
     method: object,
     options: Mapping[str, object] | None,
@@ -250,6 +254,7 @@ def _solve_any(
         problem = build_problem(P, policy)
     phi = validate_features(features, problem.n_states)
     weights_s = validate_state_weights(state_weights, problem.policy)
+    signs = validate_known_signs(known_signs, phi, problem.n_states, tmax)
     how, backend = choose_method(problem.n_states, method=method_name, solver=solver_name)
     rounds = 1
     build = dict(
@@ -262,6 +267,7 @@ def _solve_any(
         margin_cap=cap,
         features=phi,
         state_weights=weights_s,
+        known_signs=signs,
     )
     if backend != "cvxpy":
         program, sol, used, how, rounds = _solve_sparse(problem, build, backend, how, options)
@@ -300,7 +306,7 @@ def _solve_any(
         params=params,
         state_weights=weights_s,
     )
-    fields.update(solver=used, method=how, rounds=rounds)
+    fields.update(solver=used, method=how, rounds=rounds, known_signs=signs)
     return fields, comps, None if phi is None else comp_params
 
 
@@ -382,6 +388,7 @@ def solve(
     margin_cap: float = math.inf,
     features: object = None,
     state_weights: object = None,
+    known_signs: bool = False,
     solver: str = "auto",
     method: str = "auto",
     options: Mapping[str, object] | None = None,
@@ -423,6 +430,12 @@ def solve(
             ``>= 0`` of the states' terms, e.g. the expert's visit counts (then the sum runs
             over demonstrations rather than states); normalised to mean 1 over the
             constrained states, so ``lam`` keeps its scale.
+        known_signs: ``True``: every ``w_j >= 0`` and ``sum_j w_j = 1``. For features whose
+            sign in the reward is known (orient each as "more is better", e.g. minus a
+            count of queued phases); the normalisation fixes the reward's scale, so the
+            program returns the best direction even where no reward in the span makes
+            every margin positive (without it, ``theta = 0`` would win there). Needs
+            ``theta_max >= 1 / K``. See docs/theory.md, "Known signs".
         solver: ``"auto"`` (default: chosen by size, see :func:`choose_method`),
             ``"highs"`` (the sparse value-variable program by the dual simplex from a
             theta = 0 basis: vertex solutions), ``"highs-ipm"`` (HiGHS' interior point),
@@ -453,6 +466,7 @@ def solve(
         margin_cap=margin_cap,
         features=features,
         state_weights=state_weights,
+        known_signs=known_signs,
         solver=solver,
         method=method,
         options=options,
@@ -473,6 +487,7 @@ def solve_prepared(problem: IRLProblem, P: object, **kwargs: object) -> IRLResul
         "margin_cap": math.inf,
         "features": None,
         "state_weights": None,
+        "known_signs": False,
         "solver": "auto",
         "method": "auto",
         "options": None,
@@ -496,6 +511,7 @@ def solve_joint(
     margin_cap: float = math.inf,
     features: object = None,
     state_weights: object = None,
+    known_signs: bool = False,
     solver: str = "auto",
     method: str = "auto",
     options: Mapping[str, object] | None = None,
@@ -526,6 +542,7 @@ def solve_joint(
         margin_cap=margin_cap,
         features=features,
         state_weights=state_weights,
+        known_signs=known_signs,
         solver=solver,
         method=method,
         options=options,

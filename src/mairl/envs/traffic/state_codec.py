@@ -100,3 +100,17 @@ def level_features(n_phases: int = N_PHASES) -> np.ndarray:
 
     n_states(n_phases)  # validates K
     return one_hot_features((N_LEVELS,) * n_phases)
+
+
+def congestion_features(n_phases: int = N_PHASES) -> np.ndarray:
+    """Reward features ``(3^K, 2)``, the same for every phase and signed as costs.
+
+    Column 0 is minus the number of phases at level M or above, column 1 minus the number
+    at level H. With ``known_signs`` (weights ``w >= 0``, ``sum w = 1``, see
+    :func:`mairl.irl.solve`) the reward is ``-(w_0 #{phases >= M} + w_1 #{phases = H})``:
+    every phase's congestion costs alike and more of it never earns reward. The IRL program
+    then learns only how much a heavy queue costs against a medium one, not the expert's
+    priorities between phases (which :func:`level_features` can reproduce).
+    """
+    lv = decode_state(np.arange(n_states(n_phases)), n_phases)
+    return -np.stack([(lv >= 1).sum(axis=1), (lv == 2).sum(axis=1)], axis=1).astype(np.float64)
