@@ -37,7 +37,7 @@ from mairl.irl import solve, solve_maxent  # noqa: E402
 from mairl.mdp import estimate_transitions, expert_policy, gain_of, policy_iteration  # noqa: E402
 
 RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
-METHODS = ("avg_lp", "maxent_disc", "avg_maxent", "bc")
+METHODS = ("avg_lp", "avg_lp_free", "maxent_disc", "avg_maxent", "bc")
 WITHIN = 0.05
 
 
@@ -75,10 +75,13 @@ def learn(method: str, run: dict) -> tuple[np.ndarray | None, np.ndarray | None,
     n = run["size"] ** 2
     start = time.perf_counter()
     reward = policy = None
-    if method in ("avg_lp", "maxent_disc", "avg_maxent"):
+    if method in ("avg_lp", "avg_lp_free", "maxent_disc", "avg_maxent"):
         P = estimate_transitions(s, a, s2, n_states=n, n_actions=4).P
     if method == "avg_lp":  # solve's defaults
         reward = solve(P, expert_policy(s, a, n_states=n, n_actions=4)).theta
+    elif method == "avg_lp_free":  # the family's free-margin member: no sign constraint
+        pi = expert_policy(s, a, n_states=n, n_actions=4)
+        reward = solve(P, pi, slack_penalty=0.0, lam=0.1).theta
     elif method == "maxent_disc":
         reward = maxent_irl(P, s, a, gamma=0.95, l2=1e-3).reward
     elif method == "avg_maxent":  # solve_maxent's defaults

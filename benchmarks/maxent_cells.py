@@ -1,13 +1,15 @@
-"""Average-reward against discounted MaxEnt, cell by cell, from ``irl_bench.py``'s results.
+"""One method against another, cell by cell, from ``irl_bench.py``'s results (by default
+average-reward MaxEnt against discounted MaxEnt).
 
 A cell is one (MDP, number of demonstrations, seed): both methods saw the same data. Reports
-per MDP the share of cells where ``avg_maxent``'s gain gap is at most ``maxent``'s + 0.01, the
+per MDP the share of cells where ``--ours``' gain gap is at most ``--theirs``' + 0.01, the
 mean gaps, and the median and total times (wall clock, so load on the machine shows).
 
     PYTHONPATH=src python benchmarks/irl_bench.py          # writes results/irl_bench.json
-    PYTHONPATH=src python benchmarks/maxent_cells.py
+    PYTHONPATH=src python benchmarks/maxent_cells.py [--ours avg_lp --theirs maxent]
 
-Writes ``benchmarks/results/maxent_cells.json`` atomically.
+Writes ``benchmarks/results/maxent_cells.json`` (``maxent_cells_OURS_THEIRS.json`` for another
+pair) atomically.
 """
 
 from __future__ import annotations
@@ -24,11 +26,11 @@ RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
 MARGIN = 0.01
 
 
-def compare(rows: list[dict]) -> list[dict]:
+def compare(rows: list[dict], ours: str = "avg_maxent", theirs: str = "maxent") -> list[dict]:
     by_cell: dict[tuple, dict[str, dict]] = {}
     for r in rows:
         by_cell.setdefault((r["mdp"], r["n_demos"], r["seed"]), {})[r["method"]] = r
-    pairs = [(key, m["avg_maxent"], m["maxent"]) for key, m in by_cell.items()]
+    pairs = [(key, m.get(ours), m.get(theirs)) for key, m in by_cell.items()]
     pairs = [p for p in pairs if p[1] is not None and p[2] is not None]
     out = []
     for mdp in [*dict.fromkeys(k[0] for k, _, _ in pairs), "all"]:
@@ -46,12 +48,12 @@ def compare(rows: list[dict]) -> list[dict]:
                 "cells": len(group),
                 "within": int(ok),
                 "failed": sum(bool(o.get("failed")) for o, _ in group),
-                "mean_gap_avg_maxent": float(np.mean([gap(o) for o, _ in group])),
-                "mean_gap_maxent": float(np.mean([gap(d) for _, d in group])),
-                "median_ms_avg_maxent": float(1e3 * np.nanmedian(t_ours)),
-                "median_ms_maxent": float(1e3 * np.nanmedian(t_disc)),
-                "total_s_avg_maxent": float(np.nansum(t_ours)),
-                "total_s_maxent": float(np.nansum(t_disc)),
+                "mean_gap_ours": float(np.mean([gap(o) for o, _ in group])),
+                "mean_gap_theirs": float(np.mean([gap(d) for _, d in group])),
+                "median_ms_ours": float(1e3 * np.nanmedian(t_ours)),
+                "median_ms_theirs": float(1e3 * np.nanmedian(t_disc)),
+                "total_s_ours": float(np.nansum(t_ours)),
+                "total_s_theirs": float(np.nansum(t_disc)),
                 "faster_cells": int(np.sum(t_ours <= t_disc)),
             }
         )
@@ -59,27 +61,36 @@ def compare(rows: list[dict]) -> list[dict]:
 
 
 def main() -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--ours", default="avg_maxent", help="the method compared")
+    ap.add_argument("--theirs", default="maxent", help="the method it is compared with")
+    args = ap.parse_args()
     path = os.path.join(RESULTS, "irl_bench.json")
     if not os.path.exists(path):
         print(f"no {path}: run benchmarks/irl_bench.py first", file=sys.stderr)
         return 1
     with open(path) as fh:
         rows = json.load(fh)["rows"]
-    table = compare(rows)
+    table = compare(rows, args.ours, args.theirs)
+    a, b = args.ours, args.theirs
     print(
-        f"| MDP | cells | avg_maxent gap <= maxent + {MARGIN} | mean gap avg_maxent | "
-        "mean gap maxent | median ms avg_maxent | median ms maxent | total s (avg / disc) | "
-        "cells faster |"
+        f"| MDP | cells | {a} gap <= {b} + {MARGIN} | mean gap {a} | mean gap {b} | "
+        f"median ms {a} | median ms {b} | total s ({a} / {b}) | cells faster |"
     )
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for e in table:
         print(
             f"| {e['mdp']} | {e['cells']} | {e['within']} ({e['within'] / e['cells']:.0%}) | "
-            f"{e['mean_gap_avg_maxent']:.4f} | {e['mean_gap_maxent']:.4f} | "
-            f"{e['median_ms_avg_maxent']:.0f} | {e['median_ms_maxent']:.0f} | "
-            f"{e['total_s_avg_maxent']:.1f} / {e['total_s_maxent']:.1f} | {e['faster_cells']} |"
+            f"{e['mean_gap_ours']:.4f} | {e['mean_gap_theirs']:.4f} | "
+            f"{e['median_ms_ours']:.0f} | {e['median_ms_theirs']:.0f} | "
+            f"{e['total_s_ours']:.1f} / {e['total_s_theirs']:.1f} | {e['faster_cells']} |"
         )
-    write_json({"margin": MARGIN, "summary": table}, os.path.join(RESULTS, "maxent_cells.json"))
+    default = (a, b) == ("avg_maxent", "maxent")
+    name = "maxent_cells.json" if default else f"maxent_cells_{a}_{b}.json"
+    write_json({"margin": MARGIN, "ours": a, "theirs": b, "summary": table},
+               os.path.join(RESULTS, name))  # fmt: skip
     return 0
 
 

@@ -35,8 +35,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_simulator(p)
     p.add_argument("--quick", action="store_true", help="small budgets (seconds, for a check)")
     p.add_argument("--program", choices=("recommended", "paper"), default="recommended",
-                   help="recommended: decisions every 5 s, capped margins, level features, "
-                   "factored models, a planned learner (default); paper: the paper's exact "
+                   help="recommended: decisions every 5 s, capped margins, phase-blind "
+                   "congestion costs with known signs (SUMO: per-phase levels), factored "
+                   "models, a planned learner (default); paper: the paper's exact "
                    "settings (decisions every second, eq. 18, a replayed learner)")  # fmt: skip
     opt(p, "--out", output_folder("--out"), "mairl-out", "output folder (a run folder: "
         "locked while written, manifest.json last)", metavar="DIR")  # fmt: skip
