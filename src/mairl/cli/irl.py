@@ -37,6 +37,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     opt(p, "--lam", nonnegative_float, 0.1, "regularisation weight")
     opt(p, "--eps", open_unit, 0.01, "conditioning of G = I - (1 - eps) P_pi, in (0, 1)")
     opt(p, "--theta-max", positive_float, 1.0, "bound on every |theta|")
+    opt(p, "--program", ["paper", "recommended"], "paper", "paper: eq. 18 on tabular "
+        "models; recommended: the built-in reproduction's member (free margins capped at "
+        "0.05, phase-blind congestion costs with known signs, factored models; traffic "
+        "tables of 3^K states only, best recorded with --decision-interval 5); the four "
+        "options below override it")  # fmt: skip
+    opt(p, "--slack-penalty", nonnegative_float_or_inf, None, "penalty per unit of negative "
+        "margin (inf: hard constraints; 0: no sign constraint)")  # fmt: skip
+    opt(p, "--margin-cap", positive_float_or_inf, None, "count each state's margin up to this")
+    opt(p, "--features", list(FEATURE_SETS), None, "reward form: table, or traffic features "
+        "(phase-levels: one-hot of each phase's level; congestion: phase-blind costs)")  # fmt: skip
+    opt(p, "--known-signs", ["yes", "no"], None, "feature weights >= 0 summing to 1")
     opt(p, "--examples", positive_int, None, "use the first N tuples per agent (default all)")
     opt(p, "--prior", nonnegative_float, 0.0, "Dirichlet pseudo-count of the model")
     opt(p, "--unseen", ["pool", "uniform", "self"], "pool", "rule for unseen (s, a) pairs")
@@ -52,13 +63,73 @@ def run(args: argparse.Namespace) -> int:
     from mairl.irl.learned import format_rewards, learn_rewards, save_rewards
 
     demos = read_demonstrations(args.demos, n_states=args.n_states, n_actions=args.n_actions)
+    program = program_options(args, demos)
     with executor_session(args):
         rewards = learn_rewards(
             demos, method=args.method, regularizer=args.regularizer, lam=args.lam, eps=args.eps,
             theta_max=args.theta_max, examples=args.examples, prior=args.prior,
             unseen=args.unseen, unvisited=args.unvisited, executor=args.executor or "serial",
+            **program,
         )  # fmt: skip
     path = save_rewards(args.out, rewards)
     print(format_rewards(rewards))
     print(f"rewards written to {path}")
     return 0
+
+
+FEATURE_SETS = ("table", "phase-levels", "congestion")
+RECOMMENDED = {"slack_penalty": 0.0, "margin_cap": 0.05, "features": "congestion",
+               "known_signs": "yes"}  # fmt: skip
+
+
+def nonnegative_float_or_inf(text: str) -> float:
+    value = float(text)
+    if not value >= 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0 or inf; got {text!r}")
+    return value
+
+
+def positive_float_or_inf(text: str) -> float:
+    value = float(text)
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be > 0 or inf; got {text!r}")
+    return value
+
+
+def program_options(args: argparse.Namespace, demos) -> dict:
+    """``learn_rewards``' program options from ``--program`` and the four that override it;
+    traffic features and factors need every agent's table to have 3^K states for K actions."""
+    from mairl.errors import ValidationError
+
+    base = dict(RECOMMENDED) if args.program == "recommended" else {
+        "slack_penalty": float("inf"), "margin_cap": float("inf"), "features": "table",
+        "known_signs": "no"}  # fmt: skip
+    for name in base:
+        given = getattr(args, name)
+        if given is not None:
+            base[name] = given
+    features, signs = base.pop("features"), base.pop("known_signs") == "yes"
+    if signs and features == "table":
+        raise ValidationError("--known-signs yes needs --features phase-levels or congestion")
+    traffic = features != "table" or args.program == "recommended"
+    if not traffic:
+        return {**base, "known_signs": False}
+    from mairl.envs.traffic import state_codec
+
+    sizes = {a: (demos.n_states_of(a), demos.n_actions_of(a)) for a in demos.agents}
+    bad = {a: s for a, s in sizes.items() if s[0] != 3 ** s[1]}
+    if bad:
+        a, (n, k) = next(iter(bad.items()))
+        raise ValidationError(
+            f"traffic features and factors need 3^K states for K phases; agent {a!r} has {n} "
+            f"states and {k} actions (use --program paper --features table)"
+        )
+    make = {"phase-levels": state_codec.level_features,
+            "congestion": state_codec.congestion_features}  # fmt: skip
+    out = {**base, "known_signs": signs}
+    if features != "table":
+        out["features"] = {a: make[features](k) for a, (_, k) in sizes.items()}
+    if args.program == "recommended":
+        out["structures"] = {a: state_codec.phase_factors(k) for a, (_, k) in sizes.items()}
+        out["prefer_expert"] = True
+    return out
