@@ -190,13 +190,17 @@ def stacked_rows(P: Transitions) -> sp.csr_matrix:
     """
     n_actions, n = shape_of(P)
     if isinstance(P, np.ndarray):
-        # What sp.csr_matrix(dense) builds (row-major, sorted columns), in a quarter of its time.
-        dense = P.reshape(n_actions * n, n)
-        rows, cols = np.nonzero(dense)
-        indptr = np.zeros(dense.shape[0] + 1, dtype=np.int64)
-        np.cumsum(np.bincount(rows, minlength=dense.shape[0]), out=indptr[1:])
-        return sp.csr_matrix((dense[rows, cols], cols, indptr), shape=dense.shape)
+        return csr_of_dense(P.reshape(n_actions * n, n))
     return sp.csr_matrix(sp.vstack(P, format="csr"))
+
+
+def csr_of_dense(dense: np.ndarray) -> sp.csr_matrix:
+    """What ``sp.csr_matrix(dense)`` builds for a 2-D array (row-major, sorted columns, no
+    stored zeros), in a quarter of its time."""
+    rows, cols = np.nonzero(dense)
+    indptr = np.zeros(dense.shape[0] + 1, dtype=np.int64)
+    np.cumsum(np.bincount(rows, minlength=dense.shape[0]), out=indptr[1:])
+    return sp.csr_matrix((dense[rows, cols], cols, indptr), shape=dense.shape)
 
 
 def take_rows(m: sp.csr_matrix, rows: np.ndarray) -> sp.csr_matrix:
@@ -278,9 +282,11 @@ def build_problem(P: object, policy: object) -> IRLProblem:
         )
     pol = validate_policy(policy, n, n_actions, allow_missing=True)
     _warn_if_uninformative(pol)
-    stack = stacked_rows(canon)
     known = pol >= 0
     constrained = np.flatnonzero(known)
+    if isinstance(canon, np.ndarray):
+        return _dense_problem(canon, pol, constrained)
+    stack = stacked_rows(canon)
     states = np.arange(n)
 
     # P_pi: expert rows where known; the mean of all actions' rows elsewhere.
@@ -316,6 +322,35 @@ def build_problem(P: object, policy: object) -> IRLProblem:
     diff.eliminate_zeros()
     return IRLProblem(
         n_states=n, n_actions=n_actions, policy=pol, constrained=constrained, p_pi=p_pi, diff=diff
+    )
+
+
+def _dense_problem(P: np.ndarray, pol: np.ndarray, constrained: np.ndarray) -> IRLProblem:
+    """:func:`build_problem`'s pieces from a dense ``(A, N, N)`` model by dense row
+    gathers: the same matrices, entry for entry, as the sparse route (a small program's
+    build is a sizeable part of its solve). Mixture rows are summed action by action in
+    the order a sparse product sums them."""
+    n_actions, n = P.shape[0], P.shape[1]
+    states = np.arange(n)
+    known = pol >= 0
+    p_pi = P[np.where(known, pol, 0), states]
+    unknown = np.flatnonzero(~known)
+    if unknown.size:
+        mix = np.zeros((unknown.size, n))
+        for a in range(n_actions):  # A actions, not states
+            mix += (1.0 / n_actions) * P[a, unknown]
+        p_pi[unknown] = mix
+    rep_states = np.repeat(constrained, n_actions - 1)
+    offsets = np.tile(np.arange(1, n_actions), constrained.size)
+    alt = (pol[rep_states] + offsets) % n_actions
+    diff = P[pol[rep_states], rep_states] - P[alt, rep_states]
+    return IRLProblem(
+        n_states=n,
+        n_actions=n_actions,
+        policy=pol,
+        constrained=constrained,
+        p_pi=csr_of_dense(p_pi),
+        diff=csr_of_dense(diff),
     )
 
 
