@@ -82,7 +82,7 @@ def test_sparse_models_travel_as_stacked_rows(planted) -> None:
     dense = np.stack([m.toarray() for m in windy_gridworld(4, 5).P])
     packed = _compact(dense)
     assert isinstance(packed, _StackedRows)
-    np.testing.assert_array_equal(np.stack([m.toarray() for m in packed.expand()]), dense)
+    np.testing.assert_array_equal(packed.expand(), dense)
     full = planted(3).P
     assert _compact(full) is full or isinstance(_compact(full), _StackedRows)
     problems = {"grid": (dense, windy_gridworld(4, 5).expert), "other": (full, planted(3).expert)}
@@ -90,3 +90,5 @@ def test_sparse_models_travel_as_stacked_rows(planted) -> None:
     pooled = solve_per_agent(problems, executor="process", n_jobs=2, lam=0.1)
     for agent in problems:
         assert pooled[agent].objective == pytest.approx(serial[agent].objective, rel=1e-9)
+        # the worker rebuilds the dense model, so it solves the very same program
+        np.testing.assert_array_equal(pooled[agent].theta, serial[agent].theta)

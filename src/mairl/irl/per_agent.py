@@ -102,9 +102,11 @@ class _StackedRows:
     matrix: sp.csr_matrix
     n_actions: int
 
-    def expand(self) -> list[sp.csr_matrix]:
+    def expand(self) -> np.ndarray:
+        """The dense ``(A, N, N)`` model again: the worker then builds the program by the
+        dense route, as the serial executor does (the same program, in less time)."""
         n = self.matrix.shape[1]
-        return [self.matrix[a * n : (a + 1) * n] for a in range(self.n_actions)]
+        return self.matrix.toarray().reshape(self.n_actions, n, n)
 
 
 def _compact(P: Any) -> Any:
