@@ -120,10 +120,27 @@ def time_many(n: int, executor: str) -> dict:
     from mairl.irl import solve_per_agent
 
     problems = {f"agent{i}": traffic_like_mdp(i) for i in range(n)}
+    cpu = _cpu_seconds()
     t = time.perf_counter()
     out = solve_per_agent(problems, executor=executor, n_jobs=2)
     wall = time.perf_counter() - t
-    return {"n_problems": len(out), "total_s": wall, "per_problem_ms": 1e3 * wall / n}
+    cpu = _cpu_seconds() - cpu
+    return {
+        "n_problems": len(out),
+        "total_s": wall,
+        "per_problem_ms": 1e3 * wall / n,
+        "cpu_s": cpu,
+        "cpu_per_problem_ms": 1e3 * cpu / n,
+    }
+
+
+def _cpu_seconds() -> float:
+    """CPU seconds of this process and its reaped children (a process pool's workers are
+    reaped when ``solve_per_agent`` closes it): on a shared machine a steadier measure
+    than wall time."""
+    me = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
 
 
 def time_parts(P, policy, *, repeats: int, lam: float) -> dict:
@@ -246,7 +263,7 @@ def grid_row(side: int, method: str) -> dict:
 
     g = windy_gridworld(side, side, wind=0.3)
     base = _peak_rss_mb()
-    t = time.perf_counter()
+    t, cpu = time.perf_counter(), time.process_time()
     if method == "dense-inverse":
         out = dense_inverse_solve(g.P, g.expert, lam=GRID_LAM, eps=0.01)
     else:
@@ -264,6 +281,7 @@ def grid_row(side: int, method: str) -> dict:
             "chosen": f"{res.method}/{res.solver}/{res.rounds}",
         }
     out["seconds"] = time.perf_counter() - t
+    out["cpu_seconds"] = time.process_time() - cpu
     out["peak_rss_mb"] = _peak_rss_mb()
     out["rss_after_imports_mb"] = base
     out["transition_nnz"] = int(sum(m.nnz for m in g.P))
@@ -369,12 +387,14 @@ def main(argv: list[str] | None = None) -> int:
         print(
             f"{executor:<10} total {row['total_s']:7.2f} s "
             f"  {row['per_problem_ms']:6.2f} ms/problem"
+            f"   cpu {row['cpu_s']:7.2f} s  {row['cpu_per_problem_ms']:6.2f} ms/problem"
         )
         write_json(data)
 
     print(f"\n3. windy grid world, wind 0.3, lam {GRID_LAM}, eps 0.01 (fresh subprocess per row)")
     print(
-        f"{'method':<18}{'N':>7}{'seconds':>10}{'peak MB':>10}{'+MB':>8}{'objective':>14}"
+        f"{'method':<18}{'N':>7}{'seconds':>10}{'cpu s':>9}{'peak MB':>10}{'+MB':>8}"
+        f"{'objective':>14}"
         "  chosen (method/solver/rounds)"
     )
     sides = tuple(int(x) for x in args.sides.split(",")) if args.sides else (32, 64, 100, 317)
@@ -395,11 +415,12 @@ def main(argv: list[str] | None = None) -> int:
         if row["status"] == "ok":
             extra = row["peak_rss_mb"] - row["rss_after_imports_mb"]
             print(
-                f"{method:<18}{side * side:>7}{row['seconds']:>10.2f}{row['peak_rss_mb']:>10.0f}"
+                f"{method:<18}{side * side:>7}{row['seconds']:>10.2f}"
+                f"{row.get('cpu_seconds', float('nan')):>9.2f}{row['peak_rss_mb']:>10.0f}"
                 f"{extra:>8.0f}{row['objective']:>14.4f}  {row.get('chosen', '')}"
             )
         else:
-            print(f"{method:<18}{side * side:>7}{'':>42}  {row['status']}")
+            print(f"{method:<18}{side * side:>7}{'':>51}  {row['status']}")
         write_json(data)
     data["load_average_at_end"] = os.getloadavg()[0]
     write_json(data)
