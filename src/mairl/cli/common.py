@@ -48,6 +48,13 @@ def add_common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--debug", action="store_true", help="show the Python traceback of an error")
 
 
+def add_expert(p: argparse.ArgumentParser) -> None:
+    """``--expert NAME|FILE``: who demonstrates (``Demonstrator`` of mairl.experiments)."""
+    opt(p, "--expert", str, "paper", "the demonstrator: paper (the simulator's decision lists), "
+        "fixed-time, max-pressure, actuated (SUMO only) or a decision-list file (one list, or "
+        "sections [AGENT] ...; see docs/guide/experts.md)", metavar="NAME|FILE")  # fmt: skip
+
+
 def input_file(what: str) -> Any:
     """An argparse type: a path that names a regular, readable file (checked at once)."""
     from mairl.data.paths import readable_file

@@ -6,6 +6,7 @@ import argparse
 
 from mairl.cli.common import (
     add_common,
+    add_expert,
     add_simulator,
     opt,
     output_file,
@@ -20,13 +21,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "demonstrate",
         help="record expert (and exploratory) tuples as a demonstration table",
-        description="Run the simulator's decision-list experts with epsilon-random exploration "
+        description="Run a demonstrator (by default the simulator's decision-list experts; "
+        "--expert for a baseline or your own decision lists) with epsilon-random exploration "
         "and record (state, action, next state) tuples of every agent. Rows where a random "
         "action was drawn are marked source=exploration; decisions a signal could not act on "
         "(SUMO: yellow or minimum green) are marked blocked.",
     )
     add_common(p)
     add_simulator(p)
+    add_expert(p)
     opt(p, "--steps", positive_int, None, "simulated seconds per episode (default 16000 on "
         "the built-in grid, where a step is a second; SUMO: the scenario's run)")  # fmt: skip
     opt(p, "--episodes", positive_int, 1, "episodes")
@@ -39,22 +42,25 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from mairl.data import write_demonstrations
-    from mairl.experiments.demonstrate import record_demonstrations
+    from mairl.experiments.demonstrate import Demonstrator, record_demonstrations
 
     sim = simulator_from(args)
+    expert = Demonstrator.of(args.expert)
+    expert.describe(sim)  # a bad name or list file is refused before anything runs
     seconds = args.steps or sim.default_seconds or 16_000
     _check_table_memory(sim, seconds, args)
     demos = record_demonstrations(
         sim, seconds=seconds, episodes=args.episodes,
         epsilon=args.epsilon, exploration_seconds=args.exploration_steps, seed=args.seed,
-        progress=progress(args),
+        progress=progress(args), expert=expert,
     )  # fmt: skip
     write_demonstrations(args.out, demos)
     n_expert = int(demos.is_expert.sum())
     blocked = int(demos.blocked.sum())
+    by = "" if expert.name == "paper" else f" by {demos.extra['demonstrator']['label']}"
     print(
         f"{len(demos)} tuples ({n_expert} expert, {len(demos) - n_expert} exploration, "
-        f"{blocked} blocked) for {len(demos.agents)} agents of {sim.label()} written to "
+        f"{blocked} blocked) for {len(demos.agents)} agents of {sim.label()}{by} written to "
         f"{args.out}"
     )
     return 0

@@ -169,6 +169,8 @@ class EpsilonNoisy:
 
     Used to record demonstrations that also show what non-expert actions do.
     After each ``act``, ``last_random`` maps agent -> whether its action was drawn at random.
+    An agent the wrapped controller gives no action (left to the simulator's own program,
+    :class:`~mairl.controllers.baselines.SimulatorProgram`) gets one only when it explores.
     """
 
     def __init__(
@@ -191,6 +193,11 @@ class EpsilonNoisy:
         self.rng = make_rng(seed)
         self.last_random: dict[str, bool] = {}
 
+    @property
+    def signal_control(self) -> str:
+        """Who sets the signals: the wrapped controller's answer (``"agents"`` by default)."""
+        return getattr(self.controller, "signal_control", "agents")
+
     def reset(self, *, seed: int | None = None) -> None:
         """Reset the wrapped controller; reseed this wrapper's noise when ``seed`` is given."""
         if seed is not None:
@@ -202,14 +209,18 @@ class EpsilonNoisy:
         self, observations: Mapping[str, Any], infos: Mapping[str, Mapping[str, Any]] | None = None
     ) -> dict[str, int]:
         chosen = self.controller.act(observations, infos if infos is not None else {})
-        n = len(chosen)
+        # agents the wrapped controller leaves to the simulator (SUMO's own program) get
+        # an action only when the draw explores: the env then switches to it
+        agents = list(chosen) + [a for a in observations if a not in chosen]
+        n = len(agents)
         # Two uniforms per agent every step (explore?, which action), in one call, so that
         # the noise stream does not depend on the wrapped controller's choices.
         u = self.rng.random(2 * n)
         explore = (u[:n] < self.epsilon).tolist()
-        random_actions = uniform_actions(u[n:], actions_of(self.n_actions, chosen)).tolist()
-        self.last_random = dict(zip(chosen, explore, strict=True))
+        random_actions = uniform_actions(u[n:], actions_of(self.n_actions, agents)).tolist()
+        self.last_random = dict(zip(agents, explore, strict=True))
         return {
-            agent: r if e else int(a)
-            for (agent, a), e, r in zip(chosen.items(), explore, random_actions, strict=True)
+            agent: r if e else int(chosen[agent])
+            for agent, e, r in zip(agents, explore, random_actions, strict=True)
+            if e or agent in chosen
         }

@@ -61,6 +61,8 @@ class DecisionListSyntaxError(ValidationError):
             f"{message} at {shown}, line {line}, column {column}:\n"
             f"    {source_line}\n    {' ' * caret}^"
         )
+        self.reason = message
+        self.text = text
         self.token = token
         self.line = line
         self.column = column

@@ -75,9 +75,11 @@ class RunRecord:
     ``in_network``, ``throughput`` (vehicles that left). ``agent_waiting`` ``(T, M)``.
     ``travel_time`` / ``delay``: mean over finished trips (seconds; ``None`` if none
     finished). ``tuples`` (when recorded): ``state``, ``action``, ``next_state``
-    ``(T, M)`` int, ``counts`` ``(T, M, K)`` (``K = 0`` when agents differ in their phases),
-    ``random`` ``(T, M)`` bool (the action was an exploratory draw), ``blocked`` ``(T, M)``
-    bool (the decision could not take effect), ``episode`` and ``step`` ``(T,)``.
+    ``(T, M)`` int (an agent the controller left to the simulator's own program: the
+    green phase it showed at the end of the step), ``counts`` ``(T, M, K)`` (``K = 0``
+    when agents differ in their phases), ``random`` ``(T, M)`` bool (the action was an
+    exploratory draw), ``blocked`` ``(T, M)`` bool (the decision could not take effect),
+    ``episode`` and ``step`` ``(T,)``.
     ``trips``: the simulator's end-of-run measures (SUMO: delay, trip time, waiting time,
     undeparted vehicles, from its trip info; empty on the built-in grid), which replace
     ``travel_time`` and ``delay`` in :meth:`summary`.
@@ -172,7 +174,9 @@ def run_controller(
                 k = rec["counts"].shape[2]
                 rec["counts"][t] = [np.asarray(infos[a]["phase_counts"])[:k] for a in agents]
             rec["blocked"][t] = [bool(infos[a].get("blocked", False)) for a in agents]
-            rec["action"][t] = [int(actions[a]) for a in agents]
+            # an agent left to the simulator's own program: the green it shows after the step
+            rec["action"][t] = [int(actions.get(a, 0)) for a in agents]
+            shown = [i for i, a in enumerate(agents) if a not in actions]
             last_random = getattr(controller, "last_random", None) or {}
             rec["random"][t] = [bool(last_random.get(a, False)) for a in agents]
             rec["episode"][t], rec["step"][t] = episode, t_ep
@@ -189,6 +193,8 @@ def run_controller(
         finished += int(info0["throughput"])
         if rec is not None:
             rec["next_state"][t] = [int(next_obs[a]) for a in agents]
+            for i in shown:
+                rec["action"][t, i] = int(next_infos[agents[i]]["phase"])
         if on_frame is not None:
             on_frame(t)
         if bar is not None:

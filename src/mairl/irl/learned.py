@@ -282,7 +282,10 @@ def _feature_names(features: Mapping[str, Any] | None, agents: Sequence[str]) ->
 
 
 def _plain(value: Any) -> bool:
-    """JSON-ready scalars and lists (what a demonstration table's metadata carries)."""
+    """JSON-ready scalars, lists and string-keyed mappings of them (what a demonstration
+    table's metadata carries: the simulator, the demonstrator and its options)."""
+    if isinstance(value, dict):
+        return all(isinstance(k, str) and _plain(v) for k, v in value.items())
     return isinstance(value, (str, int, float, bool, list)) or value is None
 
 
@@ -460,6 +463,9 @@ def format_rewards(rewards: LearnedRewards) -> str:
             f"regulariser {rewards.meta.get('regularizer')}, lam {rewards.meta.get('lam')}, "
             f"eps {rewards.meta.get('eps')}, theta_max {rewards.meta.get('theta_max')}"
         )
+    shown = rewards.meta.get("demonstrations", {}).get("demonstrator")
+    if isinstance(shown, dict) and "label" in shown:  # tables of older versions say nothing
+        head += f"; learned from {shown['label']}"
     lines = [
         head,
         f"{'agent':<8}{'states':>8}{'actions':>8}{'objective':>12}{'range':>10}{'zeros':>8}"

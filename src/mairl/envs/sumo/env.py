@@ -33,8 +33,11 @@ pressure (:mod:`mairl.envs.sumo.pressure`) and ``phase_wave`` its greedy score.
 Reward: ``-agent_waiting``.
 
 ``signal_control="program"`` or ``"actuated"`` leaves the lights to SUMO (the net's
-own fixed-time program, or SUMO's actuated control built from it): actions are then
-ignored and may be ``{}``; observations and infos are still reported.
+own fixed-time program, or SUMO's actuated control built from it): actions may then be
+``{}``; observations and infos are still reported. An action given for a light under
+SUMO's control (an exploratory one, while demonstrating) is taken as an agent's would be
+(yellow, then that green for at least the minimum green), and the program then runs on
+from that green phase.
 """
 
 from __future__ import annotations
@@ -166,6 +169,7 @@ class SumoTrafficEnv(ParallelEnv):
         self._raw = observation == "raw"
         self._n_phases = [self.lights[a].n_phases for a in self.possible_agents]
         self._yellow_cache: dict[tuple[int, int, int], str] = {}
+        self._program_index: dict[tuple[str, str], list[int]] = {}
         self._build_index()
         self._resco: Any = None
         if pr.pressure == "resco":
@@ -370,15 +374,15 @@ class SumoTrafficEnv(ParallelEnv):
     def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
         if self._sim is None or not self.agents:
             raise ValidationError("step() called before reset() or after the episode ended")
-        if self.signal_control == "agents":
-            self._apply(actions)
-        sim, agents_control = self._sim, self.signal_control == "agents"
+        if self.signal_control == "agents" or actions:
+            self._apply(actions, partial=self.signal_control != "agents")
+        sim = self._sim
         exited_before = self._exited
         for _ in range(self.delta_time):
             sim.simulationStep()
             self._entered += sim.simulation.getDepartedNumber()
             self._exited += sim.simulation.getArrivedNumber()
-            if agents_control and self._switching:
+            if self._switching:
                 self._advance_yellow()
         if self.signal_control != "agents":
             self._phase_from_program()
@@ -395,10 +399,13 @@ class SumoTrafficEnv(ParallelEnv):
     def _time(self) -> float:
         return float(self._sim.simulation.getTime())
 
-    def _apply(self, actions: dict[str, Any]) -> None:
+    def _apply(self, actions: dict[str, Any], *, partial: bool = False) -> None:
+        """Take the agents' requests (``partial``: only some lights, the others left to SUMO)."""
         now = self._time()
         min_green = max(self.min_green, 1)
         for i, agent in enumerate(self.possible_agents):
+            if partial and agent not in actions:
+                continue
             if agent not in actions:
                 raise ValidationError(f"actions lack agent {agent!r}; got keys {sorted(actions)}")
             action = actions[agent]
@@ -438,9 +445,39 @@ class SumoTrafficEnv(ParallelEnv):
 
     def _set_green(self, i: int, phase: int) -> None:
         agent = self.possible_agents[i]
-        self._sim.trafficlight.setRedYellowGreenState(agent, self.lights[agent].green_states[phase])
+        if self.signal_control == "agents":
+            self._sim.trafficlight.setRedYellowGreenState(
+                agent, self.lights[agent].green_states[phase]
+            )
+        else:  # back to SUMO's program, at that green phase
+            program, index = self._program_phase(agent, phase)
+            tl = self._sim.trafficlight
+            tl.setProgram(agent, program)
+            tl.setPhase(agent, index)
+            # SUMO's actuated logic may end a green it was put into at once: hold the
+            # minimum green, as under the agents' control
+            hold = max(self.min_green, 1)
+            if tl.getNextSwitch(agent) - self._time() < hold:
+                tl.setPhaseDuration(agent, hold)
         self._phase[i] = phase
         self._green_since[i] = self._time()
+
+    def _program_phase(self, agent: str, phase: int) -> tuple[str, int]:
+        """SUMO's program of ``agent`` and the index in it of green phase ``phase``."""
+        light = self.lights[agent]
+        program = ACTUATED_PROGRAM if self.signal_control == "actuated" else light.program_id
+        key = (agent, program)
+        if key not in self._program_index:
+            logics = self._sim.trafficlight.getAllProgramLogics(agent)
+            logic = next((g for g in logics if g.programID == program), None)
+            states = [p.state for p in logic.phases] if logic is not None else []
+            missing = [s for s in light.green_states if s not in states]
+            if missing:
+                raise ValidationError(
+                    f"light {agent!r}: SUMO's program {program!r} lacks the green states {missing}"
+                )
+            self._program_index[key] = [states.index(s) for s in light.green_states]
+        return program, self._program_index[key][phase]
 
     def _phase_from_program(self) -> None:
         # Under SUMO's own control, report the green phase shown (the last one during yellow).
@@ -448,6 +485,8 @@ class SumoTrafficEnv(ParallelEnv):
             return
         now = self._time()
         for i, agent in enumerate(self.possible_agents):
+            if i in self._switching:  # an exploratory switch under way: the env holds it
+                continue
             state = self._sim.trafficlight.getRedYellowGreenState(agent)
             greens = self.lights[agent].green_states
             if state in greens:
