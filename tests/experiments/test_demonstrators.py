@@ -112,3 +112,58 @@ def test_a_custom_list_file_is_learned_from_and_named_downstream(tmp_path, capsy
         seen = rewards.expert_policy[k] >= 0
         assert seen.sum() > 0
         np.testing.assert_array_equal(rewards.expert_policy[k][seen], tables[agent][seen])
+
+
+SMALL = {"quick": True, "seeds": 2, "examples": (200, 400), "eval_seconds": 200,
+         "regularizers": ("l1",)}  # fmt: skip
+
+
+def test_reproduce_compares_the_learner_with_the_chosen_demonstrator():
+    from mairl.experiments.reproduce import ReproduceConfig, run
+
+    cfg = ReproduceConfig.preset(expert="max-pressure", **SMALL,
+                                 controllers=("expert", "learner", "max-pressure"))  # fmt: skip
+    results = run(cfg)
+    ctrl = results["fig4"]["controllers"]
+    # Figure 4's expert is the demonstrator: the same runs as the max-pressure baseline's
+    assert ctrl["expert"]["waiting_per_seed"] == ctrl["max-pressure"]["waiting_per_seed"]
+    assert ctrl["expert"]["label"] == "expert: max-pressure"
+    assert results["demonstrator"]["name"] == "max-pressure"
+    assert results["config"]["expert"] == "max-pressure"
+    assert results["findings"][0].endswith("is max-pressure.")
+    demos = results["_demos_seed0"]
+    assert demos.extra["demonstrator"] == results["demonstrator"]
+    assert (
+        results["_rewards_seed0"].meta["demonstrations"]["demonstrator"]["name"] == "max-pressure"
+    )
+    # Figure 3's match is against the policy max-pressure showed (its most frequent action)
+    policy = Demonstrator("max-pressure").policy(BuiltinGrid(), [demos])
+    s, a, _ = demos.tuples("S1", source="expert")
+    visited = np.unique(s)
+    counts = np.zeros((81, 4), int)
+    np.add.at(counts, (s, a), 1)
+    np.testing.assert_array_equal(policy["S1"][visited], counts[visited].argmax(axis=1))
+
+
+def test_reproduce_learns_from_a_list_file_and_the_report_says_so(tmp_path):
+    lists = tmp_path / "mine.txt"
+    lists.write_text(LISTS)
+    out = tmp_path / "run"
+    assert main(["reproduce", "--quick", "--expert", str(lists), "--seeds", "2", "--examples",
+                 "200,400", "--eval-steps", "200", "--no-progress",
+                 "--out", str(out)]) == 0  # fmt: skip
+    import json
+
+    results = json.loads((out / "results.json").read_text())
+    assert results["demonstrator"]["label"] == "decision lists of mine.txt"
+    assert results["fig4"]["controllers"]["expert"]["label"] == "expert: decision lists of mine.txt"
+    report = (out / "report.md").read_text()
+    assert "of decision lists of mine.txt (file" in report
+    assert read_demonstrations(out / "demonstrations_seed0.parquet").extra["demonstrator"][
+        "options"]["lists"]["S1"] == "if c1=H then 1; elif c4=H then 4; else 1"  # fmt: skip
+
+
+def test_reproduce_refuses_actuated_on_the_builtin_grid(tmp_path, capsys):
+    assert main(["reproduce", "--quick", "--expert", "actuated",
+                 "--out", str(tmp_path / "run")]) == 2  # fmt: skip
+    assert "needs SUMO" in capsys.readouterr().err

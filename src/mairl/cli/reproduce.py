@@ -7,6 +7,7 @@ import argparse
 from mairl.cli.common import (
     add_common,
     add_executor,
+    add_expert,
     add_simulator,
     executor_session,
     nonnegative_float,
@@ -33,6 +34,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     add_common(p)
     add_simulator(p)
+    add_expert(p)
     p.add_argument("--quick", action="store_true", help="small budgets (seconds, for a check)")
     p.add_argument("--program", choices=("recommended", "paper"), default="recommended",
                    help="recommended: decisions every 5 s, capped margins, phase-blind "
@@ -65,14 +67,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from mairl.evaluation.compare import format_comparison
+    from mairl.experiments.demonstrate import Demonstrator
     from mairl.experiments.reproduce import ReproduceConfig, reproduce
 
     sim = simulator_from(args)  # checks the simulator options before anything runs
+    Demonstrator.of(args.expert).describe(sim)  # and the demonstrator
     overrides = {
         "seeds": args.seeds, "examples": args.examples, "eval_seconds": args.eval_steps,
         "demo_episodes": args.demo_episodes, "train_episodes": args.train_episodes,
         "epsilon": args.epsilon, "lam": args.lam, "temperature": args.temperature,
         "act_temperature": args.act_temperature, "executor": args.executor,
+        "expert": args.expert,
     }  # fmt: skip
     if args.horizon is not None:
         overrides.update(demo_seconds=args.horizon, pretrain_seconds=args.horizon)

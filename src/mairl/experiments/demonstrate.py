@@ -89,6 +89,23 @@ class Demonstrator:
         tables = getattr(controller, "policy_tables", None)
         return tables() if tables is not None else None
 
+    def policy(self, sim: Any, demos: list[Demonstrations]) -> dict[str, np.ndarray]:
+        """:meth:`policy_tables`, or for a baseline the policy it showed in ``demos``: per
+        agent the most frequent expert action per state over all tables (``-1`` where none)."""
+        tables = self.policy_tables(sim)
+        if tables is not None:
+            return tables
+        from mairl.mdp.estimation import expert_policy
+
+        first, out = demos[0], {}
+        for agent in first.agents:
+            parts = [d.tuples(agent, source="expert") for d in demos]
+            out[agent] = expert_policy(np.concatenate([p[0] for p in parts]),
+                                       np.concatenate([p[1] for p in parts]),
+                                       n_states=first.n_states_of(agent),
+                                       n_actions=first.n_actions_of(agent))  # fmt: skip
+        return out
+
     def describe(self, sim: Any) -> dict[str, Any]:
         """JSON-ready: ``name``, a ``label`` for reports and the ``options`` it ran with."""
         options: dict[str, Any] = {}

@@ -210,6 +210,10 @@ def _fig4_findings(fig4: Mapping[str, Any], comparisons: Mapping[str, Any]) -> l
 def findings(results: Mapping[str, Any]) -> list[str]:
     """Plain-language statements computed from ``results`` (one string each)."""
     out: list[str] = []
+    shown = results.get("demonstrator") or {}
+    if shown.get("name", "paper") != "paper":  # (the paper's lists: the findings as before)
+        out.append(f"The expert, whom the learner learned from and is compared with, is "
+                   f"{shown['label']}.")  # fmt: skip
     if "fig2" in results:
         out += _fig2_findings(results["fig2"])
     if "fig3" in results:
@@ -267,16 +271,21 @@ def _method(results: Mapping[str, Any]) -> list[str]:
         "Fixed-time: the network's own program; actuated: SUMO's; max-pressure with the "
         "scenario's minimum green."
     )  # fmt: skip
+    shown = results.get("demonstrator") or {}
+    who = shown.get("label", "the decision-list experts")
+    if shown.get("options"):
+        who += f" ({', '.join(f'{k} {v}' for k, v in shown['options'].items() if k != 'lists')})"
     return [
         f"- Demonstrations: {cfg['seeds']} seeds x {cfg.get('demo_episodes', 1)} runs of "
-        f"{cfg['demo_seconds']:,} s of the decision-list experts on {where} (one decision "
+        f"{cfg['demo_seconds']:,} s of {who} on {where} (one decision "
         f"every {step} s); each agent's action is replaced by a random one with "
         f"probability {cfg['epsilon']} (those rows are `exploration`, used only for the "
         "transition model).",
         f"- IRL: {_program(cfg)} per agent, lambda {cfg['lam']}, eps {cfg['eps']}, "
         f"theta_max {cfg['theta_max']}; Figure 3 uses L1 and the first n tuples per agent; the "
         "learner's policy is the optimal policy of the learned reward under the estimated "
-        "model, compared with the decision list in every state the expert visited.",
+        "model, compared with the expert's action (its decision list, or for a baseline the "
+        "action it took most often) in every state the expert visited.",
         f"- Figure 4: {cfg['eval_seconds']:,} s on evaluation seeds "
         f"{seeds.get('evaluation', '?')}, vehicles waiting averaged over {cfg['window']}-s "
         f"windows. Learner: vector H-learning (one H-learner per signal, equal weights) on the L1 "

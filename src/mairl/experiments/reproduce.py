@@ -138,6 +138,9 @@ class ReproduceConfig:
     known_signs: bool = False
     factored: bool = False
     learner_start: str = "replay"
+    # who demonstrates: a name of mairl.experiments.demonstrate.DEMONSTRATORS or a
+    # decision-list file; Figure 4's "expert" is that demonstrator
+    expert: str = "paper"
 
     @staticmethod
     def option_names() -> tuple[str, ...]:
@@ -400,7 +403,8 @@ def _record_seed(item: tuple[int, bool], kw: dict[str, Any]) -> Any:
     from mairl.experiments.demonstrate import record_demonstrations
 
     return record_demonstrations(kw["sim"], seed=item[0], counts=item[1], seconds=kw["seconds"],
-                                 episodes=kw["episodes"], epsilon=kw["epsilon"])  # fmt: skip
+                                 episodes=kw["episodes"], epsilon=kw["epsilon"],
+                                 expert=kw["expert"])  # fmt: skip
 
 
 def _new_learner(
@@ -475,7 +479,9 @@ class _Frozen:
 def _fig4_controller(name: str, seed: int, data: Any, kw: dict[str, Any]) -> Any:
     sim = kw["sim"]
     if name == "expert-1s":
-        return kw["sim_1s"].expert()
+        return kw["expert"].controller(kw["sim_1s"])
+    if name == "expert":
+        return kw["expert"].controller(sim)
     if name not in LEARNERS:
         return sim.controller(name, seed=seed)
     if name == "learner-paper":  # the paper's learner: replayed start, learning on
@@ -546,22 +552,25 @@ def _run(
 ) -> dict[str, Any]:
     from mairl.evaluation.compare import summarize_runs
     from mairl.evaluation.rollout import LABELS, progress_bar
+    from mairl.experiments.demonstrate import Demonstrator
     from mairl.experiments.figures import fig2_section, fig3_section, fig4_comparisons
     from mairl.experiments.report import findings
     from mairl.irl import PerAgentSolveError
     from mairl.irl.learned import learn_rewards
 
     demo_seeds, eval_seeds, pre_seeds = plan.seeds
+    expert = Demonstrator.of(cfg.expert)
+    described = expert.describe(sim)  # a bad name or list file is refused before anything runs
     irl_kw: dict[str, Any] = {**cfg.irl_options(sim), "executor": runner}
     planned = cfg.learner_start == "plan"
     with timer.stage("demonstrations"):
         # raw counts only for seed 0, the table written out (a third of each table's bytes)
         demo_kw = {"sim": sim, "seconds": plan.demo_seconds, "episodes": cfg.demo_episodes,
-                   "epsilon": cfg.epsilon}  # fmt: skip
+                   "epsilon": cfg.epsilon, "expert": expert}  # fmt: skip
         items = [(s, k == 0) for k, s in enumerate(demo_seeds)]
         with progress_bar(len(items), desc="demonstrate", enabled=progress) as bar:
             demos = _map(runner, _record_seed, items, demo_kw, bar)
-    tables = sim.expert().policy_tables()
+    tables = expert.policy(sim, demos)  # a baseline's: the policy it demonstrated
     n_max = max(plan.examples)
 
     with timer.stage("fig3_irl_and_match"):
@@ -644,6 +653,9 @@ def _run(
               "expert-1s": "expert deciding every second (the paper's setting)",
               "learner-paper": "learner on the paper's program (replayed start)",
               "learner-maxent": "learner on average-reward MaxEnt rewards"}  # fmt: skip
+    if expert.name != "paper":
+        labels["expert"] = f"expert: {described['label']}"
+        labels["expert-1s"] = f"expert ({described['label']}) deciding every second"
     with timer.stage("fig4_evaluation"):
         # one task per (controller, seed); each carries only its seed's data: the learners'
         # rewards and warm-start steps (or trained state), the pre-trained learner's state
@@ -658,7 +670,8 @@ def _run(
                         "true-reward": states[k]}.get(name)  # fmt: skip
                 runs_in.append((name, seed, data))
         fig4_kw = {
-            **train_kw, "seconds": plan.eval_seconds, "learn": cfg.learn_during_evaluation,
+            **train_kw, "seconds": plan.eval_seconds, "expert": expert,
+            "learn": cfg.learn_during_evaluation,
             "act_temperature": cfg.act_temperature, "greedy_ties": cfg.greedy_ties,
             "paper_temperature": ReproduceConfig.temperature,
             "sim_1s": cfg.make_simulator(decision_interval=1) if sim.name == "builtin" else None,
@@ -692,6 +705,7 @@ def _run(
             "pretraining": pre_seeds,
         },
         "versions": versions(),
+        "demonstrator": described,
         "fig2": fig2,
         "fig3": fig3,
         "fig4": fig4,
