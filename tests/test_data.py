@@ -146,7 +146,7 @@ def test_csv_rejects_bad_rows(tmp_path, body, pattern):
 def test_rejects_missing_columns(tmp_path):
     path = tmp_path / "bad.csv"
     path.write_text("episode,step,agent,state,next_state\n0,0,S1,1,1\n")
-    with pytest.raises(ValidationError, match=r"missing column\(s\) \['action', 'source'\]"):
+    with pytest.raises(ValidationError, match=r"missing column\(s\) \['action'\]; found"):
         read_demonstrations(path)
 
 

@@ -12,6 +12,7 @@ from mairl.data.atomic import (
     write_text,
 )
 from mairl.data.demonstrations import (
+    MINIMAL_COLUMNS,
     REQUIRED_COLUMNS,
     SOURCES,
     Demonstrations,
@@ -23,6 +24,7 @@ from mairl.data.demonstrations import (
 from mairl.data.files import read_csv, read_demonstrations, write_demonstrations
 
 __all__ = [
+    "MINIMAL_COLUMNS",
     "REQUIRED_COLUMNS",
     "SOURCES",
     "Demonstrations",

@@ -5,24 +5,29 @@ Schema (one row per agent per time step; Parquet via pyarrow, CSV accepted on im
 =============  =======  ===================================================================
 column         type     meaning
 =============  =======  ===================================================================
-``episode``    int64    episode (simulation run) index, >= 0
-``step``       int64    time step within the episode, >= 0
+``episode``    int64    optional: episode (simulation run) index, >= 0; absent = 0
+``step``       int64    optional: time step within the episode, >= 0; absent = the row's
+                        place among its agent's rows of the episode (0, 1, 2, ...)
 ``agent``      string   agent name, e.g. ``S1`` (integers in a CSV are read as names)
 ``state``      int64    local state index before acting, ``0 <= state < n_states`` (of
                         the row's agent)
 ``action``     int64    0-based action taken (action ``k`` = phase ``k + 1``), ``< n_actions``
 ``next_state`` int64    local state index after the step, ``0 <= next_state < n_states``
-``source``     string   ``expert`` (the demonstrator's own choice) or ``exploration``
-                        (an exploratory action, recorded only to estimate transitions)
+``source``     string   optional: ``expert`` (the demonstrator's own choice) or
+                        ``exploration`` (an exploratory action, recorded only to estimate
+                        transitions); absent = every row ``expert``
 ``blocked``    bool     optional: the agent could not act on its choice at this decision
                         (a SUMO light in yellow or within its minimum green); absent = never
 ``count_1``..  int64    optional raw counts: vehicles each phase would serve, >= 0,
 ``count_K``             consecutive from ``count_1`` (the traffic domain writes K = 4)
 =============  =======  ===================================================================
 
-Other columns are ignored. Agents may differ in size (a SUMO light with K green phases
-has ``3^K`` states and K actions): ``n_states`` / ``n_actions`` are one number for every
-agent (default 81 / 4, the built-in grid) or a mapping agent -> number. They are stored in
+So the minimal table, e.g. a log recorded outside mairl, is ``agent, state, action,
+next_state`` in the order the decisions were taken (``docs/guide/experts.md``, "Recorded
+logs"); mairl writes every column. Other columns are ignored. Agents may differ in size
+(a SUMO light with K green phases has ``3^K`` states and K actions): ``n_states`` /
+``n_actions`` are one number for every agent (default 81 / 4, the built-in grid) or a
+mapping agent -> number. They are stored in
 the Parquet schema metadata under ``mairl.demonstrations`` (a number, or an object keyed by
 agent) and can be given when reading (a CSV has no metadata). Validation stops at the first
 problem and names the 0-based data row and the column (for CSV also the file line, the
@@ -61,6 +66,8 @@ from mairl.errors import ValidationError
 
 INT_COLUMNS = ("episode", "step", "state", "action", "next_state")
 REQUIRED_COLUMNS = ("episode", "step", "agent", "state", "action", "next_state", "source")
+# what a table must have; the other columns of REQUIRED_COLUMNS take their defaults
+MINIMAL_COLUMNS = ("agent", "state", "action", "next_state")
 SOURCES = ("expert", "exploration")
 METADATA_KEY = b"mairl.demonstrations"
 SCHEMA_VERSION = 1
@@ -584,6 +591,29 @@ def _check_against_metadata(
                 )
 
 
+def _with_defaults(table: pa.Table, line_offset: int | None) -> pa.Table:
+    """The optional columns filled in: episode 0, source ``expert``, and step the row's
+    place among its agent's rows of the episode (the rows in the order decided)."""
+    n = table.num_rows
+    if "episode" not in table.column_names:
+        table = table.append_column("episode", pa.array(np.zeros(n, np.int64)))
+    if "source" not in table.column_names:
+        table = table.append_column("source", pa.array(np.repeat("expert", n)))
+    if "step" not in table.column_names:
+        episode = int_column(table, "episode", line_offset)
+        codes, names = code_column(table, "agent", line_offset)
+        _check_range(episode, "episode", 0, None, line_offset)
+        group = episode * len(names) + codes
+        order = np.argsort(group, kind="stable")
+        sorted_group = group[order]
+        starts = np.flatnonzero(np.r_[True, sorted_group[1:] != sorted_group[:-1]])
+        place = np.arange(n) - np.repeat(starts, np.diff(np.r_[starts, n]))
+        step = np.empty(n, np.int64)
+        step[order] = place
+        table = table.append_column("step", pa.array(step))
+    return table
+
+
 def validate_table(
     table: pa.Table,
     *,
@@ -614,11 +644,15 @@ def validate_table(
         n_states = _meta_sizes(meta.get("n_states"), "n_states")
     if n_actions is None:
         n_actions = _meta_sizes(meta.get("n_actions"), "n_actions")
-    missing = [c for c in REQUIRED_COLUMNS if c not in table.column_names]
+    missing = [c for c in MINIMAL_COLUMNS if c not in table.column_names]
     if missing:
-        raise ValidationError(f"missing column(s) {missing}; found columns {table.column_names}")
+        raise ValidationError(
+            f"missing column(s) {missing}; found columns {table.column_names} (a table needs "
+            f"{list(MINIMAL_COLUMNS)}; episode, step, source and blocked are optional)"
+        )
     if table.num_rows == 0:
         raise ValidationError("the demonstration table has no rows")
+    table = _with_defaults(table, line_offset)
     ints = {name: int_column(table, name, line_offset) for name in INT_COLUMNS}
     raw_codes, raw_names = code_column(table, "agent", line_offset)
     src_codes, src_names = code_column(table, "source", line_offset)
