@@ -167,3 +167,11 @@ def test_reproduce_refuses_actuated_on_the_builtin_grid(tmp_path, capsys):
     assert main(["reproduce", "--quick", "--expert", "actuated",
                  "--out", str(tmp_path / "run")]) == 2  # fmt: skip
     assert "needs SUMO" in capsys.readouterr().err
+
+
+def test_the_config_refuses_an_unknown_demonstrator():
+    from mairl.errors import ValidationError
+    from mairl.experiments.reproduce import ReproduceConfig
+
+    with pytest.raises(ValidationError, match="expert must be one of"):
+        ReproduceConfig.preset(expert="nobody")

@@ -257,6 +257,13 @@ class ReproduceConfig:
                 f"margin_cap must be > 0 and slack_penalty >= 0; got {self.margin_cap}, "
                 f"{self.slack_penalty}"
             )
+        from mairl.experiments.demonstrate import DEMONSTRATORS
+
+        if self.expert not in DEMONSTRATORS and not Path(self.expert).is_file():
+            raise ValidationError(
+                f"expert must be one of {list(DEMONSTRATORS)} or a decision-list file; "
+                f"got {self.expert!r}"
+            )
         if not self.controllers or len(set(self.controllers)) != len(self.controllers):
             raise ValidationError(f"controllers must be distinct names; got {self.controllers}")
         return self
