@@ -56,3 +56,20 @@ def test_sumo_demonstrators_record_with_exploration(name, tmp_path, sim):
         k = demos.n_actions_of(agent)
         assert actions.min() >= 0 and actions.max() < k
         assert len(np.unique(actions)) > 1  # the program cycles through its greens
+
+
+def test_a_list_file_serves_every_sumo_light_at_its_own_phase_count(tmp_path, sim):
+    from mairl.experiments.demonstrate import Demonstrator
+
+    lists = tmp_path / "lights.txt"
+    lists.write_text("# every light\nif c1=H then 1\nelif c2>=M then 2\nelse 1\n")
+    out = tmp_path / "d.parquet"
+    assert main(["demonstrate", "--simulator", "sumo", "--scenario", "grid2x2", "--steps",
+                 "200", "--expert", str(lists), "--no-progress",
+                 "--out", str(out)]) == 0  # fmt: skip
+    demos = read_demonstrations(out)
+    tables = Demonstrator.of(str(lists)).policy_tables(sim)
+    for agent in demos.agents:
+        assert tables[agent].shape == (demos.n_states_of(agent),)
+        s, a, _ = demos.tuples(agent, source="expert")  # the list's request, blocked or not
+        np.testing.assert_array_equal(a, tables[agent][s])
