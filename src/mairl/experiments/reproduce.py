@@ -411,7 +411,7 @@ def _record_seed(item: tuple[int, bool], kw: dict[str, Any]) -> Any:
 
     return record_demonstrations(kw["sim"], seed=item[0], counts=item[1], seconds=kw["seconds"],
                                  episodes=kw["episodes"], epsilon=kw["epsilon"],
-                                 expert=kw["expert"])  # fmt: skip
+                                 expert=kw.get("expert"))  # fmt: skip
 
 
 def _new_learner(
