@@ -107,6 +107,13 @@ def test_a_custom_list_file_is_learned_from_and_named_downstream(tmp_path, capsy
     assert "learned from decision lists of mine.txt" in capsys.readouterr().out
     rewards = load_rewards(rewards_file)
     assert rewards.meta["demonstrations"]["demonstrator"] == meta
+    learner_file = tmp_path / "l.npz"
+    assert main(["train", "--rewards", str(rewards_file), "--steps", "60", "--no-progress",
+                 "--out", str(learner_file)]) == 0  # fmt: skip
+    assert "rewards learned from decision lists of mine.txt" in capsys.readouterr().out
+    from mairl.rl import load_learner
+
+    assert load_learner(learner_file)[2]["summary"]["demonstrator"] == meta
     # the learned expert policy is the file's list on every state the expert visited
     for k, agent in enumerate(rewards.agents):
         seen = rewards.expert_policy[k] >= 0

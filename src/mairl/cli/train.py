@@ -75,6 +75,8 @@ def run(args: argparse.Namespace) -> int:
         f"trained {summary['algorithm']} ({summary['reward']} reward) on {sim.label()} for "
         f"{summary['episodes']} x {summary['seconds']} s: mean vehicles waiting "
         f"{summary['waiting_mean']:.2f} (last 20%: {summary['waiting_last']:.2f})"
-    )
+        + (f"; rewards learned from {summary['demonstrator']['label']}"
+           if isinstance(summary.get("demonstrator"), dict) else "")
+    )  # fmt: skip
     print(f"learner written to {path}")
     return 0

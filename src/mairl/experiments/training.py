@@ -185,6 +185,10 @@ def train_learner(
     seconds = sim.default_seconds if seconds is None else seconds
     if seconds is None or episodes < 1:
         raise ValidationError(f"give seconds >= 1 and episodes >= 1; got {seconds}, {episodes}")
+    if rewards is not None and not hasattr(rewards, "meta"):  # a file: read it once
+        from mairl.irl.learned import load_rewards
+
+        rewards = load_rewards(rewards)
     learner = build_learner(
         agents=sim.agents, rewards=rewards, n_states=sim.n_states(), n_actions=sim.n_actions(),
         selection=selection, temperature=temperature, epsilon=epsilon,
@@ -212,4 +216,7 @@ def train_learner(
         "delay_last_run": records[-1].summary()["delay"],
         "gain": learner.gain.tolist(),
     }
+    shown = None if rewards is None else rewards.meta.get("demonstrations", {}).get("demonstrator")
+    if shown is not None:  # whom the rewards were learned from, for every later file
+        summary["demonstrator"] = shown
     return learner, summary
