@@ -33,11 +33,11 @@ from mairl.comparison.demos import trajectories  # noqa: E402
 from mairl.comparison.mdps import gridworld  # noqa: E402
 from mairl.comparison.runner import write_json  # noqa: E402
 from mairl.errors import SolverError  # noqa: E402
-from mairl.irl import solve, solve_maxent  # noqa: E402
+from mairl.irl import solve, solve_from_tuples, solve_maxent  # noqa: E402
 from mairl.mdp import estimate_transitions, expert_policy, gain_of, policy_iteration  # noqa: E402
 
 RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
-METHODS = ("avg_lp", "avg_lp_free", "maxent_disc", "avg_maxent", "bc")
+METHODS = ("avg_lp", "avg_lp_free", "avg_lp_cv", "maxent_disc", "avg_maxent", "bc")
 WITHIN = 0.05
 
 
@@ -82,6 +82,8 @@ def learn(method: str, run: dict) -> tuple[np.ndarray | None, np.ndarray | None,
     elif method == "avg_lp_free":  # the family's free-margin member: no sign constraint
         pi = expert_policy(s, a, n_states=n, n_actions=4)
         reward = solve(P, pi, slack_penalty=0.0, lam=0.1).theta
+    elif method == "avg_lp_cv":  # settings chosen by cross-validation (solve_from_tuples)
+        reward = solve_from_tuples(s, a, s2, n_states=n, n_actions=4)[0].theta
     elif method == "maxent_disc":
         reward = maxent_irl(P, s, a, gamma=0.95, l2=1e-3).reward
     elif method == "avg_maxent":  # solve_maxent's defaults
