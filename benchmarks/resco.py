@@ -5,6 +5,8 @@ Run from the repository root::
     PYTHONPATH=src python benchmarks/resco.py                 # 4 networks x 5 seeds
     PYTHONPATH=src python benchmarks/resco.py --quick         # 10 simulated minutes, 2 seeds
     PYTHONPATH=src python benchmarks/resco.py --networks cologne8 --controllers max-pressure
+    SUMO_HOME=/path/to/sumo-1.9.2 PYTHONPATH=src python benchmarks/resco.py --backend traci \
+        --out benchmarks/results/resco_sumo1.9.json   # another SUMO binary, through TraCI
 
 Every (network, controller, seed) is one task on the process executor; each task runs one
 simulated hour (RESCO's window) and scores it with RESCO's rule (``resco_delay``) and the
@@ -12,8 +14,10 @@ package's (``delay``, every vehicle due counted). Controllers: ``fixed-time`` (t
 own program), ``actuated`` (SUMO's), ``max-pressure`` (the package's controller on the
 env's RESCO pressure), ``greedy`` (RESCO's greedy baseline: the same rule on the env's
 ``phase_wave``), ``expert`` (the scenario's decision lists). Prints a Markdown table and
-writes ``benchmarks/results/resco.json`` atomically, with the machine load before and after
-(the cores are shared: timings are noisy, medians are quoted).
+writes ``benchmarks/results/resco.json`` atomically, with the SUMO version and the machine
+load before and after (the cores are shared: timings are noisy, medians are quoted).
+``--backend traci`` runs the ``sumo`` binary of ``$SUMO_HOME`` in a child process (RESCO
+used SUMO 1.9; the installed libsumo is whatever the wheel is).
 """
 
 from __future__ import annotations
@@ -59,7 +63,7 @@ class Greedy:
         return self.rule.act(observations, waves)
 
 
-def run_one(task: tuple[str, str, int, int | None]) -> dict:
+def run_one(task: tuple[str, str, int, int | None, str]) -> dict:
     """One controller on one network for one seed under RESCO's protocol: the episode's
     trip measures (``env.trip_measures()``: the package's and RESCO's delay) and its
     seconds. (The benchmark's only use of the pipeline: the simulator's controllers and
@@ -69,8 +73,8 @@ def run_one(task: tuple[str, str, int, int | None]) -> dict:
     from mairl.evaluation.rollout import run_controller
     from mairl.simulators import SumoScenario
 
-    network, name, seed, seconds = task
-    sim = SumoScenario(network)
+    network, name, seed, seconds, backend = task
+    sim = SumoScenario(network, {"backend": backend})
     controller = Greedy() if name == "greedy" else sim.controller(name, seed=seed)
     env = sim.env_for(controller, seed=seed, seconds=seconds)
     t0, c0 = time.perf_counter(), time.process_time()
@@ -78,8 +82,8 @@ def run_one(task: tuple[str, str, int, int | None]) -> dict:
         run_controller(env, controller, steps=env.horizon // env.delta_time, seed=seed)
     finally:
         env.close()
-    # CPU seconds of the run (libsumo simulates in this process): steadier than the wall
-    # clock on a shared machine.
+    # CPU seconds of the run (libsumo simulates in this process; through TraCI the child
+    # process's are not counted): steadier than the wall clock on a shared machine.
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     try:
         out = env.trip_measures()
@@ -105,6 +109,7 @@ def summarise(runs: list[dict]) -> dict:
                 cell[key] = bootstrap_ci([r[key] for r in rs])
             cell["seeds"] = [r["seed"] for r in rs]
             cell["per_seed_resco_delay"] = [r["resco_delay"] for r in rs]
+            cell["median_resco_delay"] = float(np.median(cell["per_seed_resco_delay"]))
             cell["median_seconds"] = float(np.median([r["seconds"] for r in rs]))
             cell["median_cpu_seconds"] = float(np.median([r["cpu_seconds"] for r in rs]))
             figure = RESCO_FIGURES.get(network, {}).get(name)
@@ -118,9 +123,9 @@ def summarise(runs: list[dict]) -> dict:
 def format_table(table: dict, seeds: int) -> str:
     head = (
         f"| network | controller | delay, RESCO's rule (s), mean [95% bootstrap], {seeds} seeds"
-        " | RESCO's figure | vs RESCO | delay, every vehicle due (s) | median CPU s/run |"
+        " | median | RESCO's figure | vs RESCO | delay, every vehicle due (s) | median CPU s/run |"
     )
-    lines = [head, "|---|---|---:|---:|---:|---:|---:|"]
+    lines = [head, "|---|---|---:|---:|---:|---:|---:|---:|"]
     for network, row in table.items():
         for name in CONTROLLERS:
             if name not in row:
@@ -131,7 +136,8 @@ def format_table(table: dict, seeds: int) -> str:
             fig = "-" if c["resco_figure"] is None else f"{c['resco_figure']:.1f}"
             vs = "-" if c["vs_resco_pct"] is None else f"{c['vs_resco_pct']:+.0f} %"
             lines.append(
-                f"| {network} | {name} | {m:.1f} [{lo:.1f}, {hi:.1f}] | {fig} | {vs} | "
+                f"| {network} | {name} | {m:.1f} [{lo:.1f}, {hi:.1f}] | "
+                f"{c['median_resco_delay']:.1f} | {fig} | {vs} | "
                 f"{d[0]:.1f} [{d[1]:.1f}, {d[2]:.1f}] | {c['median_cpu_seconds']:.0f} |"
             )
     return "\n".join(lines)
@@ -152,8 +158,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", type=int, default=5, help="seeds 1..N")
     parser.add_argument("--jobs", type=int, default=2, help="worker processes")
     parser.add_argument("--quick", action="store_true", help="600 simulated s, 2 seeds")
+    parser.add_argument("--backend", default="libsumo", choices=("libsumo", "traci"))
     parser.add_argument("--out", default=str(Path(__file__).parent / "results" / "resco.json"))
     opts = parser.parse_args(argv)
+    from mairl.envs.sumo.backend import sumo_version
     from mairl.parallel import get_executor
 
     networks = opts.networks.split(",")
@@ -165,11 +173,12 @@ def main(argv: list[str] | None = None) -> int:
     horizon = 600 if opts.quick else None
     # One task per (network, controller, seed), costliest networks first, one per chunk so
     # that the two workers share the long runs.
-    tasks = [(n, c, s, horizon) for n in networks for c in names for s in seeds]
+    tasks = [(n, c, s, horizon, opts.backend) for n in networks for c in names for s in seeds]
+    version = sumo_version()
     load_before = os.getloadavg()
     t0 = time.perf_counter()
     with get_executor("process", n_jobs=opts.jobs, chunks_per_job=len(tasks)) as ex:
-        runs = ex.map(run_one, tasks, names=[f"{n}/{c}/{s}" for n, c, s, _ in tasks])
+        runs = ex.map(run_one, tasks, names=[f"{n}/{c}/{s}" for n, c, s, _, _ in tasks])
     seconds = time.perf_counter() - t0
     load_after = os.getloadavg()
     table = summarise(runs)
@@ -177,13 +186,16 @@ def main(argv: list[str] | None = None) -> int:
     print(text)
     cpu = sum(r["cpu_seconds"] for r in runs)
     print(
-        f"\n{len(tasks)} runs in {seconds:.0f} s on {opts.jobs} workers ({cpu:.0f} CPU s in the"
-        f" runs); load average (1, 5, 15 min) before {load_before}, after {load_after}"
+        f"\n{len(tasks)} runs of SUMO {version} ({opts.backend}) in {seconds:.0f} s on {opts.jobs}"
+        f" workers ({cpu:.0f} CPU s in the runs); load average (1, 5, 15 min) before"
+        f" {load_before}, after {load_after}"
     )
     write_atomically(
         Path(opts.out),
         {
             "protocol": "resco",
+            "sumo_version": version,
+            "backend": opts.backend,
             "quick": opts.quick,
             "seeds": seeds,
             "jobs": opts.jobs,

@@ -279,3 +279,98 @@ def test_the_simulator_steps_at_the_protocol_s_interval():
     assert SumoScenario("arterial4x4").step_seconds == 5
     assert SumoScenario("cologne8", {"protocol": "mairl"}).step_seconds == 5
     assert SumoScenario("cologne8", {"delta_time": 20}).step_seconds == 20
+
+
+def test_green_order_follows_the_program_clock():
+    """A 56-s program Gr (20 s), yr (3), rG (30), ry (3): a window that starts inside rG
+    meets rG first; one that starts in the yellow after it meets Gr first."""
+    from mairl.envs.sumo.network import TrafficLight
+
+    program = (("Gr", 20.0), ("yr", 3.0), ("rG", 30.0), ("ry", 3.0))
+    light = TrafficLight(
+        id="x",
+        program_id="0",
+        green_states=("Gr", "rG"),
+        links=(("a_0", "b_0"), ("c_0", "d_0")),
+        phase_in_lanes=(("a_0",), ("c_0",)),
+        phase_links=((("a_0", "b_0"),), (("c_0", "d_0"),)),
+        program=program,
+    )
+    assert light.green_order(0) == (0, 1)
+    assert light.green_order(22.5) == (1, 0)  # in yr: rG is next
+    assert light.green_order(25) == (1, 0)
+    assert light.green_order(54) == (0, 1)
+    assert light.green_order(56 * 100 + 25) == (1, 0)  # the program runs on the clock
+    # SUMO delays a program by its offset: at t = 5 an offset-10 program is 51 s in (rG).
+    shifted = TrafficLight(**{**light.__dict__, "offset": 10.0})
+    assert shifted.green_order(5) == (1, 0)
+
+
+def test_ties_follow_resco_s_phase_order_on_ingolstadt21():
+    """RESCO's window starts 55 s into light 243641585's 85-s cycle (in the yellow before
+    its third green), so RESCO's first action is that green: RESCO's table maps action 0
+    of this light to its movement pair 2 (the southern approach), actions 1, 2 to the
+    east-west through and the western left (valid_acts {2: 0, 4: 1, 7: 2})."""
+    from mairl.envs.sumo.network import read_network
+    from mairl.envs.sumo.pressure import build_resco_pressure
+
+    net = read_network(resco("ingolstadt21").net_file)
+    light = net.lights["243641585"]
+    assert light.green_order(57600.0) == (2, 0, 1)
+    rp = build_resco_pressure(net, ["243641585"], begin=57600.0)
+    np.testing.assert_allclose(rp.ties / TIE_STEP, [1, 2, 0])
+    in_lanes = [{rp.lanes[j] for j in rp.wave[k].indices} for k in range(3)]
+    assert in_lanes[2] == {"23166741#5_2"}  # the southern approach's left turn
+    assert build_resco_pressure(net, ["243641585"]).ties.tolist() == [0, TIE_STEP, 2 * TIE_STEP]
+
+
+# RESCO's cologne8 table (resco_benchmark/config/signal_config.py, "downstream"): the
+# lights whose queues each light's max-pressure subtracts.
+COLOGNE8_CLUSTER = "cluster_1098574052_1098574061_247379905"
+COLOGNE8_DOWNSTREAM = {
+    "32319828": {"252017285"},
+    "252017285": {COLOGNE8_CLUSTER, "62426694", "32319828"},
+    COLOGNE8_CLUSTER: {"252017285"},
+    "62426694": {"280120513", "252017285"},
+    "280120513": {"26110729", "256201389", "62426694"},
+    "256201389": {"280120513"},
+    "26110729": {"280120513", "247379907"},
+    "247379907": {"26110729"},
+}
+
+
+def _downstream_lights(rp):
+    out_part = rp.pressure.multiply(rp.pressure < 0).tocsr()
+    found, row = {}, 0
+    for agent, pairs in rp.pairs.items():
+        rows = range(row, row + len(pairs))
+        found[agent] = {rp.owner[rp.lanes[j]] for r in rows for j in out_part[r].indices}
+        row += len(pairs)
+    return found
+
+
+def test_cologne8_downstream_lights_are_resco_s():
+    """Under the protocol each light subtracts the queues of exactly the lights RESCO's
+    table names; the road between 247379907 and the cluster, which the table leaves out,
+    would otherwise link them both ways."""
+    from mairl.envs.sumo.network import read_network
+    from mairl.envs.sumo.pressure import build_resco_pressure
+
+    net = read_network(resco("cologne8").net_file)
+    agents = sorted(net.lights)
+    protocol = get_protocol("resco", network="cologne8")
+    rp = build_resco_pressure(net, agents, begin=25200.0, unlinked=protocol.unlinked)
+    assert _downstream_lights(rp) == COLOGNE8_DOWNSTREAM
+    derived = _downstream_lights(build_resco_pressure(net, agents))
+    assert derived["247379907"] == {"26110729", COLOGNE8_CLUSTER}
+    assert derived[COLOGNE8_CLUSTER] == {"252017285", "247379907"}
+    # RESCO's movement pairs of 247379907 for its actions 0-2 (valid_acts {4: 0, 5: 1,
+    # 0: 2}: pairs W-W + E-E, W-S + E-N, S-S + N-N) and their lanes.
+    resco_lanes = [
+        {"186623965#15_0", "186623965#15_1", "-186623965#18_0", "-186623965#18_1"},
+        {"186623965#15_1", "-186623965#18_1"},
+        {"22917421#3_0", "-22917421#14_0"},
+    ]
+    assert agents[0] == "247379907"  # its phases are the first rows
+    for k, lanes in enumerate(resco_lanes):
+        assert {rp.lanes[j] for j in rp.wave[k].indices} == lanes

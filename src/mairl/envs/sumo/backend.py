@@ -78,6 +78,18 @@ def sumo_tool(name: str) -> str:
     return exe
 
 
+def sumo_version() -> str:
+    """The version of the ``sumo`` binary :func:`start` runs (``"1.28.0"``; ``"unknown"``
+    if its ``--version`` text has none), for results to say which simulator made them."""
+    import re
+
+    out = subprocess.run(
+        [sumo_tool("sumo"), "--version"], capture_output=True, text=True, check=False
+    ).stdout
+    found = re.search(r"sumo(?: Version)? v?(\d+\.\d+\.\d+)", out)
+    return found.group(1) if found else "unknown"
+
+
 def import_backend(name: str) -> ModuleType:
     """Import ``libsumo`` or ``traci`` (after locating SUMO_HOME), with an install hint."""
     if name not in BACKENDS:

@@ -171,7 +171,9 @@ class SumoTrafficEnv(ParallelEnv):
         if pr.pressure == "resco":
             from mairl.envs.sumo.pressure import QueueTracker, build_resco_pressure
 
-            self._resco = build_resco_pressure(self.network, self.possible_agents)
+            self._resco = build_resco_pressure(
+                self.network, self.possible_agents, begin=self.begin, unlinked=pr.unlinked
+            )
             self._queues = QueueTracker(
                 self._resco.lanes,
                 self._resco.owner,

@@ -30,7 +30,8 @@ class TrafficLight:
     ``phase_in_lanes[k]`` / ``phase_links[k]``: the incoming lanes / distinct
     (in, out) lane pairs that green phase ``k`` lets go. ``link_dirs``: SUMO's turn code of
     every link (``s`` straight, ``l``/``L`` left, ``r``/``R`` right, ``t`` U-turn; ``None``
-    for unused indices).
+    for unused indices). ``program``: every phase of the program as (state, duration in s),
+    ``offset``: the program's offset (s).
     """
 
     id: str
@@ -40,6 +41,8 @@ class TrafficLight:
     phase_in_lanes: tuple[tuple[str, ...], ...]
     phase_links: tuple[tuple[tuple[str, str], ...], ...]
     link_dirs: tuple[str | None, ...] = ()
+    program: tuple[tuple[str, float], ...] = ()
+    offset: float = 0.0
 
     @property
     def n_phases(self) -> int:
@@ -52,6 +55,26 @@ class TrafficLight:
     @property
     def out_lanes(self) -> tuple[str, ...]:
         return tuple(sorted({link[1] for link in self.links if link is not None}))
+
+    def green_order(self, time: float) -> tuple[int, ...]:
+        """The green phases (indices into ``green_states``) in the order the program first
+        shows them from absolute time ``time`` on. SUMO runs a static program on the clock:
+        at time ``t`` it is ``(t - offset) mod cycle`` seconds into its cycle, so a window
+        that starts mid-cycle meets the greens rotated. Phases the program never shows
+        come last, in program order."""
+        durations = [d for _, d in self.program]
+        cycle = sum(durations)
+        order: list[int] = []
+        if cycle > 0:
+            into, start = (time - self.offset) % cycle, 0
+            while into >= durations[start]:
+                into -= durations[start]
+                start += 1
+            for i in range(len(self.program)):
+                state = self.program[(start + i) % len(self.program)][0]
+                if state in self.green_states and self.green_states.index(state) not in order:
+                    order.append(self.green_states.index(state))
+        return tuple(order + [k for k in range(self.n_phases) if k not in order])
 
     def yellow_state(self, current: int, target: int) -> str:
         """The transition state from green phase ``current`` to ``target``: links green now
@@ -133,7 +156,8 @@ def _light_from_logic(
     logic: ET.Element, links: dict[int, tuple[tuple[str, str], str]], path: Path
 ) -> TrafficLight | None:
     tl_id = logic.get("id", "")
-    states = [p.get("state", "") for p in logic.iter("phase")]
+    phases = list(logic.iter("phase"))
+    states = [p.get("state", "") for p in phases]
     if not states:
         raise ValidationError(f"traffic light {tl_id!r} in {str(path)!r} has no phases")
     greens: list[str] = []
@@ -158,6 +182,8 @@ def _light_from_logic(
         phase_in_lanes=tuple(phase_in),
         phase_links=tuple(phase_links),
         link_dirs=link_dirs,
+        program=tuple((p.get("state", ""), float(p.get("duration", "0"))) for p in phases),
+        offset=float(logic.get("offset", "0")),
     )
 
 

@@ -23,14 +23,20 @@ On RESCO's grid4x4 and arterial4x4 this reproduces RESCO's own phase pairs exact
 
 RESCO's controller takes the first phase on ties (a plain argmax), where the package's
 max-pressure keeps the current green; with integer queue counts ties are common, and the
-two rules give very different traffic. The scores therefore carry ``-TIE_STEP * k`` for
-phase ``k``: smaller than any difference of counts, it makes every argmax pick RESCO's
-phase.
+two rules give very different traffic. RESCO's first phase is the first green its probe
+of the program meets from the window's start (program order, rotated when the window
+starts mid-cycle: :meth:`TrafficLight.green_order`). The scores therefore carry
+``-TIE_STEP * r`` for the phase of rank ``r`` in that order: smaller than any difference
+of counts, it makes every argmax pick RESCO's phase.
+
+Where RESCO's hand-made tables list no downstream light for a road the network says feeds
+one, the protocol names the pair in ``unlinked`` (:mod:`mairl.envs.sumo.protocols`), and
+that movement's downstream queue is not subtracted.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -45,7 +51,7 @@ UTURN = frozenset("tT")
 PRIORITY_GREEN = "G"
 # Stop following a road after this many edges without meeting a controlled light.
 MAX_HOPS = 16
-# Per phase index, subtracted from the (integer) scores: ties go to the first phase.
+# Per rank in RESCO's phase order, subtracted from the (integer) scores: ties go to its first.
 TIE_STEP = 1e-6
 
 
@@ -66,10 +72,15 @@ def _edge(lane: str) -> str:
 
 
 def downstream_lanes(
-    network: Network, edge: str, watched: Mapping[str, str], own: str
+    network: Network,
+    edge: str,
+    watched: Mapping[str, str],
+    own: str,
+    unlinked: Collection[tuple[str, str]] = (),
 ) -> tuple[str, ...]:
     """The lanes of the first edge along the road from ``edge`` that an agent light other
-    than ``own`` watches (``watched``: lane -> light); ``()`` if the road branches first."""
+    than ``own`` watches (``watched``: lane -> light); ``()`` if the road branches first
+    or if ``(own, that light)`` is in ``unlinked``."""
     seen = set()
     for _ in range(MAX_HOPS):
         if edge in seen:
@@ -77,7 +88,7 @@ def downstream_lanes(
         seen.add(edge)
         lanes = [lane for lane in network.edge_lanes.get(edge, ()) if watched.get(lane, own) != own]
         if lanes:
-            return tuple(lanes)
+            return () if (own, watched[lanes[0]]) in unlinked else tuple(lanes)
         nxt = [(e, turn) for e, turn in network.successors.get(edge, ()) if turn not in UTURN]
         straight = [e for e, turn in nxt if turn == "s"]
         if len(nxt) == 1:
@@ -90,9 +101,13 @@ def downstream_lanes(
 
 
 def light_movements(
-    light: TrafficLight, network: Network, watched: Mapping[str, str]
+    light: TrafficLight,
+    network: Network,
+    watched: Mapping[str, str],
+    unlinked: Collection[tuple[str, str]] = (),
 ) -> dict[tuple[str, str], Movement]:
-    """The movements of ``light`` keyed by (incoming edge, outgoing edge)."""
+    """The movements of ``light`` keyed by (incoming edge, outgoing edge); no downstream
+    lanes towards the lights ``unlinked`` pairs it with (see :func:`downstream_lanes`)."""
     lanes: dict[tuple[str, str], list[str]] = {}
     turns: dict[tuple[str, str], str] = {}
     for link, turn in zip(light.links, light.link_dirs, strict=False):
@@ -108,7 +123,7 @@ def light_movements(
             key[1],
             turns[key],
             tuple(sorted(in_lanes)),
-            downstream_lanes(network, key[1], watched, light.id),
+            downstream_lanes(network, key[1], watched, light.id, unlinked),
         )
         for key, in_lanes in lanes.items()
     }
@@ -146,7 +161,7 @@ class RescoPressure:
     then phase order: ``pressure @ queue`` gives RESCO's max-pressure, ``wave @ near`` its
     greedy score (queued plus approaching vehicles of the pair, no downstream term).
     ``lanes``: the column order (every agent's incoming lanes); ``owner``: lane -> light;
-    ``ties``: (rows,) ``TIE_STEP * k`` to subtract from both (see the module doc)."""
+    ``ties``: (rows,) ``TIE_STEP * rank`` to subtract from both (see the module doc)."""
 
     lanes: tuple[str, ...]
     owner: dict[str, str]
@@ -156,8 +171,17 @@ class RescoPressure:
     ties: np.ndarray
 
 
-def build_resco_pressure(network: Network, agents: Sequence[str]) -> RescoPressure:
-    """:class:`RescoPressure` for the ``agents`` lights of ``network``."""
+def build_resco_pressure(
+    network: Network,
+    agents: Sequence[str],
+    *,
+    begin: float = 0.0,
+    unlinked: Collection[tuple[str, str]] = (),
+) -> RescoPressure:
+    """:class:`RescoPressure` for the ``agents`` lights of ``network`` in a window that
+    starts at absolute time ``begin`` (ties go to the green RESCO's probe of the program
+    meets first from then on: :meth:`TrafficLight.green_order`); ``unlinked``: (light,
+    downstream light) pairs whose downstream queue is not subtracted."""
     owner: dict[str, str] = {}
     for agent in agents:
         for lane in network.lights[agent].in_lanes:
@@ -169,7 +193,7 @@ def build_resco_pressure(network: Network, agents: Sequence[str]) -> RescoPressu
     row = 0
     for agent in agents:
         light = network.lights[agent]
-        movements = light_movements(light, network, owner)
+        movements = light_movements(light, network, owner, unlinked)
         pairs[agent] = phase_movements(light, movements)
         for keys in pairs[agent]:
             for key in keys:
@@ -183,7 +207,12 @@ def build_resco_pressure(network: Network, agents: Sequence[str]) -> RescoPressu
                 wcols += ins
             row += 1
     shape = (row, len(lanes))
-    ties = np.concatenate([np.arange(len(pairs[a])) for a in agents]) * TIE_STEP
+    ranks = []
+    for agent in agents:
+        rank = np.empty(len(pairs[agent]))
+        rank[list(network.lights[agent].green_order(begin))] = np.arange(len(pairs[agent]))
+        ranks.append(rank)
+    ties = np.concatenate(ranks) * TIE_STEP
     return RescoPressure(
         lanes=lanes,
         owner=owner,

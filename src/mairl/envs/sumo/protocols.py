@@ -33,7 +33,9 @@ class Protocol:
     ``"resco"``; ``detection_m``: RESCO's detection range; ``hold_without_yellow``: a switch
     that needs no yellow still waits ``yellow_time`` s before the new green (RESCO changes
     phase only after its yellow slot); ``resco_scoring``: the measures add ``resco_delay``;
-    ``begin`` / ``end``: the simulated window (absolute seconds; None: the scenario's).
+    ``begin`` / ``end``: the simulated window (absolute seconds; None: the scenario's);
+    ``unlinked``: (light, downstream light) pairs whose downstream queue the RESCO pressure
+    does not subtract (links RESCO's tables leave out).
     """
 
     name: str
@@ -47,6 +49,7 @@ class Protocol:
     resco_scoring: bool = False
     begin: float | None = None
     end: float | None = None
+    unlinked: frozenset[tuple[str, str]] = frozenset()
 
     def __post_init__(self) -> None:
         if self.pressure not in PRESSURES:
@@ -69,6 +72,32 @@ RESCO_WINDOWS = {
     "cologne3": (25200.0, 28800.0),
     "cologne8": (25200.0, 28800.0),
 }
+# Downstream links the network has (a road from one light straight to another) and RESCO's
+# per-network tables (resco_benchmark/config/signal_config.py, "downstream") do not list:
+# RESCO's max-pressure subtracts no queue there. (light, downstream light) pairs.
+_COLOGNE_CLUSTER = "cluster_1098574052_1098574061_247379905"
+_INGOLSTADT_BIG = (
+    "cluster_306484187_cluster_1200363791_1200363826_1200363834_1200363898_1200363927_"
+    "1200363938_1200363947_1200364074_1200364103_1507566554_1507566556_255882157_306484190"
+)
+_INGOLSTADT_C1863 = "cluster_1863241547_1863241548_1976170214"
+RESCO_UNLINKED = {
+    "cologne8": (("247379907", _COLOGNE_CLUSTER), (_COLOGNE_CLUSTER, "247379907")),
+    "ingolstadt21": (
+        ("gneJ207", _INGOLSTADT_BIG),
+        ("gneJ255", "30503246"),
+        ("30503246", "gneJ255"),
+        ("89173808", "89173763"),
+        ("89173763", "89173808"),
+        (_INGOLSTADT_C1863, "gneJ257"),
+        ("1863241632", "gneJ208"),
+        ("gneJ208", "1863241632"),
+        ("243749571", "243641585"),
+        ("243641585", "243749571"),
+        ("243641585", _INGOLSTADT_C1863),
+        ("30624898", "243641585"),
+    ),
+}
 # RESCO runs SUMO with teleporting off (and a random seed per run, which the env's seeded
 # --seed replaces so that runs repeat).
 RESCO_SUMO_OPTIONS = ("--time-to-teleport", "-1")
@@ -90,6 +119,7 @@ def resco_protocol(network: str | None = None) -> Protocol:
         resco_scoring=True,
         begin=begin,
         end=end,
+        unlinked=frozenset(RESCO_UNLINKED.get(network or "", ())),
     )
 
 
