@@ -77,3 +77,30 @@ def test_the_warning_stays_for_a_shared_arrow():
         "bk.import_backend('libsumo')"
     ).stdout
     assert patched == bare
+
+
+@pytest.mark.parametrize(
+    "banner, version, undeparted",
+    [
+        ("Eclipse SUMO sumo Version 1.9.2\n Build features: Linux", "1.9.2", False),
+        ("Eclipse SUMO sumo 1.28.0\n Build features: Linux", "1.28.0", True),
+        ("something else\n", "unknown", True),
+    ],
+)
+def test_sumo_version_from_the_binary_s_banner(tmp_path, monkeypatch, banner, version, undeparted):
+    """Both banners SUMO has printed (``Version 1.9.2`` in 1.9, ``sumo 1.28.0`` now); only
+    SUMO 1.9 gets no ``--tripinfo-output.write-undeparted``."""
+    from mairl.envs.sumo import backend as bk
+
+    fake = tmp_path / "sumo"
+    fake.write_text(f"#!/bin/sh\nprintf '{banner}'\n")
+    fake.chmod(0o755)
+    monkeypatch.setattr(bk, "sumo_tool", lambda name: str(fake))
+    assert bk.sumo_version() == version
+    assert bk.writes_undeparted() is undeparted
+
+
+def test_sumo_version_of_the_installed_sumo():
+    from mairl.envs.sumo.backend import sumo_version
+
+    assert [int(x) >= 0 for x in sumo_version().split(".")] == [True] * 3

@@ -15,9 +15,11 @@ such a private copy is present, and leaves it on for a libsumo linked to a share
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 import itertools
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -81,13 +83,24 @@ def sumo_tool(name: str) -> str:
 def sumo_version() -> str:
     """The version of the ``sumo`` binary :func:`start` runs (``"1.28.0"``; ``"unknown"``
     if its ``--version`` text has none), for results to say which simulator made them."""
-    import re
+    return _binary_version(sumo_tool("sumo"))
 
-    out = subprocess.run(
-        [sumo_tool("sumo"), "--version"], capture_output=True, text=True, check=False
-    ).stdout
-    found = re.search(r"sumo(?: Version)? v?(\d+\.\d+\.\d+)", out)
+
+@functools.lru_cache(maxsize=8)
+def _binary_version(binary: str) -> str:
+    out = subprocess.run([binary, "--version"], capture_output=True, text=True, check=False)
+    found = re.search(r"sumo(?: Version)? v?(\d+\.\d+\.\d+)", out.stdout)
     return found.group(1) if found else "unknown"
+
+
+def writes_undeparted() -> bool:
+    """Whether the ``sumo`` binary takes ``--tripinfo-output.write-undeparted`` as its own
+    option: SUMO 1.9 (RESCO's) lists it but refuses it next to ``write-unfinished``, as a
+    second value of that option, and so writes no rows for vehicles that never got in."""
+    version = sumo_version()
+    if version == "unknown":
+        return True
+    return tuple(int(x) for x in version.split(".")) >= (1, 10, 0)
 
 
 def import_backend(name: str) -> ModuleType:

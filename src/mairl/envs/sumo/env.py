@@ -266,7 +266,8 @@ class SumoTrafficEnv(ParallelEnv):
         if self.tripinfo_file is not None:
             args += ["--tripinfo-output", str(self.tripinfo_file)]
             args += ["--tripinfo-output.write-unfinished", "true"]
-            args += ["--tripinfo-output.write-undeparted", "true"]
+            if bk.writes_undeparted():
+                args += ["--tripinfo-output.write-undeparted", "true"]
         return args + self.sumo_options
 
     def _write_actuated(self) -> str:

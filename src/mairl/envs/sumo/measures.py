@@ -6,7 +6,9 @@ desired speed (SUMO's own measure), ``departDelay`` the time spent waiting to be
 inserted. The env runs SUMO with ``--tripinfo-output.write-unfinished`` and
 ``--tripinfo-output.write-undeparted``, so vehicles still driving at the end, and
 vehicles that never got into the network (their whole wait is ``departDelay``),
-are counted too; leaving them out would reward a controller for blocking entries.
+are counted too; leaving them out would reward a controller for blocking entries. (SUMO 1.9
+cannot write the vehicles that never got in, :func:`mairl.envs.sumo.backend.writes_undeparted`:
+run on it, ``delay`` misses them.)
 
 :func:`resco_delay` is the RESCO benchmark's scoring rule, reported beside it under the
 ``resco`` protocol: the same ``timeLoss + departDelay`` averaged over the vehicles that
