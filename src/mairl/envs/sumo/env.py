@@ -175,7 +175,9 @@ class SumoTrafficEnv(ParallelEnv):
         if pr.pressure == "resco":
             from mairl.envs.sumo.pressure import QueueTracker, build_resco_pressure
 
-            self._resco = build_resco_pressure(self.network, self.possible_agents)
+            self._resco = build_resco_pressure(
+                self.network, self.possible_agents, begin=self.begin, unlinked=pr.unlinked
+            )
             self._queues = QueueTracker(
                 self._resco.lanes,
                 self._resco.owner,
@@ -268,7 +270,8 @@ class SumoTrafficEnv(ParallelEnv):
         if self.tripinfo_file is not None:
             args += ["--tripinfo-output", str(self.tripinfo_file)]
             args += ["--tripinfo-output.write-unfinished", "true"]
-            args += ["--tripinfo-output.write-undeparted", "true"]
+            if bk.writes_undeparted():
+                args += ["--tripinfo-output.write-undeparted", "true"]
         return args + self.sumo_options
 
     def _write_actuated(self) -> str:
