@@ -8,6 +8,10 @@ Every failure ends with one line ``mairl: error: ...`` on stderr and no tracebac
 read, an output path that cannot be written), 1 for a failure of the run (a solver that
 reached no optimum, SUMO failing, the disk full, an internal error), 130 when interrupted
 (Ctrl-C) and 143 when terminated (SIGTERM); temporary files are removed on the way out.
+Signals are caught from the start: :mod:`mairl.__main__` (the console script and
+``python -m mairl``) installs handlers that exit at once with 130 / 143 before it imports
+anything, :func:`main` replaces them while the command runs (so that cleanup code runs),
+and puts them back for the interpreter's shutdown.
 ``--backend`` is kept as an alias of ``--simulator`` for one release.
 
 Commands: ``example``, ``simulate``, ``demonstrate``, ``irl``, ``train``, ``evaluate``,
@@ -22,15 +26,22 @@ import os
 import signal
 import sys
 import threading
-from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Sequence
+from types import ModuleType
 
 from mairl import __version__
-from mairl.cli import demonstrate, evaluate, example, irl, reproduce, simulate, train
-from mairl.cli.config import apply_config, load_toml
 from mairl.errors import MairlError
 
-COMMANDS = (example, simulate, demonstrate, irl, train, evaluate, reproduce)
+# stdlib only above: the commands are imported by main(), after the signal handlers are in
+COMMAND_NAMES = ("example", "simulate", "demonstrate", "irl", "train", "evaluate", "reproduce")
+SIGNAL_STATUS = {signal.SIGINT: 130, signal.SIGTERM: 143}
+
+
+def commands() -> tuple[ModuleType, ...]:
+    """The command modules, in the order of ``mairl --help``."""
+    import importlib
+
+    return tuple(importlib.import_module(f"mairl.cli.{name}") for name in COMMAND_NAMES)
 
 
 class Parser(argparse.ArgumentParser):
@@ -53,7 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--debug", action="store_true", dest="debug_all",
                         help="show the Python traceback of an error")  # fmt: skip
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for command in COMMANDS:
+    for command in commands():
         command.add_parser(sub)
     from mairl.comparison.cli import add_bench_parser  # argparse only: a cheap import
 
@@ -75,6 +86,8 @@ def _option_names(parser: argparse.ArgumentParser) -> set[str]:
 
 
 def _parse(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> argparse.Namespace:
+    from mairl.cli.config import apply_config, load_toml
+
     args = parser.parse_args(argv)
     if getattr(args, "config", None):
         config = load_toml(args.config)
@@ -114,45 +127,71 @@ def _exit_status(exc: BaseException) -> tuple[int, str]:
                "where; please report it)")  # fmt: skip
 
 
-@contextmanager
-def _terminate_as_exception() -> Iterator[None]:
-    """Turn SIGTERM into :class:`Terminated` for the duration (main thread only)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-
-    def handler(signum: int, frame: object) -> None:
+def _raise_for_signal(signum: int, frame: object) -> None:
+    if signum == signal.SIGTERM:
         raise Terminated
+    raise KeyboardInterrupt
 
-    previous = signal.signal(signal.SIGTERM, handler)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous)
+
+def _catch_signals(saved: dict[int, object]) -> None:
+    """SIGTERM raises :class:`Terminated`, SIGINT ``KeyboardInterrupt``, so that cleanup
+    code runs (main thread only; the previous handlers go into ``saved``). An ignored
+    SIGINT stays ignored: a shell starts background jobs so, Ctrl-C is not meant for them."""
+    if threading.current_thread() is not threading.main_thread():
+        return
+    for signum in SIGNAL_STATUS:
+        if signum == signal.SIGINT and signal.getsignal(signum) == signal.SIG_IGN:
+            continue
+        saved[signum] = signal.signal(signum, _raise_for_signal)
+
+
+def _hold_signals(saved: dict[int, object]) -> None:
+    """Ignore further signals (while the error is reported, the first one's status stands)."""
+    for signum in saved:
+        signal.signal(signum, signal.SIG_IGN)
+
+
+def _restore_signals(saved: dict[int, object]) -> None:
+    for signum, handler in saved.items():
+        signal.signal(signum, handler)  # type: ignore[arg-type]
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    raw = list(sys.argv[1:] if argv is None else argv)
-    debug = "--debug" in raw[: raw.index("--")] if "--" in raw else "--debug" in raw
-    with _terminate_as_exception():
-        try:
-            parser = build_parser()
-            args = _parse(parser, argv)
-            if getattr(args, "func", None) is None:
-                parser.print_help()
-                return 0
-            return int(args.func(args))
-        except SystemExit as exc:  # argparse: --help (0) or a bad argument (2)
-            return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
-        except BrokenPipeError:  # the reader of stdout went away (``| head``): stop quietly
-            devnull = os.open(os.devnull, os.O_WRONLY)
-            os.dup2(devnull, sys.stdout.fileno())
-            return 1
-        except BaseException as exc:
-            status, message = _exit_status(exc)
-            if debug:
-                import traceback
+    """Run the command line ``argv`` (default ``sys.argv[1:]``); returns the exit status.
+    The signal handlers come first, before any command (or NumPy) is imported, so that an
+    interrupt while the program starts is the same one line and status; the caller's
+    handlers are back when it returns."""
+    saved: dict[int, object] = {}
+    raw: list[str] = []
+    try:
+        _catch_signals(saved)
+        raw = list(sys.argv[1:] if argv is None else argv)
+        return _run(parser_argv=argv)
+    except BaseException as exc:
+        _hold_signals(saved)
+        debug = "--debug" in raw[: raw.index("--")] if "--" in raw else "--debug" in raw
+        status, message = _exit_status(exc)
+        if debug:
+            import traceback
 
-                traceback.print_exception(exc)
-            print(f"mairl: error: {message}", file=sys.stderr)
-            return status
+            traceback.print_exception(exc)
+        print(f"mairl: error: {message}", file=sys.stderr)
+        return status
+    finally:
+        _restore_signals(saved)
+
+
+def _run(parser_argv: Sequence[str] | None) -> int:
+    try:
+        parser = build_parser()
+        args = _parse(parser, parser_argv)
+        if getattr(args, "func", None) is None:
+            parser.print_help()
+            return 0
+        return int(args.func(args))
+    except SystemExit as exc:  # argparse: --help (0) or a bad argument (2)
+        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
+    except BrokenPipeError:  # the reader of stdout went away (``| head``): stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1

@@ -1,0 +1,128 @@
+"""SIGINT / SIGTERM at any moment of a ``mairl`` process: exit 130 / 143, one line, no
+temporary file left.
+
+The moments are made exact where timing cannot be: the child sends the signal to itself
+while a named module is being imported (before the command runs, while the commands and
+NumPy load, while the command's own imports run) or from an ``atexit`` hook (after the
+command finished, while the interpreter shuts down). The signal then arrives where a
+process started from a shell may get it, and where mairl once died by the signal (-15, -2)
+or printed a ``KeyboardInterrupt`` traceback. Real signals from outside follow, sent as
+soon as the process has its handlers and at later moments.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from .helpers import subprocess_env
+
+STATUS = {"SIGINT": (130, "mairl: error: interrupted"),
+          "SIGTERM": (143, "mairl: error: terminated")}  # fmt: skip
+
+# the child: signal itself at the import of MODULE (or at exit), then run ``python -m mairl``
+CHILD = """
+import atexit, importlib.abc, os, runpy, signal, sys, time
+sig, module, *argv = sys.argv[1:]
+sig = signal.Signals[sig]
+
+def send():
+    os.kill(os.getpid(), sig)
+    time.sleep(0.5)  # the handler runs here, at the latest
+
+class SignalAtImport(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        if name == module:
+            sys.meta_path.remove(self)
+            send()
+        return None
+
+if module == "atexit":
+    atexit.register(send)
+else:
+    sys.meta_path.insert(0, SignalAtImport())
+sys.argv = ["mairl", *argv]
+runpy.run_module("mairl", run_name="__main__", alter_sys=True)
+"""
+
+DEMONSTRATE = ["demonstrate", "--steps", "100000", "--out", "d.parquet", "--no-progress"]
+# module imported at that moment: first by the entry point, then while the commands load,
+# then by the command itself once it runs
+MOMENTS = {
+    "mairl.cli": ["--version"],
+    "numpy": ["--version"],
+    "mairl.cli.common": ["--version"],
+    "mairl.experiments.demonstrate": DEMONSTRATE,
+    "atexit": ["--version"],
+}
+
+
+def _child(sig: str, module: str, argv: list[str], cwd: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-c", CHILD, sig, module, *argv], cwd=cwd,
+                          env=subprocess_env(), capture_output=True, text=True,
+                          timeout=300, preexec_fn=_default_signals)  # fmt: skip
+
+
+def _default_signals() -> None:  # as a terminal's foreground job has them
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def _check(returncode: int, stderr: str, sig: str, folder: Path) -> None:
+    status, line = STATUS[sig]
+    assert returncode == status, stderr
+    assert stderr.strip().splitlines() == [line]
+    assert [p.name for p in folder.iterdir()] == []  # no temporary file, no partial output
+
+
+@pytest.mark.parametrize("module", list(MOMENTS))
+@pytest.mark.parametrize("sig", list(STATUS))
+def test_a_signal_at_a_given_moment_exits_with_its_status(sig, module, tmp_path):
+    proc = _child(sig, module, MOMENTS[module], tmp_path)
+    _check(proc.returncode, proc.stderr, sig, tmp_path)
+    if module == "atexit":  # the command had finished: its output is whole
+        assert proc.stdout.strip() == "mairl 0.1.0"
+
+
+def _handlers_in(pid: int) -> bool:
+    """True once the process catches SIGTERM (mairl's handlers are installed)."""
+    try:
+        status = Path(f"/proc/{pid}/status").read_text()
+    except OSError:
+        return False
+    caught = int(re.search(r"SigCgt:\s*([0-9a-f]+)", status).group(1), 16)
+    return bool(caught >> (signal.SIGTERM - 1) & 1)
+
+
+@pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc")
+@pytest.mark.parametrize("delay", [0.0, 0.05, 0.5])
+@pytest.mark.parametrize("sig", list(STATUS))
+def test_a_signal_from_outside_soon_after_the_start(sig, delay, tmp_path):
+    """Sent as soon as the process catches signals (the commands, NumPy and PyArrow still
+    loading) and a little later; ``demonstrate`` runs far longer than that."""
+    proc = subprocess.Popen([sys.executable, "-m", "mairl", *DEMONSTRATE], cwd=tmp_path,
+                            env=subprocess_env(), stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_default_signals)  # fmt: skip
+    while proc.poll() is None and not _handlers_in(proc.pid):
+        time.sleep(0.0005)
+    time.sleep(delay)
+    assert proc.poll() is None, proc.stderr.read()
+    os.kill(proc.pid, signal.Signals[sig])
+    _, err = proc.communicate(timeout=300)
+    _check(proc.returncode, err, sig, tmp_path)
+
+
+def test_main_gives_the_callers_handlers_back():
+    from mairl.cli import main
+
+    before = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    assert main(["--version"]) == 0
+    assert {s: signal.getsignal(s) for s in before} == before
