@@ -126,3 +126,58 @@ def test_main_gives_the_callers_handlers_back():
     before = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
     assert main(["--version"]) == 0
     assert {s: signal.getsignal(s) for s in before} == before
+
+
+# a parent with a process pool, as ``--executor process`` runs: signals the whole process
+# group (what Ctrl-C at a terminal does) while the workers are busy or idle
+POOL_CHILD = """
+import signal, sys, time
+from mairl.parallel import get_executor
+
+class Stop(BaseException):
+    pass
+
+def stop(signum, frame):
+    raise Stop
+
+signal.signal(signal.SIGTERM, stop)
+try:
+    with get_executor("process", n_jobs=2) as pool:
+        pool.map(time.sleep, [0.01, 0.01])  # the workers are up
+        print("ready", flush=True)
+        if sys.argv[1] == "busy":
+            pool.map(time.sleep, [120, 120])
+        else:
+            time.sleep(120)
+except (KeyboardInterrupt, Stop):
+    print("parent stopped", file=sys.stderr)
+    sys.exit(3)
+"""
+
+
+@pytest.mark.parametrize("phase", ["busy", "idle"])
+@pytest.mark.parametrize("sig", list(STATUS))
+def test_a_signal_to_the_process_group_leaves_one_line(sig, phase, tmp_path):
+    """The pool's workers end quietly, and none outlives its parent."""
+    proc = subprocess.Popen([sys.executable, "-c", POOL_CHILD, phase], cwd=tmp_path,
+                            env=subprocess_env(), stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=_default_signals)  # fmt: skip
+    assert proc.stdout.readline().strip() == "ready", proc.stderr.read()
+    time.sleep(0.5)  # the second map's tasks are in the workers' hands (or none is)
+    os.killpg(proc.pid, signal.Signals[sig])
+    _, err = proc.communicate(timeout=120)
+    deadline = time.monotonic() + 60
+    while _group_alive(proc.pid) and time.monotonic() < deadline:
+        time.sleep(0.1)  # the resource tracker ends when its last client is gone
+    assert not _group_alive(proc.pid)
+    assert proc.returncode == 3, err
+    assert err.strip().splitlines() == ["parent stopped"]  # no worker's traceback or warning
+
+
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    return True

@@ -171,6 +171,23 @@ def _process_chunk(
     return _run_chunk(fn, chunk, _WORKER_SHARED[token], True)
 
 
+def _exit_on_signal(signum: int, frame: object) -> None:
+    raise SystemExit(128 + signum)
+
+
+def _quiet_on_signals() -> None:
+    """In a worker: Ctrl-C (the terminal signals the whole process group) and SIGTERM end
+    the worker with status 130 / 143 and no traceback; the parent reports the interrupt.
+    (Killed outright, a worker would leave the pool's semaphores to the resource tracker,
+    which then warns on stderr; a ``KeyboardInterrupt`` in an idle worker prints a
+    traceback.)"""
+    import signal
+
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        if signal.getsignal(signum) != signal.SIG_IGN:
+            signal.signal(signum, _exit_on_signal)
+
+
 class ProcessExecutor(Executor):
     """A local pool of ``n_jobs`` processes (``spawn``) fed with chunks of items.
 
@@ -197,7 +214,8 @@ class ProcessExecutor(Executor):
 
             # spawn: HiGHS and Numba keep thread pools, and forking a threaded process is unsafe.
             ctx = multiprocessing.get_context("spawn")
-            self._pool = ProcessPoolExecutor(max_workers=self.n_jobs, mp_context=ctx)
+            self._pool = ProcessPoolExecutor(max_workers=self.n_jobs, mp_context=ctx,
+                                             initializer=_quiet_on_signals)  # fmt: skip
         return self._pool
 
     def _map_rows(self, fn, items, shared, has_shared):
