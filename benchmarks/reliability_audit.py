@@ -1,7 +1,8 @@
 """Reliability audit of the ``mairl`` command line: bad files, bad arguments, interruptions
 and concurrent runs, as a hostile but realistic user would try them.
 
-Run: ``PYTHONPATH=src python benchmarks/reliability_audit.py [--jobs 2] [--only WORD]``.
+Run: ``PYTHONPATH=src python benchmarks/reliability_audit.py [--jobs 2] [--only WORD]``
+(``--kills-only``: the interruptions and concurrent runs alone).
 Every case runs ``python -m mairl ...`` in a fresh folder and is classified:
 
 - ``clear``: the expected failure, exit 2 (bad input) or 1 (failure of the run), one line
@@ -980,6 +981,18 @@ def which_run(found: dict[str, Any], refs: dict[str, dict[str, Any]]) -> str:
     return "mixture"
 
 
+def catches_sigterm(pid: int) -> bool:
+    """True once process ``pid`` has a SIGTERM handler (Linux ``/proc``; elsewhere True)."""
+    try:
+        status = Path(f"/proc/{pid}/status").read_text()
+    except FileNotFoundError:
+        return not Path("/proc/self/status").exists()
+    except OSError:
+        return True
+    caught = re.search(r"SigCgt:\s*([0-9a-f]+)", status)
+    return caught is None or bool(int(caught.group(1), 16) >> (signal.SIGTERM - 1) & 1)
+
+
 def kill_cases(fixtures: Path, scratch: Path, points: int) -> list[dict[str, Any]]:
     """kill -9 / SIGINT / SIGTERM each writer at ``points`` moments (spread over its run,
     and the moment its temporary file appears); then every reader must get a whole old
@@ -1029,7 +1042,8 @@ def kill_cases(fixtures: Path, scratch: Path, points: int) -> list[dict[str, Any
         moments: list[Any] = [duration * (k + 1) / (points + 1) for k in range(points)]
         moments.append("tmp")
         for sig in (signal.SIGKILL, signal.SIGINT, signal.SIGTERM):
-            for when in moments if sig == signal.SIGKILL else moments[-2:]:
+            # Ctrl-C / SIGTERM also while the program starts (its imports take ~0.5 s)
+            for when in moments if sig == signal.SIGKILL else ["start", *moments[-2:]]:
                 rows.append(_kill_once(name, argv, kind, target, fixtures, scratch, sig, when,
                                        refs, old_value, new_value))  # fmt: skip
     return rows
@@ -1045,19 +1059,24 @@ def _kill_once(name, argv, kind, target, fixtures, scratch, sig, when, refs, old
     before = read_whole(kind, d / target)
     old_value = before[1]
     proc = popen_mairl(argv, d)
-    label = f"{signal.Signals(sig).name} {name} at " + (
-        "its first temporary file" if when == "tmp" else f"{when:.1f} s"
-    )
+    label = f"{signal.Signals(sig).name} {name} " + {
+        "tmp": "at its first temporary file",
+        "start": "as soon as it catches signals",
+    }.get(when, f"at {when:.1f} s")
     start = time.perf_counter()
+    started = time.time()  # (file times are wall-clock times)
     if when == "tmp":
         where = d / target if kind == "run" else d
         while proc.poll() is None and time.perf_counter() - start < 240:
             if where.is_dir() and any(TMP_RE.search(p.name) for p in where.iterdir()):
                 break
             results = d / "run" / "results.json"
-            if kind == "run" and (not results.is_file() or results.stat().st_mtime > start):
+            if kind == "run" and (not results.is_file() or results.stat().st_mtime > started):
                 break
             time.sleep(0.002)
+    elif when == "start":  # the interpreter's own start-up comes first: no program can act
+        while proc.poll() is None and not catches_sigterm(proc.pid):
+            time.sleep(0.0005)
     else:
         while proc.poll() is None and time.perf_counter() - start < when:
             time.sleep(0.01)
@@ -1115,6 +1134,94 @@ def _kill_once(name, argv, kind, target, fixtures, scratch, sig, when, refs, old
         "leftover": left,
         "tmp_after_kill": tmp_after_kill,
     }
+
+
+def _children(pid: int) -> list[int]:
+    """The processes whose parent is ``pid`` (Linux ``/proc``)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except (OSError, IndexError):
+            continue
+        if int(fields[1]) == pid:
+            found.append(int(stat.parent.name))
+    return found
+
+
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+def group_signal_cases(fixtures: Path, scratch: Path) -> list[dict[str, Any]]:
+    """Ctrl-C at a terminal signals the whole process group: the command and the workers
+    of its process pool (``--executor process``). One line, 130 / 143, no process left
+    behind, the old result whole."""
+    if not Path("/proc/self/stat").exists():
+        return []
+    rows = []
+    # 36 agents: two chunks of the per-agent programs, so the pool starts
+    demos = scratch / "demos6x6.csv"
+    made = run_mairl(["demonstrate", "--grid", "6x6", "--steps", "200", "--out", str(demos),
+                      "--no-progress"], scratch)  # fmt: skip
+    if made.returncode != 0:
+        raise SystemExit(f"fixture demos6x6.csv failed:\n{made.stderr}")
+    argv = ["irl", "--demos", "demos6x6.csv", "--executor", "process", "--out", "rewards.npz"]
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        for extra in (0.0, 2.0):
+            d = Path(tempfile.mkdtemp(dir=scratch, prefix="group-"))
+            shutil.copy(demos, d / demos.name)
+            shutil.copy(fixtures / "rewards.npz", d / "rewards.npz")
+            _, old = read_whole("rewards", d / "rewards.npz")
+            proc = popen_mairl(argv, d, start_new_session=True)
+            start = time.perf_counter()
+            # the resource tracker and at least one worker
+            while proc.poll() is None and len(_children(proc.pid)) < 2:
+                if time.perf_counter() - start > 240:
+                    break
+                time.sleep(0.01)
+            time.sleep(extra)
+            finished = proc.poll() is not None
+            if not finished:
+                os.killpg(proc.pid, sig)
+            try:
+                _, err = proc.communicate(timeout=120)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                _, err = proc.communicate()
+                err += "\n(did not stop on the signal)"
+            deadline = time.monotonic() + 60
+            while _group_alive(proc.pid) and time.monotonic() < deadline:
+                time.sleep(0.1)
+            alive = _group_alive(proc.pid)
+            if alive:
+                os.killpg(proc.pid, signal.SIGKILL)
+            state, value = read_whole("rewards", d / "rewards.npz")
+            lines = [x for x in err.strip().splitlines() if x.strip()]
+            status = {signal.SIGINT: 130, signal.SIGTERM: 143}[sig]
+            if "Traceback" in err:
+                cat, detail = "traceback", " | ".join(lines)[-200:]
+            elif alive or "did not stop" in err:
+                cat, detail = "crash", "a process of the group outlived the command"
+            elif state != "value" or (value != old and not finished):
+                cat, detail = "wrong", f"rewards.npz: {state}"
+            elif finished:
+                cat, detail = "clear", f"exit {proc.returncode}: the run ended before the signal"
+            elif proc.returncode != status or len(lines) != 1:
+                cat, detail = "unclear", f"exit {proc.returncode}: {' | '.join(lines)[:200]}"
+            else:
+                cat, detail = "clear", lines[0]
+            left = [str(p.relative_to(d)) for p in d.rglob("*") if TMP_RE.search(p.name)]
+            rows.append({"name": f"{signal.Signals(sig).name} to the process group of irl "
+                         f"--executor process, {extra:.0f} s after its workers start",
+                         "group": "interrupt", "category": cat, "detail": detail,
+                         "leftover": left})  # fmt: skip
+            shutil.rmtree(d, ignore_errors=True)
+    return rows
 
 
 def concurrency_cases(fixtures: Path, scratch: Path) -> list[dict[str, Any]]:
@@ -1182,6 +1289,7 @@ def main() -> int:
     parser.add_argument("--only", default=None, help="run the cases whose name has WORD")
     parser.add_argument("--kill-points", type=int, default=3, help="kill moments per writer")
     parser.add_argument("--skip-kills", action="store_true", help="no interrupt/concurrency")
+    parser.add_argument("--kills-only", action="store_true", help="interrupt/concurrency only")
     parser.add_argument("--fixtures", type=Path, default=None,
                         help="reuse (or build once into) this fixture folder")  # fmt: skip
     parser.add_argument("--src", type=Path, default=None, help="the package's src folder")
@@ -1200,6 +1308,8 @@ def main() -> int:
              *toml_cases(), *argument_cases(), *output_cases()]  # fmt: skip
     if args.only:
         cases = [c for c in cases if args.only.lower() in c.name.lower()]
+    if args.kills_only:
+        cases = []
     print(f"{len(cases)} command cases ...", flush=True)
     rows: list[dict[str, Any]] = []
     with cf.ThreadPoolExecutor(args.jobs) as pool:
@@ -1214,6 +1324,7 @@ def main() -> int:
     if not args.skip_kills and not args.only:
         print("interruptions and concurrent runs ...", flush=True)
         for row in [*kill_cases(fixtures, scratch, args.kill_points),
+                    *group_signal_cases(fixtures, scratch),
                     *concurrency_cases(fixtures, scratch)]:  # fmt: skip
             rows.append(row)
             if row["category"] not in ("clear", "ok") or row["leftover"]:

@@ -91,14 +91,19 @@ def test_a_signal_at_a_given_moment_exits_with_its_status(sig, module, tmp_path)
         assert proc.stdout.strip() == "mairl 0.1.0"
 
 
-def _handlers_in(pid: int) -> bool:
-    """True once the process catches SIGTERM (mairl's handlers are installed)."""
+def _catches(pid: int, signum: int) -> bool:
+    """True once process ``pid`` has a handler of ``signum`` (Linux ``/proc``)."""
     try:
         status = Path(f"/proc/{pid}/status").read_text()
     except OSError:
         return False
     caught = int(re.search(r"SigCgt:\s*([0-9a-f]+)", status).group(1), 16)
-    return bool(caught >> (signal.SIGTERM - 1) & 1)
+    return bool(caught >> (signum - 1) & 1)
+
+
+def _handlers_in(pid: int) -> bool:
+    """True once the process catches SIGTERM (mairl's handlers are installed)."""
+    return _catches(pid, signal.SIGTERM)
 
 
 @pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc")
@@ -143,9 +148,12 @@ def stop(signum, frame):
 signal.signal(signal.SIGTERM, stop)
 try:
     with get_executor("process", n_jobs=2) as pool:
+        if sys.argv[1] == "starting":
+            print("ready", flush=True)
         pool.map(time.sleep, [0.01, 0.01])  # the workers are up
-        print("ready", flush=True)
-        if sys.argv[1] == "busy":
+        if sys.argv[1] != "starting":
+            print("ready", flush=True)
+        if sys.argv[1] in ("busy", "starting"):
             pool.map(time.sleep, [120, 120])
         else:
             time.sleep(120)
@@ -155,16 +163,25 @@ except (KeyboardInterrupt, Stop):
 """
 
 
-@pytest.mark.parametrize("phase", ["busy", "idle"])
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+@pytest.mark.parametrize("phase", ["starting", "busy", "idle"])
 @pytest.mark.parametrize("sig", list(STATUS))
 def test_a_signal_to_the_process_group_leaves_one_line(sig, phase, tmp_path):
-    """The pool's workers end quietly, and none outlives its parent."""
+    """The pool's workers end quietly, and none outlives its parent: signalled as soon as
+    a worker's interpreter is up (it still imports NumPy and mairl to unpickle its first
+    task), while they run tasks, while idle."""
     proc = subprocess.Popen([sys.executable, "-c", POOL_CHILD, phase], cwd=tmp_path,
                             env=subprocess_env(), stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, start_new_session=True,
                             preexec_fn=_default_signals)  # fmt: skip
     assert proc.stdout.readline().strip() == "ready", proc.stderr.read()
-    time.sleep(0.5)  # the second map's tasks are in the workers' hands (or none is)
+    if phase == "starting":  # a worker's interpreter is up: it imports the task's modules
+        while proc.poll() is None and not any(
+            _catches(child, signal.SIGINT) for child in _children(proc.pid)
+        ):
+            time.sleep(0.001)
+    else:
+        time.sleep(0.5)  # the second map's tasks are in the workers' hands (or none is)
     os.killpg(proc.pid, signal.Signals[sig])
     _, err = proc.communicate(timeout=120)
     deadline = time.monotonic() + 60
@@ -181,3 +198,15 @@ def _group_alive(pgid: int) -> bool:
     except ProcessLookupError:
         return False
     return True
+
+
+def _children(pid: int) -> list[int]:
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except (OSError, IndexError):
+            continue
+        if int(fields[1]) == pid:
+            found.append(int(stat.parent.name))
+    return found

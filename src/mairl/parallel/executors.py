@@ -17,10 +17,12 @@ up front with :func:`spawn_seeds` and make it part of the item.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import pickle
-from collections.abc import Callable, Hashable, Sequence
+import signal
+from collections.abc import Callable, Hashable, Iterator, Sequence
 from typing import Any
 
 import numpy as np
@@ -163,6 +165,7 @@ _WORKER_SHARED: dict[str, Any] = {}
 def _process_chunk(
     fn: Callable[..., Any], chunk: list[Any], token: str, blob: bytes | None
 ) -> list[tuple[Any, str | None]]:
+    _quiet_on_signals()
     if blob is None:
         return _run_chunk(fn, chunk, None, False)
     if token not in _WORKER_SHARED:
@@ -175,17 +178,36 @@ def _exit_on_signal(signum: int, frame: object) -> None:
     raise SystemExit(128 + signum)
 
 
-def _quiet_on_signals() -> None:
-    """In a worker: Ctrl-C (the terminal signals the whole process group) and SIGTERM end
-    the worker with status 130 / 143 and no traceback; the parent reports the interrupt.
-    (Killed outright, a worker would leave the pool's semaphores to the resource tracker,
-    which then warns on stderr; a ``KeyboardInterrupt`` in an idle worker prints a
-    traceback.)"""
-    import signal
+_STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        if signal.getsignal(signum) != signal.SIG_IGN:
+
+@contextlib.contextmanager
+def _signals_blocked() -> Iterator[None]:
+    """Block SIGINT / SIGTERM while workers are started: a worker inherits the mask, so a
+    signal that comes while it imports waits until its first task (see
+    :func:`_quiet_on_signals`) instead of raising in the middle of its start-up. A signal
+    the parent gets meanwhile is delivered when the block ends."""
+    if not hasattr(signal, "pthread_sigmask"):  # pragma: no cover - Windows
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
+def _quiet_on_signals() -> None:
+    """In a worker, before each task: Ctrl-C (a terminal signals the whole process group)
+    and SIGTERM end the task and the worker with status 130 / 143 and no traceback; the
+    parent reports the interrupt. (A ``KeyboardInterrupt`` in a worker prints a traceback,
+    and a worker killed by SIGTERM leaves the pool's semaphores to the resource tracker,
+    which warns.) A signal the parent ignores stays ignored."""
+    for signum in _STOP_SIGNALS:
+        if signal.getsignal(signum) not in (signal.SIG_IGN, _exit_on_signal):
             signal.signal(signum, _exit_on_signal)
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
 
 
 class ProcessExecutor(Executor):
@@ -214,8 +236,7 @@ class ProcessExecutor(Executor):
 
             # spawn: HiGHS and Numba keep thread pools, and forking a threaded process is unsafe.
             ctx = multiprocessing.get_context("spawn")
-            self._pool = ProcessPoolExecutor(max_workers=self.n_jobs, mp_context=ctx,
-                                             initializer=_quiet_on_signals)  # fmt: skip
+            self._pool = ProcessPoolExecutor(max_workers=self.n_jobs, mp_context=ctx)
         return self._pool
 
     def _map_rows(self, fn, items, shared, has_shared):
@@ -226,8 +247,14 @@ class ProcessExecutor(Executor):
         token = f"{os.getpid()}-{id(self)}-{self._calls}"
         blob = pickle.dumps(shared, protocol=pickle.HIGHEST_PROTOCOL) if has_shared else None
         tasks = _chunks(items, self.n_jobs * int(self.chunks_per_job or 1))
-        futures = [pool.submit(_process_chunk, fn, task, token, blob) for task in tasks]
-        return [row for fut in futures for row in fut.result()]
+        with _signals_blocked():  # (submit starts the workers)
+            futures = [pool.submit(_process_chunk, fn, task, token, blob) for task in tasks]
+        try:
+            return [row for fut in futures for row in fut.result()]
+        except SystemExit as exc:  # a worker stopped by a signal of its own
+            raise MairlError(
+                f"a worker process was stopped by a signal (status {exc.code})"
+            ) from None
 
     def close(self) -> None:
         if self._pool is not None:
