@@ -1059,10 +1059,10 @@ def _kill_once(name, argv, kind, target, fixtures, scratch, sig, when, refs, old
     before = read_whole(kind, d / target)
     old_value = before[1]
     proc = popen_mairl(argv, d)
-    label = f"{signal.Signals(sig).name} {name} " + {
-        "tmp": "at its first temporary file",
-        "start": "as soon as it catches signals",
-    }.get(when, f"at {when:.1f} s")
+    moment = {"tmp": "at its first temporary file", "start": "as soon as it catches signals"}
+    label = f"{signal.Signals(sig).name} {name} " + (
+        moment[when] if isinstance(when, str) else f"at {when:.1f} s"
+    )
     start = time.perf_counter()
     started = time.time()  # (file times are wall-clock times)
     if when == "tmp":

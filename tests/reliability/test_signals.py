@@ -210,3 +210,41 @@ def _children(pid: int) -> list[int]:
         if int(fields[1]) == pid:
             found.append(int(stat.parent.name))
     return found
+
+
+def test_an_interrupt_as_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeypatch):
+    """The moment right after the temporary file exists, before it is locked (where a
+    Ctrl-C once left ``.NAME.XXXX.tmp`` behind)."""
+    import mairl.data.atomic as atomic
+
+    real_lock = atomic._lock
+
+    def lock(fd: int, *, wait: bool) -> bool:
+        if wait:  # the writer's own new file (sweeps ask without waiting)
+            raise KeyboardInterrupt
+        return real_lock(fd, wait=wait)
+
+    monkeypatch.setattr(atomic, "_lock", lock)
+    (tmp_path / "out.json").write_text("old")
+    with pytest.raises(KeyboardInterrupt):
+        atomic.write_json(tmp_path / "out.json", {"new": 1})
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out.json"]
+    assert (tmp_path / "out.json").read_text() == "old"
+
+
+def test_an_interrupt_as_the_staging_folder_is_made_leaves_nothing(tmp_path, monkeypatch):
+    from mairl.data.runs import RunFolder
+
+    real_mkdir = Path.mkdir
+
+    def mkdir(self: Path, *args, **kwargs) -> None:
+        real_mkdir(self, *args, **kwargs)
+        if self.name.startswith(".staging-"):
+            raise KeyboardInterrupt  # right after it exists
+
+    monkeypatch.setattr(Path, "mkdir", mkdir)
+    (tmp_path / "run").mkdir()
+    with pytest.raises(KeyboardInterrupt):
+        with RunFolder(tmp_path / "run"):
+            pass
+    assert list((tmp_path / "run").iterdir()) == []

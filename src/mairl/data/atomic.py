@@ -20,7 +20,7 @@ import io
 import json
 import math
 import os
-import tempfile
+import secrets
 import zipfile
 import zlib
 from collections.abc import Iterator, Mapping
@@ -71,14 +71,20 @@ def sweep_stale(folder: str | os.PathLike[str], pattern: str = ".*.tmp") -> list
     return removed
 
 
-def _locked_temporary(target: Path) -> tuple[int, Path]:
-    """A new temporary file beside ``target``, created and locked by this process."""
+def _temporary_name(target: Path) -> Path:
+    """A fresh name ``.NAME.<16 hex digits>.tmp`` beside ``target`` (64 random bits: no
+    two writers draw the same)."""
+    return target.with_name(f".{target.name}.{secrets.token_hex(8)}.tmp")
+
+
+def _create_locked(tmp: Path) -> int:
+    """Create ``tmp`` (it must not exist) and lock it; returns its descriptor."""
     while True:
-        fd, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+        fd = os.open(tmp, os.O_RDWR | os.O_CREAT | os.O_EXCL, 0o600)
         _lock(fd, wait=True)
-        try:  # a sweep may have removed it between creation and lock: then make another
-            if os.path.samestat(os.fstat(fd), os.stat(name)):
-                return fd, Path(name)
+        try:  # a sweep may have removed it between creation and lock: then make it again
+            if os.path.samestat(os.fstat(fd), os.stat(tmp)):
+                return fd
         except FileNotFoundError:
             pass
         os.close(fd)
@@ -103,30 +109,35 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     raises a :class:`~mairl.errors.MairlError` naming ``path``.
     """
     target = Path(path)
+    # the name is chosen before the file exists, so that an interrupt at any moment after
+    # (even between its creation and the next line) finds it to remove
+    tmp = _temporary_name(target)
+    fd = -1
     try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        sweep_stale(target.parent, f".{target.name}.*.tmp")
-        fd, tmp = _locked_temporary(target)
-    except OSError as exc:
-        raise output_error(exc, target) from exc
-    try:
+        try:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            sweep_stale(target.parent, f".{target.name}.*.tmp")
+            fd = _create_locked(tmp)
+        except OSError as exc:
+            raise output_error(exc, target) from exc
         yield tmp
         with open(tmp, "rb+") as fh:  # on disk before the rename, so a crash leaves either
             os.fsync(fh.fileno())
-        # mkstemp makes the file private (0600); give it the usual umask-based mode
+        # the file was made private (0600); give it the usual umask-based mode
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, target)
         _fsync_folder(target.parent)
     except BaseException as exc:
-        with contextlib.suppress(FileNotFoundError):
+        with contextlib.suppress(OSError):
             tmp.unlink()
         if isinstance(exc, OSError) and not isinstance(exc, MairlError):
             raise output_error(exc, target) from exc
         raise
     finally:
-        os.close(fd)
+        if fd >= 0:
+            os.close(fd)
 
 
 def write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:

@@ -183,8 +183,8 @@ class RunFolder:
             self._check_foreign()
             self._sweep()
             self.staging.mkdir()
-        except BaseException:
-            self._release()
+        except BaseException:  # also an interrupt right after the staging folder was made
+            self.__exit__()
             raise
         return self
 
