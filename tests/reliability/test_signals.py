@@ -163,7 +163,8 @@ except (KeyboardInterrupt, Stop):
 """
 
 
-@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+@pytest.mark.skipif(not Path(f"/proc/{os.getpid()}/task/{os.getpid()}/children").exists(),
+                    reason="needs Linux /proc")  # fmt: skip
 @pytest.mark.parametrize("phase", ["starting", "busy", "idle"])
 @pytest.mark.parametrize("sig", list(STATUS))
 def test_a_signal_to_the_process_group_leaves_one_line(sig, phase, tmp_path):
@@ -185,31 +186,24 @@ def test_a_signal_to_the_process_group_leaves_one_line(sig, phase, tmp_path):
     os.killpg(proc.pid, signal.Signals[sig])
     _, err = proc.communicate(timeout=120)
     deadline = time.monotonic() + 60
-    while _group_alive(proc.pid) and time.monotonic() < deadline:
-        time.sleep(0.1)  # the resource tracker ends when its last client is gone
-    assert not _group_alive(proc.pid)
+    while time.monotonic() < deadline:  # the resource tracker ends when its clients are gone
+        try:
+            os.killpg(proc.pid, 0)
+        except ProcessLookupError:
+            break
+        time.sleep(0.1)
+    else:
+        pytest.fail("a process of the group outlived its parent")
     assert proc.returncode == 3, err
     assert err.strip().splitlines() == ["parent stopped"]  # no worker's traceback or warning
 
 
-def _group_alive(pgid: int) -> bool:
-    try:
-        os.killpg(pgid, 0)
-    except ProcessLookupError:
-        return False
-    return True
-
-
 def _children(pid: int) -> list[int]:
-    found = []
-    for stat in Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except (OSError, IndexError):
-            continue
-        if int(fields[1]) == pid:
-            found.append(int(stat.parent.name))
-    return found
+    """The processes ``pid`` started (Linux)."""
+    try:
+        return [int(c) for c in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    except OSError:
+        return []
 
 
 def test_an_interrupt_as_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeypatch):
@@ -248,3 +242,38 @@ def test_an_interrupt_as_the_staging_folder_is_made_leaves_nothing(tmp_path, mon
         with RunFolder(tmp_path / "run"):
             pass
     assert list((tmp_path / "run").iterdir()) == []
+
+
+# Ctrl-C inside code that a compiled module runs with PyRun_String while it is imported:
+# CPython then flags the KeyboardInterrupt as unhandled, and ``python -m`` ends the process
+# by SIGINT at exit (-2) although mairl caught and reported it; mairl's own subclass of
+# KeyboardInterrupt escapes the flag. (A sitecustomize module puts the hook in place
+# before ``python -m mairl`` runs: only that way of running takes the flag's path.)
+PYRUN_HOOK = """
+import ctypes, importlib.abc, sys
+run = ctypes.pythonapi.PyRun_String
+run.restype = ctypes.py_object
+run.argtypes = [ctypes.c_char_p, ctypes.c_int, ctypes.py_object, ctypes.py_object]
+CODE = b"import os, signal, time\\nos.kill(os.getpid(), signal.SIGINT)\\ntime.sleep(0.5)\\n"
+
+class SignalInPyRun(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        if name == "numpy":
+            sys.meta_path.remove(self)
+            run(CODE, 257, {}, {})  # 257: Py_file_input
+        return None
+
+sys.meta_path.insert(0, SignalInPyRun())
+"""
+
+
+def test_ctrl_c_inside_code_run_by_a_compiled_module_exits_130(tmp_path):
+    (tmp_path / "hook").mkdir()
+    (tmp_path / "hook" / "sitecustomize.py").write_text(PYRUN_HOOK)
+    (tmp_path / "work").mkdir()
+    env = subprocess_env()
+    env["PYTHONPATH"] = os.pathsep.join([str(tmp_path / "hook"), env["PYTHONPATH"]])
+    proc = subprocess.run([sys.executable, "-m", "mairl", "--version"], cwd=tmp_path / "work",
+                          env=env, capture_output=True, text=True, timeout=300,
+                          preexec_fn=_default_signals)  # fmt: skip
+    _check(proc.returncode, proc.stderr, "SIGINT", tmp_path / "work")

@@ -55,6 +55,13 @@ class Terminated(BaseException):
     """SIGTERM, raised where the program is so that cleanup code runs (like Ctrl-C)."""
 
 
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C as mairl's handler raises it. A subclass, because CPython marks a bare
+    ``KeyboardInterrupt`` that passes through code run by ``PyRun_String`` (which some
+    compiled modules call while they are imported) as unhandled, and then ends the process
+    by SIGINT at exit although the exception was caught and reported."""
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = Parser(
         prog="mairl",
@@ -130,7 +137,7 @@ def _exit_status(exc: BaseException) -> tuple[int, str]:
 def _raise_for_signal(signum: int, frame: object) -> None:
     if signum == signal.SIGTERM:
         raise Terminated
-    raise KeyboardInterrupt
+    raise Interrupted
 
 
 def _catch_signals(saved: dict[int, object]) -> None:
