@@ -33,9 +33,16 @@ import atexit, importlib.abc, os, runpy, signal, sys, time
 sig, module, *argv = sys.argv[1:]
 sig = signal.Signals[sig]
 
+swallow = module.startswith("swallow:")  # as compiled code that clears errors would
+module = module.removeprefix("swallow:")
+
 def send():
-    os.kill(os.getpid(), sig)
-    time.sleep(0.5)  # the handler runs here, at the latest
+    try:
+        os.kill(os.getpid(), sig)
+        time.sleep(0.5)  # the handler runs here, at the latest
+    except BaseException:
+        if not swallow:
+            raise
 
 class SignalAtImport(importlib.abc.MetaPathFinder):
     def find_spec(self, name, path, target=None):
@@ -61,6 +68,10 @@ MOMENTS = {
     "mairl.cli.common": ["--version"],
     "mairl.experiments.demonstrate": DEMONSTRATE,
     "atexit": ["--version"],
+    # the exception of the signal swallowed: raised again when the command returns, or
+    # a second later while it runs
+    "swallow:numpy": ["--version"],
+    "swallow:mairl.experiments.demonstrate": DEMONSTRATE,
 }
 
 

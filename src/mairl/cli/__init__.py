@@ -134,33 +134,74 @@ def _exit_status(exc: BaseException) -> tuple[int, str]:
                "where; please report it)")  # fmt: skip
 
 
-def _raise_for_signal(signum: int, frame: object) -> None:
-    if signum == signal.SIGTERM:
-        raise Terminated
-    raise Interrupted
+class _Signals:
+    """What :func:`main` does with SIGINT / SIGTERM (main thread only): raise
+    :class:`Interrupted` / :class:`Terminated` where the program is, so that cleanup code
+    runs. Compiled code that clears errors (``PyErr_Clear``, e.g. attribute probes while a
+    module is imported) can swallow that exception; so a signal is also remembered and
+    raised again every ``REPEAT`` seconds until main() reports it (not while the program is
+    already unwinding from it, in a ``finally`` block or an ``__exit__``), and the command's
+    return is no success after one. An ignored SIGINT stays ignored: a shell starts
+    background jobs so, Ctrl-C is not meant for them."""
 
+    REPEAT = 1.0
 
-def _catch_signals(saved: dict[int, object]) -> None:
-    """SIGTERM raises :class:`Terminated`, SIGINT ``KeyboardInterrupt``, so that cleanup
-    code runs (main thread only; the previous handlers go into ``saved``). An ignored
-    SIGINT stays ignored: a shell starts background jobs so, Ctrl-C is not meant for them."""
-    if threading.current_thread() is not threading.main_thread():
-        return
-    for signum in SIGNAL_STATUS:
-        if signum == signal.SIGINT and signal.getsignal(signum) == signal.SIG_IGN:
-            continue
-        saved[signum] = signal.signal(signum, _raise_for_signal)
+    def __init__(self) -> None:
+        self.saved: dict[int, object] = {}
+        self.received: int | None = None
+        self.reported = threading.Event()
+        self._resent = False
+        self._lock = threading.Lock()  # a resend never comes after hold()
 
+    def install(self) -> None:
+        if threading.current_thread() is not threading.main_thread():
+            return
+        for signum in SIGNAL_STATUS:
+            if signum == signal.SIGINT and signal.getsignal(signum) == signal.SIG_IGN:
+                continue
+            self.saved[signum] = signal.signal(signum, self._handler)
 
-def _hold_signals(saved: dict[int, object]) -> None:
-    """Ignore further signals (while the error is reported, the first one's status stands)."""
-    for signum in saved:
-        signal.signal(signum, signal.SIG_IGN)
+    def _handler(self, signum: int, frame: object) -> None:
+        resent, self._resent = self._resent, False
+        if resent and isinstance(sys.exc_info()[1], (Interrupted, Terminated)):
+            self._repeat(signum)  # the cleanup of the first one still runs: later
+            return
+        if self.received is None:
+            self.received = signum
+        self._repeat(signum)
+        raise Terminated if signum == signal.SIGTERM else Interrupted
 
+    def _repeat(self, signum: int) -> None:
+        timer = threading.Timer(self.REPEAT, self._resend, args=(signum,))
+        timer.daemon = True
+        timer.start()
 
-def _restore_signals(saved: dict[int, object]) -> None:
-    for signum, handler in saved.items():
-        signal.signal(signum, handler)  # type: ignore[arg-type]
+    def _resend(self, signum: int) -> None:
+        import _thread
+
+        with self._lock:
+            if not self.reported.is_set():
+                self._resent = True
+                _thread.interrupt_main(signum)  # the handler again, in the main thread
+
+    def raise_unreported(self) -> None:
+        """Raise the signal that came and whose exception never arrived (swallowed)."""
+        if self.received is not None and not self.reported.is_set():
+            raise Terminated if self.received == signal.SIGTERM else Interrupted
+
+    def hold(self) -> None:
+        """Ignore further signals (while the error is reported, the first one's status
+        stands)."""
+        with self._lock:
+            self.reported.set()
+        for signum in self.saved:
+            signal.signal(signum, signal.SIG_IGN)
+
+    def restore(self) -> None:
+        with self._lock:
+            self.reported.set()
+        for signum, handler in self.saved.items():
+            signal.signal(signum, handler)  # type: ignore[arg-type]
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -168,14 +209,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     The signal handlers come first, before any command (or NumPy) is imported, so that an
     interrupt while the program starts is the same one line and status; the caller's
     handlers are back when it returns."""
-    saved: dict[int, object] = {}
+    signals = _Signals()
     raw: list[str] = []
     try:
-        _catch_signals(saved)
+        signals.install()
         raw = list(sys.argv[1:] if argv is None else argv)
-        return _run(parser_argv=argv)
+        status = _run(argv, signals)
+        signals.raise_unreported()
+        return status
     except BaseException as exc:
-        _hold_signals(saved)
+        signals.hold()
         debug = "--debug" in raw[: raw.index("--")] if "--" in raw else "--debug" in raw
         status, message = _exit_status(exc)
         if debug:
@@ -185,13 +228,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"mairl: error: {message}", file=sys.stderr)
         return status
     finally:
-        _restore_signals(saved)
+        signals.restore()
 
 
-def _run(parser_argv: Sequence[str] | None) -> int:
+def _run(parser_argv: Sequence[str] | None, signals: _Signals) -> int:
     try:
         parser = build_parser()
         args = _parse(parser, parser_argv)
+        signals.raise_unreported()  # a signal swallowed while the commands were imported
         if getattr(args, "func", None) is None:
             parser.print_help()
             return 0

@@ -22,6 +22,7 @@ import math
 import os
 import pickle
 import signal
+import threading
 from collections.abc import Callable, Hashable, Iterator, Sequence
 from typing import Any
 
@@ -182,19 +183,32 @@ _STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
 
 @contextlib.contextmanager
-def _signals_blocked() -> Iterator[None]:
-    """Block SIGINT / SIGTERM while workers are started: a worker inherits the mask, so a
-    signal that comes while it imports waits until its first task (see
-    :func:`_quiet_on_signals`) instead of raising in the middle of its start-up. A signal
-    the parent gets meanwhile is delivered when the block ends."""
-    if not hasattr(signal, "pthread_sigmask"):  # pragma: no cover - Windows
-        yield
-        return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+def _signals_deferred() -> Iterator[None]:
+    """SIGINT / SIGTERM wait while workers are started (``submit`` starts them). A worker
+    inherits the blocked signal mask, so it starts with the two blocked and takes them at
+    its first task (:func:`_quiet_on_signals`) instead of raising in the middle of its
+    imports. In the parent (main thread) the Python handlers are held off too: an exception
+    in the middle of a start leaves the worker reading half its start-up data (an
+    ``EOFError`` traceback); a signal that came meanwhile is handled when all are started."""
+    held: dict[int, Any] = {}
+    pending: list[int] = []
+    if threading.current_thread() is threading.main_thread():
+        for signum in _STOP_SIGNALS:
+            handler = signal.getsignal(signum)
+            if callable(handler):
+                held[signum] = handler
+                signal.signal(signum, lambda got, frame: pending.append(got))
+    blocking = hasattr(signal, "pthread_sigmask")
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS) if blocking else None
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        if previous is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        for signum, handler in held.items():
+            signal.signal(signum, handler)
+        for signum in dict.fromkeys(pending):
+            held[signum](signum, None)  # e.g. raises KeyboardInterrupt now
 
 
 def _quiet_on_signals() -> None:
@@ -247,7 +261,7 @@ class ProcessExecutor(Executor):
         token = f"{os.getpid()}-{id(self)}-{self._calls}"
         blob = pickle.dumps(shared, protocol=pickle.HIGHEST_PROTOCOL) if has_shared else None
         tasks = _chunks(items, self.n_jobs * int(self.chunks_per_job or 1))
-        with _signals_blocked():  # (submit starts the workers)
+        with _signals_deferred():  # (submit starts the workers)
             futures = [pool.submit(_process_chunk, fn, task, token, blob) for task in tasks]
         try:
             return [row for fut in futures for row in fut.result()]
