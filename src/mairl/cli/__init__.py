@@ -1,7 +1,8 @@
 """The ``mairl`` command line: one module per command, none of them asking which simulator.
 
-``main(argv)`` is the entry point of the console script and of in-process tests. Every
-option can also come from a TOML file (``--config FILE``, see :mod:`mairl.cli.config`).
+``main(argv)`` runs one command line and returns its status (in-process tests call it;
+the console script and ``python -m mairl`` reach it through :func:`mairl.__main__.entry`).
+Every option can also come from a TOML file (``--config FILE``, see :mod:`mairl.cli.config`).
 
 Every failure ends with one line ``mairl: error: ...`` on stderr and no traceback
 (``--debug`` shows it) and one exit status: 2 for bad input (an argument, a file given to
