@@ -88,7 +88,11 @@ def test_fig2_range_wording():
     text = " ".join(findings(_fig2({"l1": 1.0, "l2": 2.0, "linf": 1.5})))
     assert "does not match" in text
     text = " ".join(findings(_fig2({"l1": 2.0, "l2": 2.0 - 1e-12, "linf": 2.0})))
-    assert "same range" in text
+    assert "same range" in text and "theta_max binds" in text
+    # with known signs the weights' sum, not the bound, fixes the range
+    signed = {**_fig2({"l1": 4.0, "l2": 4.0, "linf": 4.0}), "config": {"known_signs": True}}
+    text = " ".join(findings(signed))
+    assert "known signs fix the reward's scale" in text and "theta_max" not in text
 
 
 def test_one_seed_gives_no_verdict():

@@ -44,7 +44,7 @@ def _verdict(diff: Mapping[str, Any], better: str, worse: str, same: str) -> str
     return same
 
 
-def _fig2_findings(fig2: Mapping[str, Any]) -> list[str]:
+def _fig2_findings(fig2: Mapping[str, Any], *, known_signs: bool = False) -> list[str]:
     summary = fig2["summary"]
     regs = [r for r in ("l1", "l2", "linf") if r in summary]
     failed = [
@@ -67,10 +67,11 @@ def _fig2_findings(fig2: Mapping[str, Any]) -> list[str]:
     by_range = sorted(regs, key=lambda r: summary[r]["range_mean"])
     values = [summary[r]["range_mean"] for r in regs]
     if max(values) - min(values) <= 1e-6 * max(1.0, abs(max(values))):
+        why = ("known signs fix the reward's scale (the feature weights sum to 1)"
+               if known_signs else "the bound |theta| <= theta_max binds for each")  # fmt: skip
         out.append(
-            f"All regularisers give the same range ({values[0]:.3g}): the bound "
-            "|theta| <= theta_max binds for each, so the range does not separate them here "
-            "(the paper reports L2 smallest and L-infinity largest)."
+            f"All regularisers give the same range ({values[0]:.3g}): {why}, so the range "
+            "does not separate them here (the paper reports L2 smallest and L-infinity largest)."
         )
     elif len(regs) == 3:
         paper_order = by_range[0] == "l2" and by_range[-1] == "linf"
@@ -215,7 +216,8 @@ def findings(results: Mapping[str, Any]) -> list[str]:
         out.append(f"The expert, whom the learner learned from and is compared with, is "
                    f"{shown['label']}.")  # fmt: skip
     if "fig2" in results:
-        out += _fig2_findings(results["fig2"])
+        signs = bool((results.get("config") or {}).get("known_signs"))
+        out += _fig2_findings(results["fig2"], known_signs=signs)
     if "fig3" in results:
         out += _fig3_findings(results["fig3"])
     if "fig4" in results:
