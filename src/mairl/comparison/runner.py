@@ -32,7 +32,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
@@ -397,18 +396,11 @@ def _clean(obj: object) -> object:
 
 def write_json(results: dict, path: str | os.PathLike) -> None:
     """Write ``results`` atomically (temporary file in the same folder, then rename)."""
-    folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            json.dump(_clean(results), fh, indent=1, allow_nan=False)
-        os.chmod(tmp, 0o644)  # mkstemp creates 0600; results are meant to be shared
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    from mairl.data.atomic import atomic_path
+
+    text = json.dumps(_clean(results), indent=1, allow_nan=False)
+    with atomic_path(path) as tmp:  # removed on any error or interrupt, renamed on success
+        tmp.write_text(text)
 
 
 def plot_gain_gap(results: dict, path: str | os.PathLike) -> None:
