@@ -27,8 +27,21 @@ def _exit_at_once(signum: int, frame: object) -> None:
     os._exit(status)
 
 
+def _ignore_from_now_on() -> None:
+    """The last exit callback: from here on SIGINT / SIGTERM are ignored, so the finished
+    command keeps its status. Later in the shutdown Python resets the handlers it set to
+    the default, and a signal then killed the process silently (status -15 / -2); handlers
+    set to "ignore" it leaves alone."""
+    for signum in _STATUS:
+        if signal.getsignal(signum) is _exit_at_once:
+            signal.signal(signum, signal.SIG_IGN)
+
+
 def entry() -> None:
     """Run ``mairl`` with ``sys.argv`` and exit with its status."""
+    import atexit
+
+    atexit.register(_ignore_from_now_on)  # registered first: it runs after every other one
     for signum in _STATUS:
         if signal.getsignal(signum) != signal.SIG_IGN:  # a background job's ignored Ctrl-C
             signal.signal(signum, _exit_at_once)

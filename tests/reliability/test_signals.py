@@ -46,12 +46,15 @@ def send():
 
 class SignalAtImport(importlib.abc.MetaPathFinder):
     def find_spec(self, name, path, target=None):
-        if name == module:
+        if module == "atexit" and name == "mairl.cli":  # an exit callback of a library
+            sys.meta_path.remove(self)                  # mairl imports: it runs before
+            atexit.register(send)                       # mairl's last one
+        elif name == module:
             sys.meta_path.remove(self)
             send()
         return None
 
-if module == "atexit":
+if module == "late-exit":  # registered before mairl's entry: it runs after mairl's last one
     atexit.register(send)
 else:
     sys.meta_path.insert(0, SignalAtImport())
@@ -100,6 +103,43 @@ def test_a_signal_at_a_given_moment_exits_with_its_status(sig, module, tmp_path)
     _check(proc.returncode, proc.stderr, sig, tmp_path)
     if module == "atexit":  # the command had finished: its output is whole
         assert proc.stdout.strip() == "mairl 0.1.0"
+
+
+@pytest.mark.parametrize("sig", list(STATUS))
+def test_a_signal_after_the_last_exit_callback_leaves_the_finished_status(sig, tmp_path):
+    # Past mairl's last exit callback Python resets its handlers to the default, and the
+    # process used to die by the signal (-15 / -2, no line). The command had finished, so
+    # it now keeps its own status.
+    proc = _child(sig, "late-exit", ["--version"], tmp_path)
+    assert proc.returncode == 0, (proc.returncode, proc.stderr)
+    assert proc.stdout.strip() == "mairl 0.1.0" and "Traceback" not in proc.stderr
+
+
+def test_our_exception_in_a_compiled_callback_is_not_printed(tmp_path):
+    # Numba's compiler calls back into Python through ctypes; a signal there raised our
+    # exception inside the callback, which Python printed as "Exception ignored" with a
+    # traceback (the audit's "SIGTERM train at 1.5 s"). Ours is raised again later, so it
+    # is not printed; any other exception still is.
+    script = """
+import ctypes
+from mairl.cli import Terminated, _Signals
+signals = _Signals()
+signals.install()
+def ours():
+    raise Terminated
+def other():
+    raise ValueError("kept")
+ctypes.CFUNCTYPE(None)(ours)()
+ctypes.CFUNCTYPE(None)(other)()
+signals.restore()
+ctypes.CFUNCTYPE(None)(ours)()
+"""
+    proc = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, env=subprocess_env(),
+                          capture_output=True, text=True, timeout=120)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    assert "ValueError: kept" in proc.stderr
+    # once only: after restore() the default hook prints ours as well
+    assert proc.stderr.count("mairl.cli.Terminated") == 1
 
 
 def _catches(pid: int, signum: int) -> bool:

@@ -29,6 +29,7 @@ import sys
 import threading
 from collections.abc import Sequence
 from types import ModuleType
+from typing import Any
 
 from mairl import __version__
 from mairl.errors import MairlError
@@ -149,6 +150,7 @@ class _Signals:
 
     def __init__(self) -> None:
         self.saved: dict[int, object] = {}
+        self.saved_hook: Any = sys.unraisablehook
         self.received: int | None = None
         self.reported = threading.Event()
         self._resent = False
@@ -157,10 +159,19 @@ class _Signals:
     def install(self) -> None:
         if threading.current_thread() is not threading.main_thread():
             return
+        # An exception raised inside a callback from compiled code (ctypes: Numba's
+        # compiler) cannot propagate; Python prints it as "Exception ignored" with a
+        # traceback. Ours are raised again (REPEAT), so they are not printed.
+        self.saved_hook = sys.unraisablehook
+        sys.unraisablehook = self._unraisable
         for signum in SIGNAL_STATUS:
             if signum == signal.SIGINT and signal.getsignal(signum) == signal.SIG_IGN:
                 continue
             self.saved[signum] = signal.signal(signum, self._handler)
+
+    def _unraisable(self, unraisable: Any) -> None:
+        if not isinstance(unraisable.exc_value, (Interrupted, Terminated)):
+            self.saved_hook(unraisable)
 
     def _handler(self, signum: int, frame: object) -> None:
         resent, self._resent = self._resent, False
@@ -201,6 +212,7 @@ class _Signals:
     def restore(self) -> None:
         with self._lock:
             self.reported.set()
+        sys.unraisablehook = self.saved_hook
         for signum, handler in self.saved.items():
             signal.signal(signum, handler)  # type: ignore[arg-type]
 
