@@ -107,13 +107,9 @@ class Simulator:
         (:func:`~mairl.envs.traffic.state_codec.level_features`), or ``"congestion"``, the
         ``(N, 2)`` phase-blind congestion costs
         (:func:`~mairl.envs.traffic.state_codec.congestion_features`)."""
-        from mairl.envs.traffic import state_codec
+        from mairl.envs.traffic.state_codec import reward_features
 
-        make = {"phase-levels": state_codec.level_features,
-                "congestion": state_codec.congestion_features}  # fmt: skip
-        if kind not in make:
-            raise ValidationError(f"reward features must be one of {tuple(make)}; got {kind!r}")
-        return {a: make[kind](k) for a, k in self.n_actions().items()}
+        return {a: reward_features(kind, k) for a, k in self.n_actions().items()}
 
     def blocked(self, infos: Mapping[str, Mapping[str, Any]]) -> dict[str, bool]:
         """Per agent: its choice at this decision cannot take effect."""

@@ -72,3 +72,18 @@ def test_refusals(demos_file, tmp_path, capsys):
     err = capsys.readouterr().err
     assert "need 3^K states for K phases; agent" in err and "5 states and 2 actions" in err
     assert not (tmp_path / "x.npz").exists()
+
+
+def test_inf_options_take_inf_but_not_nan_or_out_of_range():
+    import argparse
+    import math
+
+    from mairl.cli.config import nonnegative_float, nonnegative_float_or_inf, positive_float_or_inf
+
+    assert nonnegative_float_or_inf("inf") == math.inf and nonnegative_float_or_inf("0") == 0.0
+    assert positive_float_or_inf("0.05") == 0.05
+    for parse, text in [(nonnegative_float_or_inf, "nan"), (nonnegative_float_or_inf, "-1"),
+                        (nonnegative_float_or_inf, "-inf"), (positive_float_or_inf, "0"),
+                        (nonnegative_float, "inf")]:  # fmt: skip
+        with pytest.raises(argparse.ArgumentTypeError, match="expected a number"):
+            parse(text)

@@ -116,16 +116,19 @@ def parse_assignments(items: Iterable[str]) -> dict[str, Any]:
 
 def bounded(
     kind: type, *, low: float, strict: bool = False, high: float | None = None,
-    strict_high: bool = False,
+    strict_high: bool = False, allow_inf: bool = False,
 ) -> Any:  # fmt: skip
     """An argparse type: text -> ``kind`` (int or float) in ``[low, high]`` (``low`` excluded
-    when ``strict``, ``high`` when ``strict_high``); floats must be finite (NaN is refused).
-    The error names what was expected."""
+    when ``strict``, ``high`` when ``strict_high``); floats must be finite (NaN is refused)
+    unless ``allow_inf`` (``inf`` accepted, NaN still refused). The error names what was
+    expected."""
     word = "an integer" if kind is int else "a number"
     if high is None:
         wanted = f"{word} {'>' if strict else '>='} {low}"
     else:
         wanted = f"{word} in {'(' if strict else '['}{low}, {high}{')' if strict_high else ']'}"
+    if allow_inf:
+        wanted += " or inf"
 
     def parse(text: str) -> Any:
         try:
@@ -135,7 +138,7 @@ def bounded(
         ok = value > low if strict else value >= low
         if high is not None:
             ok = ok and (value < high if strict_high else value <= high)
-        if not ok or not math.isfinite(value):
+        if not ok or not (math.isfinite(value) or (allow_inf and value == math.inf)):
             raise argparse.ArgumentTypeError(f"expected {wanted}; got {value}")
         return value
 
@@ -146,6 +149,8 @@ positive_int = bounded(int, low=1)
 nonnegative_int = bounded(int, low=0)
 positive_float = bounded(float, low=0, strict=True)
 nonnegative_float = bounded(float, low=0)
+nonnegative_float_or_inf = bounded(float, low=0, allow_inf=True)
+positive_float_or_inf = bounded(float, low=0, strict=True, allow_inf=True)
 probability = bounded(float, low=0, high=1)
 open_unit = bounded(float, low=0, strict=True, high=1, strict_high=True)
 # seeds also reach SUMO (a C int) and NumPy's uint64 streams: keep them to 31 bits

@@ -14,7 +14,14 @@ from mairl.cli.common import (
     opt,
     output_file,
 )
-from mairl.cli.config import open_unit, positive_float, positive_int
+from mairl.cli.config import (
+    nonnegative_float_or_inf,
+    open_unit,
+    positive_float,
+    positive_float_or_inf,
+    positive_int,
+)
+from mairl.experiments.reproduce import PROGRAMS, REWARD_FEATURES
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -37,7 +44,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     opt(p, "--lam", nonnegative_float, 0.1, "regularisation weight")
     opt(p, "--eps", open_unit, 0.01, "conditioning of G = I - (1 - eps) P_pi, in (0, 1)")
     opt(p, "--theta-max", positive_float, 1.0, "bound on every |theta|")
-    opt(p, "--program", ["paper", "recommended"], "paper", "paper: eq. 18 on tabular "
+    opt(p, "--program", list(PROGRAMS), "paper", "paper: eq. 18 on tabular "
         "models; recommended: the built-in reproduction's member (free margins capped at "
         "0.05, phase-blind congestion costs with known signs, factored models; traffic "
         "tables of 3^K states only, best recorded with --decision-interval 5); the four "
@@ -45,7 +52,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     opt(p, "--slack-penalty", nonnegative_float_or_inf, None, "penalty per unit of negative "
         "margin (inf: hard constraints; 0: no sign constraint)")  # fmt: skip
     opt(p, "--margin-cap", positive_float_or_inf, None, "count each state's margin up to this")
-    opt(p, "--features", list(FEATURE_SETS), None, "reward form: table, or traffic features "
+    opt(p, "--features", list(REWARD_FEATURES), None, "reward form: table, or traffic features "
         "(phase-levels: one-hot of each phase's level; congestion: phase-blind costs)")  # fmt: skip
     opt(p, "--known-signs", ["yes", "no"], None, "feature weights >= 0 summing to 1")
     opt(p, "--examples", positive_int, None, "use the first N tuples per agent (default all)")
@@ -77,46 +84,31 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-FEATURE_SETS = ("table", "phase-levels", "congestion")
-RECOMMENDED = {"slack_penalty": 0.0, "margin_cap": 0.05, "features": "congestion",
-               "known_signs": "yes"}  # fmt: skip
-
-
-def nonnegative_float_or_inf(text: str) -> float:
-    value = float(text)
-    if not value >= 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0 or inf; got {text!r}")
-    return value
-
-
-def positive_float_or_inf(text: str) -> float:
-    value = float(text)
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"must be > 0 or inf; got {text!r}")
-    return value
-
-
 def program_options(args: argparse.Namespace, demos) -> dict:
-    """``learn_rewards``' program options from ``--program`` and the four that override it;
-    traffic features and factors need every agent's table to have 3^K states for K actions."""
+    """``learn_rewards``' program options: the reproduction's program ``--program``
+    (:data:`mairl.experiments.reproduce.PROGRAM_SETTINGS`) with the four options that
+    override it; traffic features and factors need every agent's table to have 3^K states
+    for K actions."""
+    from mairl.envs.traffic import state_codec
     from mairl.errors import ValidationError
+    from mairl.experiments.reproduce import PROGRAM_SETTINGS
 
-    base = dict(RECOMMENDED) if args.program == "recommended" else {
-        "slack_penalty": float("inf"), "margin_cap": float("inf"), "features": "table",
-        "known_signs": "no"}  # fmt: skip
-    for name in base:
-        given = getattr(args, name)
-        if given is not None:
-            base[name] = given
-    features, signs = base.pop("features"), base.pop("known_signs") == "yes"
+    chosen = PROGRAM_SETTINGS[args.program]
+
+    def given(name: str, default):
+        value = getattr(args, name)
+        return default if value is None else value
+
+    features = given("features", chosen["reward_features"])
+    signs = given("known_signs", "yes" if chosen["known_signs"] else "no") == "yes"
+    out = {"slack_penalty": given("slack_penalty", chosen["slack_penalty"]),
+           "margin_cap": given("margin_cap", chosen["margin_cap"]),
+           "known_signs": signs}  # fmt: skip
     if signs and features == "table":
         raise ValidationError("--known-signs yes needs --features phase-levels or congestion")
-    traffic = features != "table" or args.program == "recommended"
-    if not traffic:
-        return {**base, "known_signs": False}
-    from mairl.envs.traffic import state_codec
-
-    sizes = {a: (demos.n_states_of(a), demos.n_actions_of(a)) for a in demos.agents}
+    if features == "table" and not chosen["factored"]:
+        return out
+    sizes = demos.sizes()
     bad = {a: s for a, s in sizes.items() if s[0] != 3 ** s[1]}
     if bad:
         a, (n, k) = next(iter(bad.items()))
@@ -124,12 +116,10 @@ def program_options(args: argparse.Namespace, demos) -> dict:
             f"traffic features and factors need 3^K states for K phases; agent {a!r} has {n} "
             f"states and {k} actions (use --program paper --features table)"
         )
-    make = {"phase-levels": state_codec.level_features,
-            "congestion": state_codec.congestion_features}  # fmt: skip
-    out = {**base, "known_signs": signs}
+    phases = {a: k for a, (_, k) in sizes.items()}
     if features != "table":
-        out["features"] = {a: make[features](k) for a, (_, k) in sizes.items()}
-    if args.program == "recommended":
-        out["structures"] = {a: state_codec.phase_factors(k) for a, (_, k) in sizes.items()}
+        out["features"] = {a: state_codec.reward_features(features, k) for a, k in phases.items()}
+    if chosen["factored"]:
+        out["structures"] = {a: state_codec.phase_factors(k) for a, k in phases.items()}
         out["prefer_expert"] = True
     return out

@@ -114,3 +114,12 @@ def congestion_features(n_phases: int = N_PHASES) -> np.ndarray:
     """
     lv = decode_state(np.arange(n_states(n_phases)), n_phases)
     return -np.stack([(lv >= 1).sum(axis=1), (lv == 2).sum(axis=1)], axis=1).astype(np.float64)
+
+
+def reward_features(kind: str, n_phases: int = N_PHASES) -> np.ndarray:
+    """The named feature set for a signal of ``n_phases`` phases: ``"phase-levels"``
+    (:func:`level_features`) or ``"congestion"`` (:func:`congestion_features`)."""
+    make = {"phase-levels": level_features, "congestion": congestion_features}
+    if kind not in make:
+        raise ValidationError(f"reward features must be one of {tuple(make)}; got {kind!r}")
+    return make[kind](n_phases)
