@@ -243,6 +243,7 @@ def build_program(
         parts.append(_identity(n_d, row0, lay.t_start))
         parts.append(_identity(n_d, row0, lay.slack_start))
         row0 += n_d
+    linf_start = row0
     if has_z:
         # Linf rows: p_j + q_j - z <= 0.
         parts.append(_identity(k, row0, 0))
@@ -262,7 +263,7 @@ def build_program(
     if n_slack:
         row_hi[margin_start + n_m : margin_start + n_m + n_d] = inf
     if has_z:
-        row_lo[row0 - k - known_signs : row0 - known_signs] = -inf
+        row_lo[linf_start : linf_start + k] = -inf
     if known_signs:
         row_lo[-1] = row_hi[-1] = 1.0
 
