@@ -396,11 +396,9 @@ def _clean(obj: object) -> object:
 
 def write_json(results: dict, path: str | os.PathLike) -> None:
     """Write ``results`` atomically (temporary file in the same folder, then rename)."""
-    from mairl.data.atomic import atomic_path
+    from mairl.data.atomic import write_text
 
-    text = json.dumps(_clean(results), indent=1, allow_nan=False)
-    with atomic_path(path) as tmp:  # removed on any error or interrupt, renamed on success
-        tmp.write_text(text)
+    write_text(path, json.dumps(_clean(results), indent=1, allow_nan=False))
 
 
 def plot_gain_gap(results: dict, path: str | os.PathLike) -> None:
