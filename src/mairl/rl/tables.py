@@ -35,28 +35,27 @@ def tables_from_transitions(P: object, *, n_states: int, n_actions: int) -> dict
             f"transitions must have {n_actions} actions over {n_states} states; "
             f"got shape (A, N) = {shape_of(canon)}"
         )
-    rows: list[list[tuple[np.ndarray, np.ndarray]]] = []
-    width = 1
+    # each action's positive entries in row order (a dense row's by column, a CSR row's as
+    # stored), found with array operations: a loop over rows took minutes on 6561-state models
+    entries = []
     for a in range(n_actions):
         mat = canon[a]
-        per_state = []
-        for s in range(n_states):
-            if isinstance(mat, np.ndarray):
-                idx = np.flatnonzero(mat[s] > 0)
-                val = mat[s, idx]
-            else:
-                row = mat.getrow(s)
-                keep = row.data > 0
-                idx, val = row.indices[keep], row.data[keep]
-            per_state.append((idx, val))
-            width = max(width, idx.size)
-        rows.append(per_state)
+        if isinstance(mat, np.ndarray):
+            src, dst = np.nonzero(mat > 0)
+            val = mat[src, dst]
+        else:
+            src = np.repeat(np.arange(n_states), np.diff(mat.indptr))
+            keep = mat.data > 0
+            src, dst, val = src[keep], mat.indices[keep], mat.data[keep]
+        counts = np.bincount(src, minlength=n_states)
+        slot = np.arange(src.size) - (np.cumsum(counts) - counts)[src]
+        entries.append((src, dst, val, counts, slot))
+    width = max([1, *(int(e[3].max(initial=0)) for e in entries)])
     out = empty_tables(n_states, n_actions, width)
-    for a, per_state in enumerate(rows):
-        for s, (idx, val) in enumerate(per_state):
-            out["succ"][s, a, : idx.size] = idx
-            out["cnt"][s, a, : idx.size] = val / val.sum()
-            out["nsucc"][s, a] = idx.size
+    for a, (src, dst, val, counts, slot) in enumerate(entries):
+        out["succ"][src, a, slot] = dst
+        out["cnt"][src, a, slot] = val / np.bincount(src, weights=val, minlength=n_states)[src]
+        out["nsucc"][:, a] = counts
     out["total"][:] = 1.0
     return out
 
