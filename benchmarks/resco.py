@@ -388,13 +388,17 @@ def main(argv: list[str] | None = None) -> int:
     print(text)
     if learners:
         print("\n" + learners)
-    cpu = sum(r["cpu_seconds"] for r in runs) + sum(p["cpu_seconds"] for p in preps)
+    # CPU of the whole tasks (set-up and scoring included), of which the learner tasks'
+    cpu = sum(d["cpu_seconds"] for d in done)
+    learner_cpu = sum(d["cpu_seconds"] for d in done if d["prep"])
+    task_seconds = [{"task": task_name(t), "seconds": d["seconds"], "cpu_seconds": d["cpu_seconds"]}
+                    for t, d in zip(tasks, done, strict=True)]  # fmt: skip
     print(
         f"\n{len(tasks)} tasks ({len(runs)} evaluation runs, {len(preps)} learner pipelines) of"
         f" SUMO {version} ({opts.backend}) in {seconds:.0f} s on {opts.jobs} workers ({cpu:.0f}"
-        f" CPU s in the tasks, {sum(p['cpu_seconds'] for p in preps):.0f} of them the learners'"
-        f" demonstrations and IRL); load average (1, 5, 15 min) before {load_before}, after"
-        f" {load_after}"
+        f" CPU s in the tasks, {learner_cpu:.0f} of them the learner tasks',"
+        f" {sum(p['cpu_seconds'] for p in preps):.0f} their demonstrations and IRL); load"
+        f" average (1, 5, 15 min) before {load_before}, after {load_after}"
     )
     write_atomically(
         Path(opts.out),
@@ -407,6 +411,8 @@ def main(argv: list[str] | None = None) -> int:
             "jobs": opts.jobs,
             "seconds": seconds,
             "cpu_seconds": cpu,
+            "learner_cpu_seconds": learner_cpu,
+            "task_seconds": task_seconds,
             "load_before": load_before,
             "load_after": load_after,
             "table": table,
