@@ -81,7 +81,7 @@ RESCO_FIGURES = {
 RESCO_RL_FIGURES = {
     "grid4x4": ("IDQN", 32.9),  # IPPO 44.0, MPLight 46.9, FMA2C 99.8
     "arterial4x4": ("FMA2C", 654.1),  # IPPO 686.6, MPLight 837.8, IDQN 1168.3
-    "cologne8": ("IPPO", 21.6),  # IDQN 22.1, FMA2C about 34, MPLight 60.4
+    "cologne8": ("IPPO", 21.6),  # IDQN 22.1, FMA2C 33.9, MPLight 60.4
     "ingolstadt21": ("IDQN", 59.6),  # MPLight 78.2, FMA2C 90.3, IPPO 93.1
 }
 
