@@ -149,6 +149,21 @@ def test_train_and_reload(workdir):
     assert learner.steps == 300 + 60
 
 
+def test_train_safe_min_count_keeps_to_the_demonstrated_actions(workdir, tmp_path):
+    from mairl.experiments.training import safe_actions
+
+    out = tmp_path / "safe.npz"
+    rewards = workdir / "rewards.npz"
+    assert main(["train", "--rewards", str(rewards), "--steps", "40", "--safe-min-count",
+                 "5", "--selection", "greedy", "--out", str(out)]) == 0  # fmt: skip
+    learner, _, meta = load_learner(out)
+    assert meta["summary"]["safe_min_count"] == 5
+    allowed = safe_actions(load_rewards(rewards), 5)
+    for agent, policy in learner.greedy_policy().items():
+        assert allowed[agent][np.arange(policy.size), policy].all()
+    assert main(["train", "--true-reward", "--safe-min-count", "5"]) == 2
+
+
 def test_train_true_reward(tmp_path):
     out = tmp_path / "t.npz"
     assert main(["train", "--true-reward", "--steps", "50", "--out", str(out)]) == 0

@@ -120,3 +120,19 @@ def test_bad_phase_counts_are_named(bad):
         phase_factors(bad)
     with pytest.raises(ValidationError, match="n_phases must be a positive integer"):
         level_features(bad)
+
+
+@pytest.mark.parametrize("k", [1, 2, 4])
+def test_phase_cost_features_are_each_phases_own_congestion(k):
+    from mairl.envs.traffic.state_codec import phase_cost_features, reward_features
+
+    phi = phase_cost_features(k)
+    assert phi.shape == (3**k, 2 * k)
+    levels = decode_state(np.arange(3**k), k)
+    for j in range(k):
+        np.testing.assert_array_equal(phi[:, 2 * j], -(levels[:, j] >= 1).astype(float))
+        np.testing.assert_array_equal(phi[:, 2 * j + 1], -(levels[:, j] == 2).astype(float))
+    # summed over the phases: the phase-blind costs
+    np.testing.assert_array_equal(phi[:, 0::2].sum(axis=1), congestion_features(k)[:, 0])
+    np.testing.assert_array_equal(phi[:, 1::2].sum(axis=1), congestion_features(k)[:, 1])
+    np.testing.assert_array_equal(reward_features("phase-costs", k), phi)

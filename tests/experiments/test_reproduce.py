@@ -156,6 +156,7 @@ def test_config_presets_and_validation():
     sumo = ReproduceConfig.preset(simulator="sumo", quick=True)
     assert (sumo.demo_episodes, sumo.train_episodes, sumo.examples) == (2, 0, None)
     assert sumo.learner_start == "plan"
+    assert (sumo.reward_features, sumo.known_signs, sumo.safe_min_count) == ("table", False, 10)
     old_sumo = ReproduceConfig.preset(simulator="sumo", quick=True, program="paper")
     assert (old_sumo.train_episodes, old_sumo.learner_start) == (1, "replay")
     assert full.make_simulator().step_seconds == 5 and full.learner_start == "plan"
@@ -181,6 +182,10 @@ def test_config_presets_and_validation():
     assert given.make_simulator().step_seconds == 3
     with pytest.raises(ValueError, match="program must be one of"):
         ReproduceConfig.preset(program="mine")
+    assert full.safe_min_count is None  # the built-in learner may take any action
+    for bad in (-1, 2.5, True):
+        with pytest.raises(ValueError, match="safe_min_count must be None or an integer"):
+            full.replace(safe_min_count=bad)
 
 
 def test_one_second_run_in_coarse_steps_keeps_vehicles_and_time():

@@ -163,3 +163,37 @@ def test_the_fitted_temperature_recovers_a_planted_one():
                             state=s, action=a, next_state=s, expert=np.ones(s.size, bool),
                             n_states=9, n_actions=3)  # fmt: skip
         assert fit_temperature(learner, demos) == pytest.approx(planted, rel=0.1)
+
+
+def test_a_safe_learner_never_takes_an_action_its_demonstrations_did_not_support():
+    from mairl.irl.learned import LearnedRewards
+    from mairl.mdp import random_mdp
+    from mairl.mdp.planning import plan_policy
+    from mairl.mdp.safe_improvement import bootstrapped_actions
+
+    P, _ = random_mdp(9, 3, seed=3, branching=3)
+    rng = np.random.default_rng(3)
+    theta, visits = rng.normal(size=9), rng.integers(0, 6, size=(9, 3)).astype(float)
+    expert = rng.integers(-1, 3, size=9)
+    rewards = LearnedRewards(agents=("S1",), theta=(theta,), expert_policy=(expert,),
+                             visits=(visits,), objective=np.zeros(1), transitions=(P,))  # fmt: skip
+    from mairl.experiments.training import safe_actions
+
+    allowed = safe_actions(rewards, 3)["S1"]
+    spibb = bootstrapped_actions(visits, expert, min_count=3)
+    assert not spibb.all() and not (allowed & ~spibb).any()  # the test only narrows SPIBB
+    greedy = build_learner(agents=["S1"], rewards=rewards, start="plan", selection="greedy",
+                           safe_min_count=3)  # fmt: skip
+    want, _ = plan_policy(P, theta, allowed=allowed)
+    np.testing.assert_array_equal(greedy.greedy_policy()["S1"], want)
+    # Boltzmann at a high temperature draws widely, but never a disallowed action
+    soft = build_learner(agents=["S1"], rewards=rewards, start="plan", temperature=5.0,
+                         safe_min_count=3, seed=0)  # fmt: skip
+    for _ in range(300):
+        s = int(rng.integers(0, 9))
+        a = soft.act({"S1": s})["S1"]
+        assert allowed[s, a]
+    with pytest.raises(ValueError, match="safe_min_count needs learned rewards"):
+        build_learner(agents=["S1"], rewards=None, safe_min_count=3)
+    with pytest.raises(ValueError, match="allowed actions need"):
+        build_learner(agents=["S1"], rewards=rewards, selection="epsilon", safe_min_count=3)

@@ -105,7 +105,9 @@ def program_options(args: argparse.Namespace, demos) -> dict:
            "margin_cap": given("margin_cap", chosen["margin_cap"]),
            "known_signs": signs}  # fmt: skip
     if signs and features == "table":
-        raise ValidationError("--known-signs yes needs --features phase-levels or congestion")
+        raise ValidationError(
+            "--known-signs yes needs --features phase-levels, congestion or phase-costs"
+        )
     if features == "table" and not chosen["factored"]:
         return out
     sizes = demos.sizes()

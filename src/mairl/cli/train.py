@@ -14,7 +14,7 @@ from mairl.cli.common import (
     progress,
     simulator_from,
 )
-from mairl.cli.config import positive_float, positive_int
+from mairl.cli.config import nonnegative_int, positive_float, positive_int
 
 SELECTIONS = ["boltzmann", "greedy", "epsilon"]
 
@@ -43,6 +43,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     opt(p, "--act-temperature", positive_float, None, "temperature the saved learner acts "
         "with (default --temperature)")  # fmt: skip
     opt(p, "--epsilon", probability, 0.1, "exploration probability of --selection epsilon")
+    opt(p, "--safe-min-count", nonnegative_int, None, "with --rewards: leave the expert's "
+        "action in a state only for actions its demonstrations tried there N times (safe "
+        "policy improvement, SPIBB's N_min)", metavar="N")  # fmt: skip
     opt(p, "--out", output_file("--out"), "learner.npz", "output .npz", metavar="FILE")
     p.set_defaults(func=run)
 
@@ -56,6 +59,8 @@ def run(args: argparse.Namespace) -> int:
         raise ValidationError("give --rewards FILE (learned rewards) or --true-reward")
     if args.rewards is not None and args.true_reward:
         raise ValidationError("give either --rewards or --true-reward, not both")
+    if args.safe_min_count is not None and args.true_reward:
+        raise ValidationError("--safe-min-count needs --rewards (their visit counts)")
     if args.demos and args.true_reward:
         raise ValidationError("--demos warm-starts learned rewards; not with --true-reward")
     sim = simulator_from(args)
@@ -69,6 +74,7 @@ def run(args: argparse.Namespace) -> int:
         episodes=args.episodes, selection=args.selection, temperature=args.temperature,
         act_temperature=args.act_temperature, epsilon=args.epsilon,
         reward_scale=args.reward_scale, seed=args.seed, demos=demos, progress=progress(args),
+        safe_min_count=args.safe_min_count,
     )  # fmt: skip
     path = save_learner(args.out, learner, meta={"summary": summary})
     print(

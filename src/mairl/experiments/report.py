@@ -313,7 +313,8 @@ def _program(cfg: Mapping[str, Any]) -> str:
         f"the recommended member of eq. 18's family (margins without a sign constraint, each "
         f"counted up to {cfg.get('margin_cap')}; "
         + {"phase-levels": "a reward linear in one-hot phase levels",
-           "congestion": "a reward of phase-blind congestion costs"}.get(features, "a table reward")
+           "congestion": "a reward of phase-blind congestion costs",
+           "phase-costs": "a reward of per-phase congestion costs"}.get(features, "a table reward")
         + ("; known signs: weights >= 0 summing to 1" if cfg.get("known_signs") else "")
         + ("; factored models" if cfg.get("factored") else "; tabular models")
         + ")"
@@ -321,9 +322,13 @@ def _program(cfg: Mapping[str, Any]) -> str:
 
 
 def _start(cfg: Mapping[str, Any]) -> str:
+    safe = cfg.get("safe_min_count")
+    only = ("" if safe is None else
+            f", leaving the expert's action only for actions its demonstrations tried {safe} "
+            "times in the state (safe policy improvement)")  # fmt: skip
     if cfg.get("learner_start", "replay") == "plan":
-        return "starting from the values planned on the IRL model (its model kept)"
-    return "warm-started by replaying its demonstrations"
+        return "starting from the values planned on the IRL model (its model kept)" + only
+    return "warm-started by replaying its demonstrations" + only
 
 
 def _table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:

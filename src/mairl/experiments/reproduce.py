@@ -85,7 +85,7 @@ PROGRAM_SETTINGS = {
               "reward_features": "table", "known_signs": False, "factored": False},
 }  # fmt: skip
 # reward features: a table reward, or those of Simulator.reward_features
-REWARD_FEATURES = ("table", "phase-levels", "congestion")
+REWARD_FEATURES = ("table", "phase-levels", "congestion", "phase-costs")
 SUMO_ORDER = ("expert", "learner", "learner-greedy", "true-reward", "fixed-time", "actuated",
               "max-pressure")  # fmt: skip
 LEARNERS = ("learner", "learner-greedy", "learner-paper", "learner-maxent", "true-reward")
@@ -138,6 +138,9 @@ class ReproduceConfig:
     known_signs: bool = False
     factored: bool = False
     learner_start: str = "replay"
+    # safe improvement (SPIBB's N_min): the learner leaves the expert's action in a state
+    # only for an action the demonstrations tried there this often; None: any action
+    safe_min_count: int | None = None
     # who demonstrates: a name of mairl.experiments.demonstrate.DEMONSTRATORS or a
     # decision-list file; Figure 4's "expert" is that demonstrator
     expert: str = "paper"
@@ -167,8 +170,8 @@ class ReproduceConfig:
         (:data:`PROGRAM_SETTINGS`), the learner starting from the values planned on the IRL
         model and acting on them (Boltzmann at temperature 0.1, not learning on during the
         evaluation), greedy ties to the expert's action. On SUMO: the same program and
-        planned start but per-phase level features with free signs, acting at temperature
-        0.01 without online training. The paper's:
+        planned start but a table reward, acting at temperature 0.01 without online training
+        and only where its demonstrations support it (``safe_min_count=10``). The paper's:
         decisions every second (on SUMO the scenario's interval), its program, a learner
         replaying the demonstrations and learning on (on SUMO: trained online for 4 runs)."""
         if program not in PROGRAMS:
@@ -188,14 +191,15 @@ class ReproduceConfig:
                 base.update(seeds=2, demo_seconds=600, eval_seconds=600, pretrain_seconds=600,
                             demo_episodes=2, train_episodes=1, pretrain_episodes=1)  # fmt: skip
             if program == "recommended":
-                # the planned start, acting on its values at a low temperature: on grid2x2
-                # (quick budgets, 5 seeds) 28.4 s delay against 40.8 for the replayed learner
-                # trained online (docs/guide/learned_rewards.md)
-                base.update(learner_start="plan", train_episodes=0, act_temperature=0.01)
-                # per-phase level features: SUMO's phases are not alike (turn phases, lane
-                # counts), and the phase-blind costs lost there (grid2x2, quick budgets,
-                # 5 seeds: 46.1 s delay against 28.4)
-                base.update(reward_features="phase-levels", known_signs=False)
+                # the planned start, acting on its values at a low temperature, with a table
+                # reward and safe improvement over the demonstrations (safe_actions: the
+                # expert's action unless another was tried 10 times in the state and beats
+                # it at 95% under the model). grid2x2, 5 seeds: 24.12 s delay, the expert's
+                # on every seed; per-phase level features with any action 29.1 (greedy one
+                # seed gridlocked); docs/guide/learned_rewards.md
+                base.update(learner_start="plan", train_episodes=0, act_temperature=0.01,
+                            reward_features="table", known_signs=False,
+                            safe_min_count=10)  # fmt: skip
         elif quick:
             base.update(seeds=3, examples=(500, 1000, 2000), eval_seconds=400)
         base.update({k: v for k, v in overrides.items() if v is not None})
@@ -247,6 +251,14 @@ class ReproduceConfig:
         if self.learner_start not in LEARNER_STARTS:
             raise ValidationError(
                 f"learner_start must be one of {LEARNER_STARTS}; got {self.learner_start!r}"
+            )
+        if self.safe_min_count is not None and (
+            isinstance(self.safe_min_count, bool)
+            or not isinstance(self.safe_min_count, int)
+            or self.safe_min_count < 0
+        ):
+            raise ValidationError(
+                f"safe_min_count must be None or an integer >= 0; got {self.safe_min_count!r}"
             )
         if self.decision_interval is not None and self.decision_interval < 1:
             raise ValidationError(
@@ -402,6 +414,13 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
         runner.close()
 
 
+def learner_options(cfg: ReproduceConfig, sim: Any) -> dict[str, Any]:
+    """What every learner task reads of the config (``_train_seed``, ``_fig4_controller``;
+    ``benchmarks/resco.py`` builds its learners with the same)."""
+    return {"sim": sim, "temperature": cfg.temperature, "reward_scale": cfg.reward_scale,
+            "start": cfg.learner_start, "safe": cfg.safe_min_count}  # fmt: skip
+
+
 # ---- executor tasks (module level, so that worker processes can import them) -------------
 
 
@@ -427,7 +446,9 @@ def _new_learner(
     learner = build_learner(agents=sim.agents, rewards=rewards, n_states=sim.n_states(),
                             n_actions=sim.n_actions(), seed=seed,
                             reward_scale=kw["reward_scale"],
-                            start="plan" if planned else "replay", **options)  # fmt: skip
+                            start="plan" if planned else "replay",
+                            safe_min_count=None if rewards is None else kw.get("safe"),
+                            **options)  # fmt: skip
     if steps is not None and not planned:
         learner.update_batch(steps[0], steps[1], None, steps[2])
     return learner
@@ -491,8 +512,9 @@ def _fig4_controller(name: str, seed: int, data: Any, kw: dict[str, Any]) -> Any
         return kw["expert"].controller(sim)
     if name not in LEARNERS:
         return sim.controller(name, seed=seed)
-    if name == "learner-paper":  # the paper's learner: replayed start, learning on
-        return _new_learner(kw, data[0], seed, data[1], temperature=kw["paper_temperature"])
+    if name == "learner-paper":  # the paper's learner: replayed start, learning on, any action
+        return _new_learner({**kw, "safe": None}, data[0], seed, data[1],
+                            temperature=kw["paper_temperature"])  # fmt: skip
     greedy = name == "learner-greedy"
     rewards = None if name == "true-reward" else data[0]
     state = data if name == "true-reward" else data[1]
@@ -634,8 +656,7 @@ def _run(
     demos = demos[:1]
     lean = l1_full if planned else [r.without_models() for r in l1_full]
     wanted = set(cfg.controllers)
-    train_kw = {"sim": sim, "temperature": cfg.temperature, "reward_scale": cfg.reward_scale,
-                "start": cfg.learner_start}  # fmt: skip
+    train_kw = learner_options(cfg, sim)
     trained: list[Any] = [None] * cfg.seeds
     with timer.stage("train_learner"):
         if cfg.train_episodes and wanted & {"learner", "learner-greedy"}:

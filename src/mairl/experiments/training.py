@@ -40,9 +40,47 @@ def warm_start_learner(learner: Any, demos: Demonstrations) -> int:
     return int(s.shape[0])
 
 
-def planned_start(rewards: Any, *, gamma: float = 0.999) -> tuple[dict, dict, dict]:
+def safe_actions(rewards: Any, min_count: int, *, gamma: float = 0.999) -> dict[str, np.ndarray]:
+    """agent -> ``(N_i, A_i)`` bool: the actions a safe improvement over the demonstrations
+    may take (:mod:`mairl.mdp.safe_improvement`): the expert's action, and an action tried
+    ``min_count`` times in the state (SPIBB's N_min,
+    :func:`~mairl.mdp.safe_improvement.bootstrapped_actions`) that, with the rewards'
+    models kept, is also better than the expert's at 95% under the model
+    (:func:`~mairl.mdp.safe_improvement.significant_improvements`, in the values of the
+    best policy among the SPIBB actions). Rewards learned on factored models extend the
+    expert policy to the states the demonstrations never reached by the nearest
+    demonstrated state (:func:`~mairl.mdp.safe_improvement.nearest_baseline`)."""
+    from mairl.mdp.planning import discounted_values, plan_policy
+    from mairl.mdp.safe_improvement import (
+        bootstrapped_actions,
+        nearest_baseline,
+        significant_improvements,
+    )
+
+    sizes = rewards.meta.get("factor_sizes") or {}
+    out = {}
+    for k, (a, n, pi) in enumerate(
+        zip(rewards.agents, rewards.visits, rewards.expert_policy, strict=True)
+    ):
+        if a in sizes:
+            pi = nearest_baseline(pi, np.asarray(n).sum(axis=1), sizes[a])
+        ok = bootstrapped_actions(n, pi, min_count=min_count)
+        if rewards.transitions:
+            P, theta = rewards.transitions[k], rewards.theta[k]
+            policy, _ = plan_policy(P, theta, gamma=gamma, allowed=ok)
+            v = discounted_values(P, policy, theta, gamma=gamma)
+            ok = significant_improvements(P, v, pi, n, ok)
+        out[a] = ok
+    return out
+
+
+def planned_start(
+    rewards: Any, *, gamma: float = 0.999, allowed: Mapping[str, Any] | None = None
+) -> tuple[dict, dict, dict]:
     """Per agent the IRL model, and the bias and gain of the learned reward's optimal policy
     on it: ``(transitions, biases, gains)``, where an H-learner on that model converges to.
+    With ``allowed`` (agent -> ``(N_i, A_i)`` bool, :func:`safe_actions`) the optimal
+    policy among those actions.
 
     The bias is the discounted value with ``gamma`` near 1, centred (an H-learner's ``h``
     matters only up to a constant); the gain ``(1 - gamma)`` times its mean.
@@ -54,7 +92,8 @@ def planned_start(rewards: Any, *, gamma: float = 0.999) -> tuple[dict, dict, di
     models, biases, gains = {}, {}, {}
     for k, agent in enumerate(rewards.agents):
         P, theta = rewards.transitions[k], rewards.theta[k]
-        policy, _ = plan_policy(P, theta, gamma=gamma)
+        mask = None if allowed is None else allowed[agent]
+        policy, _ = plan_policy(P, theta, gamma=gamma, allowed=mask)
         v = discounted_values(P, policy, theta, gamma=gamma)
         models[agent], biases[agent], gains[agent] = P, v - v.mean(), (1 - gamma) * v.mean()
     return models, biases, gains
@@ -113,6 +152,7 @@ def build_learner(
     seed: int | None = None,
     warm_start: Demonstrations | None = None,
     start: str = "replay",
+    safe_min_count: int | None = None,
 ) -> Any:
     """A :class:`~mairl.rl.FactoredController` on ``rewards`` (a
     :class:`~mairl.irl.learned.LearnedRewards`, a path to one, or ``None`` for the true
@@ -122,12 +162,16 @@ def build_learner(
     ``start``: ``"replay"`` learns the model and the values from scratch, replaying
     ``warm_start``'s tuples (the paper's way); ``"plan"`` starts from the rewards' IRL models
     (kept fixed) and the values planned on them (:func:`planned_start`), learning the values
-    on from there."""
+    on from there. ``safe_min_count`` (learned rewards only): the learner leaves the
+    expert's action only for actions its demonstrations tried that often in the state
+    (:func:`safe_actions`; the planned start plans among the same actions)."""
     if start not in ("replay", "plan"):
         raise ValidationError(f"start must be 'replay' or 'plan'; got {start!r}")
     from mairl.rl import FactoredController
 
-    theta = None
+    theta, allowed = None, None
+    if safe_min_count is not None and rewards is None:
+        raise ValidationError("safe_min_count needs learned rewards (their visit counts)")
     if rewards is not None:
         from mairl.irl.learned import LearnedRewards, load_rewards
 
@@ -138,8 +182,10 @@ def build_learner(
                 f"rewards lack agents {missing}; they cover {list(loaded.agents)}"
             )
         theta = {a: loaded.of(a) for a in agents}
+        if safe_min_count is not None:
+            allowed = safe_actions(loaded, safe_min_count)
         if start == "plan":
-            models, biases, gains = planned_start(loaded)
+            models, biases, gains = planned_start(loaded, allowed=allowed)
         sizes = loaded.sizes()
         n_states = {a: sizes[a][0] for a in agents}
         n_actions = {a: sizes[a][1] for a in agents}
@@ -151,6 +197,7 @@ def build_learner(
         transitions={a: models[a] for a in agents} if planned else None,
         weights=np.ones(len(agents)), selection=selection, temperature=temperature,
         epsilon=epsilon, reward_scale=1.0 if theta is not None else reward_scale, seed=seed,
+        allowed=None if allowed is None else {a: allowed[a] for a in agents},
     )  # fmt: skip
     if planned:
         learner.set_values({a: biases[a] for a in agents}, {a: gains[a] for a in agents})
@@ -173,11 +220,12 @@ def train_learner(
     seed: int = 0,
     demos: Demonstrations | None = None,
     progress: bool = False,
+    safe_min_count: int | None = None,
 ) -> tuple[Any, dict[str, Any]]:
     """Train a learner online on ``sim`` (default the built-in 2 x 2 grid) for ``episodes``
     runs of ``seconds`` (None: the simulator's own run length) from seed ``seed`` (run ``e``:
-    ``seed + e``); it then acts at ``act_temperature`` (default: as it learned). Returns the
-    learner and a summary."""
+    ``seed + e``); it then acts at ``act_temperature`` (default: as it learned);
+    ``safe_min_count`` as for :func:`build_learner`. Returns the learner and a summary."""
     from mairl.evaluation.rollout import progress_bar, run
     from mairl.simulators import BuiltinGrid
 
@@ -192,7 +240,7 @@ def train_learner(
     learner = build_learner(
         agents=sim.agents, rewards=rewards, n_states=sim.n_states(), n_actions=sim.n_actions(),
         selection=selection, temperature=temperature, epsilon=epsilon,
-        reward_scale=reward_scale, seed=seed, warm_start=demos,
+        reward_scale=reward_scale, seed=seed, warm_start=demos, safe_min_count=safe_min_count,
     )  # fmt: skip
     records = []
     env = sim.make_env(seed=seed, seconds=seconds) if sim.name == "builtin" else None
@@ -214,6 +262,7 @@ def train_learner(
         "waiting_mean": float(waiting.mean()),
         "waiting_last": float(tail.mean()) if tail.size else float(waiting.mean()),
         "delay_last_run": records[-1].summary()["delay"],
+        "safe_min_count": safe_min_count,
         "gain": learner.gain.tolist(),
     }
     shown = None if rewards is None else rewards.meta.get("demonstrations", {}).get("demonstrator")

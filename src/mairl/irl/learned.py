@@ -250,6 +250,8 @@ def learn_rewards(
         "unseen": unseen,
         "unvisited": unvisited,
         "model": "factored" if structures else "tabular",
+        # the factors' sizes per agent: what a safe learner's nearest-state baseline reads
+        "factor_sizes": {a: list(structures[a].sizes) for a in agents} if structures else None,
         "tabular_fallback": fallback,
         "status": {a: per[a]["result"].status for a in agents},
         "solve_seconds": {a: per[a]["result"].solve_time for a in agents},

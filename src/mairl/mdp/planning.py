@@ -42,9 +42,16 @@ def _stacked_solver(P: Any, r: np.ndarray, gamma: float) -> tuple[Any, int, int,
 
 
 def _policy_iteration(
-    P: Any, theta: np.ndarray, *, gamma: float, max_iter: int, start: np.ndarray | None
+    P: Any,
+    theta: np.ndarray,
+    *,
+    gamma: float,
+    max_iter: int,
+    start: np.ndarray | None,
+    allowed: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, bool]:
-    """``(policy (N,), Q (N, A) of that policy, converged)``."""
+    """``(policy (N,), Q (N, A) of that policy, converged)``; with ``allowed`` ``(N, A)``
+    the policy picks only allowed actions (Q of the others is ``-inf``)."""
     r = np.asarray(theta, dtype=np.float64)
     stacked, n_actions, n, values = _stacked_solver(P, r, gamma)
     rows = np.arange(n)
@@ -53,6 +60,8 @@ def _policy_iteration(
     for _ in range(max_iter):
         v = values(policy * n + rows)
         q = r[:, None] + gamma * (stacked @ v).reshape(n_actions, n).T
+        if allowed is not None:
+            q = np.where(allowed, q, -np.inf)
         best = np.argmax(q, axis=1)
         # keep the current action unless another is clearly better (no cycling on ties)
         improve = q[rows, best] > q[rows, policy] + TIE_RTOL * (1.0 + np.abs(q[rows, policy]))
@@ -66,6 +75,20 @@ def _tied_with_best(q: np.ndarray) -> np.ndarray:
     """``(N, A)`` bool: the actions within the tie tolerance of each row's best Q-value."""
     top = q.max(axis=1, keepdims=True)
     return q >= top - TIE_RTOL * (1.0 + np.abs(top))
+
+
+def check_allowed(allowed: object, n: int, n_actions: int) -> np.ndarray:
+    """``allowed`` as an ``(N, A)`` bool array with at least one action in every state."""
+    arr = np.asarray(allowed)
+    if arr.shape != (n, n_actions) or arr.dtype != np.bool_:
+        raise ValidationError(
+            f"allowed must be a bool array of shape ({n}, {n_actions}); got dtype {arr.dtype}, "
+            f"shape {arr.shape}"
+        )
+    empty = np.flatnonzero(~arr.any(axis=1))
+    if empty.size:
+        raise ValidationError(f"allowed leaves state {int(empty[0])} without an action")
+    return arr
 
 
 def _check_prefer(prefer: object, n: int, n_actions: int) -> np.ndarray:
@@ -89,6 +112,7 @@ def plan_policy(
     gamma: float = 0.999,
     max_iter: int = 200,
     prefer: object = None,
+    allowed: object = None,
 ) -> tuple[np.ndarray, bool]:
     """Optimal policy of state reward ``theta`` under model ``P``: a dense ``(A, N, N)``
     array or ``A`` scipy.sparse ``(N, N)`` matrices (then sparse LU solves, so SUMO lights
@@ -101,20 +125,29 @@ def plan_policy(
     seen are self-loops). Ties go to the lowest action, or with ``prefer`` (``(N,)`` ints,
     ``-1`` for no preference; e.g. the demonstrated policy) to ``prefer[s]`` wherever that
     action is tied with the best (Q-values within ``TIE_RTOL * (1 + |Q|)``); switching
-    between tied greedy actions keeps the policy optimal. Returns ``(policy (N,),
-    converged)``.
+    between tied greedy actions keeps the policy optimal. ``allowed`` (``(N, A)`` bool, at
+    least one action per state; e.g. :func:`mairl.mdp.safe_improvement.bootstrapped_actions`)
+    restricts the policy to those actions: the best policy of the restricted MDP. Returns
+    ``(policy (N,), converged)``.
     """
-    if prefer is None:
-        policy, _, converged = _policy_iteration(
-            P, theta, gamma=gamma, max_iter=max_iter, start=None
-        )
-        return policy, converged
     n_actions, n = (
         (P.shape[0], P.shape[1]) if isinstance(P, np.ndarray) else (len(P), P[0].shape[0])
     )
+    mask = None if allowed is None else check_allowed(allowed, n, n_actions)
+    first_allowed = None if mask is None else np.argmax(mask, axis=1)
+    if prefer is None:
+        policy, _, converged = _policy_iteration(
+            P, theta, gamma=gamma, max_iter=max_iter, start=first_allowed, allowed=mask
+        )
+        return policy, converged
     pref = _check_prefer(prefer, n, n_actions)
-    start = np.where(pref >= 0, pref, 0)
-    policy, q, converged = _policy_iteration(P, theta, gamma=gamma, max_iter=max_iter, start=start)
+    if mask is not None:  # a preferred action that is not allowed is no preference
+        pref = np.where((pref >= 0) & mask[np.arange(n), np.maximum(pref, 0)], pref, -1)
+    fallback = np.zeros(n, dtype=np.int64) if first_allowed is None else first_allowed
+    start = np.where(pref >= 0, pref, fallback)
+    policy, q, converged = _policy_iteration(
+        P, theta, gamma=gamma, max_iter=max_iter, start=start, allowed=mask
+    )
     rows = np.flatnonzero(pref >= 0)
     tied = _tied_with_best(q)[rows, pref[rows]]
     policy[rows[tied]] = pref[rows[tied]]

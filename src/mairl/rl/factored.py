@@ -41,6 +41,9 @@ from mairl.rl.tables import TABLE_KEYS, empty_tables, tables_from_transitions
 kernels: Any = _kernels  # Numba dispatchers: untyped for mypy
 
 TIE_BREAKS = ("lowest", "random", "policy")
+# The reward penalty of an action that is not allowed: beyond any value difference of rewards
+# in [-1, 1] (biases span at most span(theta) / (1 - gamma)), and exp(-FORBIDDEN / T) is 0.
+FORBIDDEN = 1e6
 
 
 @dataclass
@@ -118,6 +121,11 @@ class FactoredController(AgentSizes):
     the env's vehicle counts and for IRL rewards in ``[-1, 1]``). Selection options as for
     :class:`~mairl.rl.hlearning.VectorHLearner`. ``capacity``: initial successor slots per
     (s, a) (default ``min(N, 16)``), doubled when full.
+    ``allowed``: None or agent -> ``(N_i, A_i)`` bool, the actions the agent may take (safe
+    improvement over the demonstrations, :mod:`mairl.mdp.safe_improvement`). The others get
+    reward ``-FORBIDDEN``, so no greedy or Boltzmann choice and no bias update's max takes
+    them; it needs ``theta`` (a learned env reward would overwrite the penalty) and is
+    refused with epsilon-greedy selection (its random draws would take them).
     """
 
     def __init__(
@@ -138,6 +146,7 @@ class FactoredController(AgentSizes):
         reward_scale: float = 1.0,
         capacity: int | None = None,
         seed: int | np.random.Generator | None = None,
+        allowed: Mapping[str, object] | None = None,
     ) -> None:
         names = [f"S{i + 1}" for i in range(agents)] if isinstance(agents, int) else list(agents)
         if not names or len(set(names)) != len(names):
@@ -161,13 +170,22 @@ class FactoredController(AgentSizes):
             self._check_keys(theta, "theta")
         if transitions is not None:
             self._check_keys(transitions, "transitions")
+        if allowed is not None:
+            self._check_keys(allowed, "allowed")
+            if theta is None or self.selection.mode == "epsilon":
+                raise ValidationError(
+                    "allowed actions need a given theta and greedy or Boltzmann selection; got "
+                    f"theta={'None' if theta is None else 'given'}, selection "
+                    f"{self.selection.mode!r}"
+                )
         self.fixed_reward = theta is not None
         w = check_weights(np.full(len(names), 1.0 / len(names)) if weights is None else weights,
                           len(names), positive=True)  # fmt: skip
         shapes: dict[tuple[int, int], list[int]] = {}
         for i, key in enumerate(zip(self.state_counts, self.action_counts, strict=True)):
             shapes.setdefault(key, []).append(i)
-        options = (theta, transitions, w, gain_step, min_gain_step, initial_reward, capacity)
+        options = (theta, transitions, w, gain_step, min_gain_step, initial_reward, capacity,
+                   allowed)  # fmt: skip
         self._groups = [
             self._make_group(np.array(idx, dtype=np.int64), n, na, *options)
             for (n, na), idx in shapes.items()
@@ -178,8 +196,9 @@ class FactoredController(AgentSizes):
         self._last: tuple[np.ndarray, np.ndarray] | None = None
 
     def _make_group(
-        self, idx, n, na, theta, transitions, w, gain_step, min_gain_step, initial_reward, capacity
-    ) -> _Group:
+        self, idx, n, na, theta, transitions, w, gain_step, min_gain_step, initial_reward,
+        capacity, allowed,
+    ) -> _Group:  # fmt: skip
         names = [self.agents[i] for i in idx]
         g = len(names)
         if transitions is None:
@@ -195,6 +214,11 @@ class FactoredController(AgentSizes):
             rew = np.full((g, n, na, 1), float(initial_reward))
         else:
             rew = np.stack([validate_reward(theta[a], n, na) for a in names])[..., None]
+        if allowed is not None:
+            from mairl.mdp.planning import check_allowed
+
+            ok = np.stack([check_allowed(allowed[a], n, na) for a in names])
+            rew = np.where(ok[..., None], rew, rew - FORBIDDEN)
         return _Group(
             idx=idx, n=n, na=na, _t=t, _rew=rew, _visits=np.zeros((g, n, na)),
             _h=np.zeros((g, n, 1)), _rho=np.zeros(g), _w=w[idx].copy(),

@@ -116,10 +116,27 @@ def congestion_features(n_phases: int = N_PHASES) -> np.ndarray:
     return -np.stack([(lv >= 1).sum(axis=1), (lv == 2).sum(axis=1)], axis=1).astype(np.float64)
 
 
+def phase_cost_features(n_phases: int = N_PHASES) -> np.ndarray:
+    """Reward features ``(3^K, 2K)``, each phase's own congestion signed as a cost.
+
+    Column ``2 k`` is minus 1 where phase ``k + 1`` is at level M or above, column ``2 k + 1``
+    minus 1 where it is at H. With ``known_signs`` the reward is a weighted sum of the
+    phases' costs (weights >= 0, sum 1): more congestion on any phase never earns reward,
+    and the program learns how much each phase's queue costs (signals whose phases differ,
+    as SUMO's turn phases and lane counts do); :func:`congestion_features` is the sum of
+    these columns over the phases.
+    """
+    lv = decode_state(np.arange(n_states(n_phases)), n_phases)
+    costs = np.stack([lv >= 1, lv == 2], axis=2)  # (N, K, 2)
+    return -costs.reshape(lv.shape[0], 2 * n_phases).astype(np.float64)
+
+
 def reward_features(kind: str, n_phases: int = N_PHASES) -> np.ndarray:
     """The named feature set for a signal of ``n_phases`` phases: ``"phase-levels"``
-    (:func:`level_features`) or ``"congestion"`` (:func:`congestion_features`)."""
-    make = {"phase-levels": level_features, "congestion": congestion_features}
+    (:func:`level_features`), ``"congestion"`` (:func:`congestion_features`) or
+    ``"phase-costs"`` (:func:`phase_cost_features`)."""
+    make = {"phase-levels": level_features, "congestion": congestion_features,
+            "phase-costs": phase_cost_features}  # fmt: skip
     if kind not in make:
         raise ValidationError(f"reward features must be one of {tuple(make)}; got {kind!r}")
     return make[kind](n_phases)
