@@ -195,8 +195,8 @@ class ReproduceConfig:
                 # reward and safe improvement over the demonstrations (safe_actions: the
                 # expert's action unless another was tried 10 times in the state and beats
                 # it at 95% under the model). grid2x2, 5 seeds: 24.12 s delay, the expert's
-                # on every seed; per-phase level features with any action 29.1 (greedy one
-                # seed gridlocked); docs/guide/learned_rewards.md
+                # on 4 seeds and 0.06 s above it on one; per-phase level features with any
+                # action 29.1 (greedy one seed gridlocked); docs/guide/learned_rewards.md
                 base.update(learner_start="plan", train_episodes=0, act_temperature=0.01,
                             reward_features="table", known_signs=False,
                             safe_min_count=10)  # fmt: skip
