@@ -4,7 +4,7 @@ A model estimated from a demonstrator's tuples is good where the demonstrator we
 poor elsewhere: an action it rarely tried in a state has a row estimated from a handful of
 samples, and a planner that trusts such rows may leave the demonstrator's action for one
 that only looks better (on SUMO's grid2x2 this gridlocks the learner on some seeds; see
-docs/theory.md, "Safe policy improvement").
+docs/theory.md, "Safe improvement over the demonstrations").
 
 Safe policy improvement with baseline bootstrapping (SPIBB; Laroche, Trichelair and
 Tachet des Combes, ICML 2019) plans only over what the data supports: in each state the
@@ -12,8 +12,8 @@ new policy may take an action other than the baseline's only where that (state, 
 pair was seen at least ``N_min`` times; elsewhere it keeps the baseline's action. With a
 deterministic baseline this is a restriction of the action sets, so the best such policy
 is the optimal policy of the restricted MDP (:func:`mairl.mdp.planning.plan_policy` with
-``allowed``). States where the baseline is unknown keep every action (there is nothing to
-fall back to).
+``allowed``). States where the baseline is unknown keep every action here (there is nothing
+to fall back to); :func:`nearest_baseline` fills them in on a factored state.
 
 SPIBB's counts say where the model's rows are estimated from enough samples; they do not say
 whether an action that looks better is better by more than its rows' error. So an allowed
