@@ -195,10 +195,7 @@ def run_learners(task: tuple[str, tuple[str, ...], int, int | None, str, bool]) 
     prep = {"seconds": time.perf_counter() - t0, "cpu_seconds": time.process_time() - c0,
             "demo_seeds": demo_seeds, "train_seeds": train_seeds[: cfg.train_episodes],
             "decisions_per_agent": n, "config": cfg.to_json()}  # fmt: skip
-    fig4_kw = {**train_kw, "seconds": plan.eval_seconds, "expert": expert,
-               "learn": cfg.learn_during_evaluation, "act_temperature": cfg.act_temperature,
-               "greedy_ties": cfg.greedy_ties, "paper_temperature": rp.ReproduceConfig.temperature,
-               "sim_1s": None}  # fmt: skip
+    fig4_kw = {**train_kw, "seconds": plan.eval_seconds, "expert": expert, "sim_1s": None}
     runs = []
     for name in names:
         controller = rp._fig4_controller(name, seed, (rewards, state), fig4_kw)

@@ -53,7 +53,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "margin (inf: hard constraints; 0: no sign constraint)")  # fmt: skip
     opt(p, "--margin-cap", positive_float_or_inf, None, "count each state's margin up to this")
     opt(p, "--features", list(REWARD_FEATURES), None, "reward form: table, or traffic features "
-        "(phase-levels: one-hot of each phase's level; congestion: phase-blind costs)")  # fmt: skip
+        "(phase-levels: one-hot of each phase's level; congestion: phase-blind costs; "
+        "phase-costs: each phase's own costs)")  # fmt: skip
     opt(p, "--known-signs", ["yes", "no"], None, "feature weights >= 0 summing to 1")
     opt(p, "--examples", positive_int, None, "use the first N tuples per agent (default all)")
     opt(p, "--prior", nonnegative_float, 0.0, "Dirichlet pseudo-count of the model")

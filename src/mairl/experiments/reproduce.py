@@ -415,10 +415,14 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
 
 
 def learner_options(cfg: ReproduceConfig, sim: Any) -> dict[str, Any]:
-    """What every learner task reads of the config (``_train_seed``, ``_fig4_controller``;
-    ``benchmarks/resco.py`` builds its learners with the same)."""
+    """What every learner task reads of the config: how a learner starts and trains
+    (``_train_seed``) and how it acts in Figure 4 (``_fig4_controller``);
+    ``benchmarks/resco.py`` builds its learners with the same."""
     return {"sim": sim, "temperature": cfg.temperature, "reward_scale": cfg.reward_scale,
-            "start": cfg.learner_start, "safe": cfg.safe_min_count}  # fmt: skip
+            "start": cfg.learner_start, "safe": cfg.safe_min_count,
+            "learn": cfg.learn_during_evaluation, "act_temperature": cfg.act_temperature,
+            "greedy_ties": cfg.greedy_ties,
+            "paper_temperature": ReproduceConfig.temperature}  # fmt: skip
 
 
 # ---- executor tasks (module level, so that worker processes can import them) -------------
@@ -699,9 +703,6 @@ def _run(
                 runs_in.append((name, seed, data))
         fig4_kw = {
             **train_kw, "seconds": plan.eval_seconds, "expert": expert,
-            "learn": cfg.learn_during_evaluation,
-            "act_temperature": cfg.act_temperature, "greedy_ties": cfg.greedy_ties,
-            "paper_temperature": ReproduceConfig.temperature,
             "sim_1s": cfg.make_simulator(decision_interval=1) if sim.name == "builtin" else None,
         }  # fmt: skip
         with progress_bar(len(runs_in), desc="evaluate", enabled=progress) as bar:

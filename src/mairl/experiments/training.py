@@ -50,7 +50,6 @@ def safe_actions(rewards: Any, min_count: int, *, gamma: float = 0.999) -> dict[
     best policy among the SPIBB actions). Rewards learned on factored models extend the
     expert policy to the states the demonstrations never reached by the nearest
     demonstrated state (:func:`~mairl.mdp.safe_improvement.nearest_baseline`)."""
-    from mairl.mdp.planning import discounted_values, plan_policy
     from mairl.mdp.safe_improvement import (
         bootstrapped_actions,
         nearest_baseline,
@@ -66,12 +65,20 @@ def safe_actions(rewards: Any, min_count: int, *, gamma: float = 0.999) -> dict[
             pi = nearest_baseline(pi, np.asarray(n).sum(axis=1), sizes[a])
         ok = bootstrapped_actions(n, pi, min_count=min_count)
         if rewards.transitions:
-            P, theta = rewards.transitions[k], rewards.theta[k]
-            policy, _ = plan_policy(P, theta, gamma=gamma, allowed=ok)
-            v = discounted_values(P, policy, theta, gamma=gamma)
+            P = rewards.transitions[k]
+            v = _planned_values(P, rewards.theta[k], gamma, ok)
             ok = significant_improvements(P, v, pi, n, ok)
         out[a] = ok
     return out
+
+
+def _planned_values(P: Any, theta: np.ndarray, gamma: float, allowed: Any) -> np.ndarray:
+    """``(N,)`` discounted values of the optimal policy of ``theta`` under ``P`` (among
+    ``allowed`` actions when given)."""
+    from mairl.mdp.planning import discounted_values, plan_policy
+
+    policy, _ = plan_policy(P, theta, gamma=gamma, allowed=allowed)
+    return discounted_values(P, policy, theta, gamma=gamma)
 
 
 def planned_start(
@@ -85,16 +92,12 @@ def planned_start(
     The bias is the discounted value with ``gamma`` near 1, centred (an H-learner's ``h``
     matters only up to a constant); the gain ``(1 - gamma)`` times its mean.
     """
-    from mairl.mdp.planning import discounted_values, plan_policy
-
     if not rewards.transitions:
         raise ValidationError("a planned start needs the rewards' models (keep_models=True)")
     models, biases, gains = {}, {}, {}
     for k, agent in enumerate(rewards.agents):
-        P, theta = rewards.transitions[k], rewards.theta[k]
-        mask = None if allowed is None else allowed[agent]
-        policy, _ = plan_policy(P, theta, gamma=gamma, allowed=mask)
-        v = discounted_values(P, policy, theta, gamma=gamma)
+        P = rewards.transitions[k]
+        v = _planned_values(P, rewards.theta[k], gamma, None if allowed is None else allowed[agent])
         models[agent], biases[agent], gains[agent] = P, v - v.mean(), (1 - gamma) * v.mean()
     return models, biases, gains
 

@@ -112,8 +112,8 @@ def congestion_features(n_phases: int = N_PHASES) -> np.ndarray:
     then learns only how much a heavy queue costs against a medium one, not the expert's
     priorities between phases (which :func:`level_features` can reproduce).
     """
-    lv = decode_state(np.arange(n_states(n_phases)), n_phases)
-    return -np.stack([(lv >= 1).sum(axis=1), (lv == 2).sum(axis=1)], axis=1).astype(np.float64)
+    per_phase = phase_cost_features(n_phases).reshape(-1, n_phases, 2)
+    return per_phase.sum(axis=1)  # each level's costs summed over the phases
 
 
 def phase_cost_features(n_phases: int = N_PHASES) -> np.ndarray:
