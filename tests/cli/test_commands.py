@@ -164,6 +164,50 @@ def test_train_safe_min_count_keeps_to_the_demonstrated_actions(workdir, tmp_pat
     assert main(["train", "--true-reward", "--safe-min-count", "5"]) == 2
 
 
+def test_train_safe_baseline_takes_the_lists_action_where_no_tuple_shows_one(workdir, tmp_path):
+    from mairl.experiments.training import safe_actions
+    from mairl.simulators import BuiltinGrid
+
+    out = tmp_path / "known.npz"
+    rewards = load_rewards(workdir / "rewards.npz")
+    assert main(["train", "--rewards", str(workdir / "rewards.npz"), "--steps", "40",
+                 "--safe-min-count", "5", "--safe-baseline", "paper", "--selection", "greedy",
+                 "--out", str(out)])  == 0  # fmt: skip
+    learner, _, meta = load_learner(out)
+    assert meta["summary"]["safe_baseline"] == "known"
+    tables = BuiltinGrid().expert().policy_tables()
+    allowed = safe_actions(rewards, 5, baseline=tables)
+    unseen = {a: rewards.visits[k].sum(axis=1) == 0 for k, a in enumerate(rewards.agents)}
+    assert any(u.any() for u in unseen.values())
+    for agent, policy in learner.greedy_policy().items():
+        assert allowed[agent][np.arange(policy.size), policy].all()
+        # no tuple in the state: nothing but the lists' action is supported there
+        np.testing.assert_array_equal(policy[unseen[agent]], tables[agent][unseen[agent]])
+    assert main(["train", "--rewards", str(workdir / "rewards.npz"),
+                 "--safe-baseline", "paper"]) == 2  # fmt: skip
+    assert main(["train", "--rewards", str(workdir / "rewards.npz"), "--safe-min-count", "5",
+                 "--safe-baseline", "fixed-time"]) == 2  # fmt: skip
+
+
+def test_train_safe_test_judges_alternatives_as_safe_actions_does(workdir, tmp_path):
+    from mairl.cli.train import SAFE_TESTS as CLI_TESTS
+    from mairl.experiments.training import SAFE_TESTS, safe_actions
+
+    assert CLI_TESTS == SAFE_TESTS
+    out = tmp_path / "one_step.npz"
+    rewards = load_rewards(workdir / "rewards.npz")
+    assert main(["train", "--rewards", str(workdir / "rewards.npz"), "--steps", "40",
+                 "--safe-min-count", "2", "--safe-test", "baseline-bonferroni",
+                 "--selection", "greedy", "--out", str(out)]) == 0  # fmt: skip
+    learner, _, meta = load_learner(out)
+    assert meta["summary"]["safe_test"] == "baseline-bonferroni"
+    allowed = safe_actions(rewards, 2, test_values="baseline", family_wise=True)
+    for agent, policy in learner.greedy_policy().items():
+        assert allowed[agent][np.arange(policy.size), policy].all()
+    assert main(["train", "--rewards", str(workdir / "rewards.npz"),
+                 "--safe-test", "baseline"]) == 2  # fmt: skip
+
+
 def test_train_true_reward(tmp_path):
     out = tmp_path / "t.npz"
     assert main(["train", "--true-reward", "--steps", "50", "--out", str(out)]) == 0

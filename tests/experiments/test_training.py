@@ -197,3 +197,48 @@ def test_a_safe_learner_never_takes_an_action_its_demonstrations_did_not_support
         build_learner(agents=["S1"], rewards=None, safe_min_count=3)
     with pytest.raises(ValueError, match="allowed actions need"):
         build_learner(agents=["S1"], rewards=rewards, selection="epsilon", safe_min_count=3)
+
+
+def test_a_known_baseline_replaces_the_demonstrated_one_in_every_state():
+    from mairl.experiments.training import safe_actions
+    from mairl.irl.learned import LearnedRewards
+    from mairl.mdp import random_mdp
+    from mairl.mdp.safe_improvement import bootstrapped_actions, significant_improvements
+
+    P, _ = random_mdp(9, 3, seed=4, branching=3)
+    rng = np.random.default_rng(4)
+    theta, visits = rng.normal(size=9), rng.integers(0, 6, size=(9, 3)).astype(float)
+    visits[:3] = 0  # three states the demonstrations never reached
+    demonstrated = np.where(visits.sum(axis=1) > 0, rng.integers(0, 3, size=9), -1)
+    known = rng.integers(0, 3, size=9)
+    rewards = LearnedRewards(agents=("S1",), theta=(theta,), expert_policy=(demonstrated,),
+                             visits=(visits,), objective=np.zeros(1), transitions=(P,))  # fmt: skip
+    allowed = safe_actions(rewards, 2, baseline={"S1": known})["S1"]
+    # the known action is allowed everywhere, also where the tuples show no action
+    assert allowed[np.arange(9), known].all()
+    # unseen states: only the known action (no tuples there, so nothing else is supported)
+    assert (allowed[:3].sum(axis=1) == 1).all()
+    spibb = bootstrapped_actions(visits, known, min_count=2)
+    from mairl.experiments.training import _planned_values
+
+    v = _planned_values(P, theta, 0.999, spibb)
+    np.testing.assert_array_equal(allowed, significant_improvements(P, v, known, visits, spibb))
+    # a one-step improvement: the advantage is judged in the baseline policy's own values
+    from mairl.mdp.planning import discounted_values
+
+    v_b = discounted_values(P, known, theta, gamma=0.999)
+    one_step = safe_actions(rewards, 2, baseline={"S1": known}, test_values="baseline")["S1"]
+    np.testing.assert_array_equal(one_step, significant_improvements(P, v_b, known, visits, spibb))
+    family = safe_actions(rewards, 2, baseline={"S1": known}, test_values="baseline",
+                          family_wise=True)["S1"]  # fmt: skip
+    np.testing.assert_array_equal(
+        family, significant_improvements(P, v_b, known, visits, spibb, family_wise=True)
+    )
+    with pytest.raises(ValueError, match="test_values must be one of"):
+        safe_actions(rewards, 2, test_values="dream")
+    with pytest.raises(ValueError, match="safe_test must be one of"):
+        build_learner(agents=["S1"], rewards=rewards, safe_min_count=2, safe_test="dream")
+    with pytest.raises(ValueError, match="baseline of 'S1' must be"):
+        safe_actions(rewards, 2, baseline={"S1": np.full(9, 3)})
+    with pytest.raises(ValueError, match="safe_baseline needs safe_min_count"):
+        build_learner(agents=["S1"], rewards=rewards, safe_baseline={"S1": known})

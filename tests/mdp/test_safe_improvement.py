@@ -149,3 +149,24 @@ def test_an_alternative_stays_only_if_it_beats_the_baseline_beyond_its_error(p, 
     free = significant_improvements(_two_way(p), np.array([0.0, 0.0, 1.0]),
                                     np.array([-1, -1, -1]), visits, every)  # fmt: skip
     assert free.all()
+
+
+@pytest.mark.parametrize(("n", "alone", "in_family"), [(36, True, False), (49, True, True)])
+def test_a_family_of_tests_raises_the_bar_to_the_bonferroni_level(n, alone, in_family):
+    # closed form: z-score sqrt(n p / (1 - p)) = 2.0 (n 36) or 2.33 (n 49) at p = 0.1; three
+    # alternatives are tested (one per state), so the family's level is 0.05 / 3: z 2.128
+    from scipy.stats import norm
+
+    from mairl.mdp.safe_improvement import significant_improvements
+
+    p, level = 0.1, norm.isf(0.05 / 3)
+    assert (np.sqrt(n * p / (1 - p)) > level) == in_family  # the case is what it says
+    visits = np.array([[50, n], [1, 1], [1, 1]], dtype=float)
+    args = (_two_way(p), np.array([0.0, 0.0, 1.0]), np.array([0, 0, 0]), visits)
+    assert significant_improvements(*args, np.ones((3, 2), bool))[0, 1] == alone
+    assert significant_improvements(*args, np.ones((3, 2), bool), family_wise=True)[0, 1] == (
+        in_family
+    )
+    # a family of one is the single test
+    one = np.array([[True, True], [True, False], [True, False]])
+    assert significant_improvements(*args, one, family_wise=True)[0, 1] == alone

@@ -17,6 +17,8 @@ from mairl.cli.common import (
 from mairl.cli.config import nonnegative_int, positive_float, positive_int
 
 SELECTIONS = ["boltzmann", "greedy", "epsilon"]
+# as mairl.experiments.training.SAFE_TESTS (not imported here: the CLI starts light)
+SAFE_TESTS = ("planned", "planned-bonferroni", "baseline", "baseline-bonferroni")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -46,6 +48,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     opt(p, "--safe-min-count", nonnegative_int, None, "with --rewards: leave the expert's "
         "action in a state only for actions its demonstrations tried there N times (safe "
         "policy improvement, SPIBB's N_min)", metavar="N")  # fmt: skip
+    opt(p, "--safe-baseline", str, None, "with --safe-min-count: the expert's action in "
+        "every state from these decision lists ('paper': the simulator's own, or a list "
+        "file) instead of where the demonstrations showed it", metavar="LISTS")  # fmt: skip
+    opt(p, "--safe-test", list(SAFE_TESTS), "planned", "with --safe-min-count: how another "
+        "action is judged better than the expert's at 95%%: in the values of the best "
+        "supported policy (planned) or of the expert's own (baseline); -bonferroni: one "
+        "family of tests per signal")  # fmt: skip
     opt(p, "--out", output_file("--out"), "learner.npz", "output .npz", metavar="FILE")
     p.set_defaults(func=run)
 
@@ -61,9 +70,23 @@ def run(args: argparse.Namespace) -> int:
         raise ValidationError("give either --rewards or --true-reward, not both")
     if args.safe_min_count is not None and args.true_reward:
         raise ValidationError("--safe-min-count needs --rewards (their visit counts)")
+    if args.safe_test != "planned" and args.safe_min_count is None:
+        raise ValidationError("--safe-test needs --safe-min-count")
+    if args.safe_baseline is not None and args.safe_min_count is None:
+        raise ValidationError("--safe-baseline needs --safe-min-count")
     if args.demos and args.true_reward:
         raise ValidationError("--demos warm-starts learned rewards; not with --true-reward")
     sim = simulator_from(args)
+    baseline = None
+    if args.safe_baseline is not None:
+        from mairl.experiments.demonstrate import Demonstrator
+
+        baseline = Demonstrator.of(args.safe_baseline).policy_tables(sim)
+        if baseline is None:
+            raise ValidationError(
+                f"--safe-baseline {args.safe_baseline!r} is not a decision-list demonstrator "
+                "(give 'paper' or a decision-list file)"
+            )
     demos = None
     if args.demos:
         from mairl.data import read_demonstrations
@@ -74,7 +97,7 @@ def run(args: argparse.Namespace) -> int:
         episodes=args.episodes, selection=args.selection, temperature=args.temperature,
         act_temperature=args.act_temperature, epsilon=args.epsilon,
         reward_scale=args.reward_scale, seed=args.seed, demos=demos, progress=progress(args),
-        safe_min_count=args.safe_min_count,
+        safe_min_count=args.safe_min_count, safe_baseline=baseline, safe_test=args.safe_test,
     )  # fmt: skip
     path = save_learner(args.out, learner, meta={"summary": summary})
     print(

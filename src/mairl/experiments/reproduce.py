@@ -91,6 +91,7 @@ SUMO_ORDER = ("expert", "learner", "learner-greedy", "true-reward", "fixed-time"
 LEARNERS = ("learner", "learner-greedy", "learner-paper", "learner-maxent", "true-reward")
 LEARNER_STARTS = ("plan", "replay")
 GREEDY_TIES = ("lowest", "random", "policy")
+SAFE_BASELINES = ("demonstrated", "known")
 
 
 @dataclass(frozen=True)
@@ -141,6 +142,13 @@ class ReproduceConfig:
     # safe improvement (SPIBB's N_min): the learner leaves the expert's action in a state
     # only for an action the demonstrations tried there this often; None: any action
     safe_min_count: int | None = None
+    # the safe learner's baseline: "demonstrated" (the expert's action where the tuples show
+    # it, the nearest demonstrated state's elsewhere) or "known" (the demonstrator's own
+    # table over every state, for decision lists)
+    safe_baseline: str = "demonstrated"
+    # how an alternative is judged better than the baseline's action
+    # (mairl.experiments.training.SAFE_TESTS)
+    safe_test: str = "planned"
     # who demonstrates: a name of mairl.experiments.demonstrate.DEMONSTRATORS or a
     # decision-list file; Figure 4's "expert" is that demonstrator
     expert: str = "paper"
@@ -259,6 +267,14 @@ class ReproduceConfig:
         ):
             raise ValidationError(
                 f"safe_min_count must be None or an integer >= 0; got {self.safe_min_count!r}"
+            )
+        from mairl.experiments.training import SAFE_TESTS
+
+        if self.safe_test not in SAFE_TESTS:
+            raise ValidationError(f"safe_test must be one of {SAFE_TESTS}; got {self.safe_test!r}")
+        if self.safe_baseline not in SAFE_BASELINES:
+            raise ValidationError(
+                f"safe_baseline must be one of {SAFE_BASELINES}; got {self.safe_baseline!r}"
             )
         if self.decision_interval is not None and self.decision_interval < 1:
             raise ValidationError(
@@ -414,12 +430,20 @@ def run(config: ReproduceConfig, *, progress: bool = False) -> dict[str, Any]:
         runner.close()
 
 
-def learner_options(cfg: ReproduceConfig, sim: Any) -> dict[str, Any]:
+def learner_options(cfg: ReproduceConfig, sim: Any, tables: Any = None) -> dict[str, Any]:
     """What every learner task reads of the config: how a learner starts and trains
     (``_train_seed``) and how it acts in Figure 4 (``_fig4_controller``);
-    ``benchmarks/resco.py`` builds its learners with the same."""
+    ``benchmarks/resco.py`` builds its learners with the same. ``tables``: the
+    demonstrator's policy tables (:meth:`Demonstrator.policy_tables`), the safe learner's
+    baseline when ``cfg.safe_baseline`` is ``"known"``."""
+    if cfg.safe_baseline == "known" and cfg.safe_min_count is not None and tables is None:
+        raise ValidationError(
+            "safe_baseline='known' needs a demonstrator with policy tables (decision lists)"
+        )
+    baseline = tables if cfg.safe_baseline == "known" and cfg.safe_min_count is not None else None
     return {"sim": sim, "temperature": cfg.temperature, "reward_scale": cfg.reward_scale,
-            "start": cfg.learner_start, "safe": cfg.safe_min_count,
+            "start": cfg.learner_start, "safe": cfg.safe_min_count, "baseline": baseline,
+            "safe_test": cfg.safe_test,
             "learn": cfg.learn_during_evaluation, "act_temperature": cfg.act_temperature,
             "greedy_ties": cfg.greedy_ties,
             "paper_temperature": ReproduceConfig.temperature}  # fmt: skip
@@ -452,6 +476,8 @@ def _new_learner(
                             reward_scale=kw["reward_scale"],
                             start="plan" if planned else "replay",
                             safe_min_count=None if rewards is None else kw.get("safe"),
+                            safe_baseline=None if rewards is None else kw.get("baseline"),
+                            safe_test=kw.get("safe_test", "planned"),
                             **options)  # fmt: skip
     if steps is not None and not planned:
         learner.update_batch(steps[0], steps[1], None, steps[2])
@@ -517,7 +543,7 @@ def _fig4_controller(name: str, seed: int, data: Any, kw: dict[str, Any]) -> Any
     if name not in LEARNERS:
         return sim.controller(name, seed=seed)
     if name == "learner-paper":  # the paper's learner: replayed start, learning on, any action
-        return _new_learner({**kw, "safe": None}, data[0], seed, data[1],
+        return _new_learner({**kw, "safe": None, "baseline": None}, data[0], seed, data[1],
                             temperature=kw["paper_temperature"])  # fmt: skip
     greedy = name == "learner-greedy"
     rewards = None if name == "true-reward" else data[0]
@@ -532,7 +558,9 @@ def _fig4_controller(name: str, seed: int, data: Any, kw: dict[str, Any]) -> Any
     if greedy:
         learner.set_greedy()
         if kw["greedy_ties"] != "lowest":
-            fallback = dict(zip(rewards.agents, rewards.expert_policy, strict=True))
+            fallback = kw.get("baseline") or dict(
+                zip(rewards.agents, rewards.expert_policy, strict=True)
+            )
             learner.set_tie_break(kw["greedy_ties"], fallback)
     elif kw["act_temperature"] is not None:
         learner.set_temperature(kw["act_temperature"])
@@ -660,7 +688,7 @@ def _run(
     demos = demos[:1]
     lean = l1_full if planned else [r.without_models() for r in l1_full]
     wanted = set(cfg.controllers)
-    train_kw = learner_options(cfg, sim)
+    train_kw = learner_options(cfg, sim, expert.policy_tables(sim))
     trained: list[Any] = [None] * cfg.seeds
     with timer.stage("train_learner"):
         if cfg.train_episodes and wanted & {"learner", "learner-greedy"}:

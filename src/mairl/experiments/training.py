@@ -40,7 +40,21 @@ def warm_start_learner(learner: Any, demos: Demonstrations) -> int:
     return int(s.shape[0])
 
 
-def safe_actions(rewards: Any, min_count: int, *, gamma: float = 0.999) -> dict[str, np.ndarray]:
+# the values an alternative's advantage is judged in (safe_actions' test_values)
+TEST_VALUES = ("planned", "baseline")
+# build_learner's safe_test: the values, and "-bonferroni" for one family per agent
+SAFE_TESTS = ("planned", "planned-bonferroni", "baseline", "baseline-bonferroni")
+
+
+def safe_actions(
+    rewards: Any,
+    min_count: int,
+    *,
+    gamma: float = 0.999,
+    baseline: Mapping[str, Any] | None = None,
+    test_values: str = "planned",
+    family_wise: bool = False,
+) -> dict[str, np.ndarray]:
     """agent -> ``(N_i, A_i)`` bool: the actions a safe improvement over the demonstrations
     may take (:mod:`mairl.mdp.safe_improvement`): the expert's action, and an action tried
     ``min_count`` times in the state (SPIBB's N_min,
@@ -49,7 +63,20 @@ def safe_actions(rewards: Any, min_count: int, *, gamma: float = 0.999) -> dict[
     (:func:`~mairl.mdp.safe_improvement.significant_improvements`, in the values of the
     best policy among the SPIBB actions). Rewards learned on factored models extend the
     expert policy to the states the demonstrations never reached by the nearest
-    demonstrated state (:func:`~mairl.mdp.safe_improvement.nearest_baseline`)."""
+    demonstrated state (:func:`~mairl.mdp.safe_improvement.nearest_baseline`).
+
+    ``baseline`` (agent -> ``(N_i,)`` actions): the incumbent controller's policy where it is
+    known (a decision list is a table over the states), used for those agents instead of the
+    demonstrated one, so the baseline is defined in every state, also where the
+    demonstrations never went (SPIBB's setting: the behaviour policy is known).
+
+    ``test_values``: the values the 95% test measures an alternative's advantage in:
+    ``"planned"``, the best policy's among the SPIBB actions, or ``"baseline"``, the
+    baseline policy's own (a one-step improvement: only the baseline's values, which its
+    data supports, are trusted). ``family_wise``: each agent's tests are one family
+    (Bonferroni, :func:`~mairl.mdp.safe_improvement.significant_improvements`)."""
+    if test_values not in TEST_VALUES:
+        raise ValidationError(f"test_values must be one of {TEST_VALUES}; got {test_values!r}")
     from mairl.mdp.safe_improvement import (
         bootstrapped_actions,
         nearest_baseline,
@@ -61,15 +88,43 @@ def safe_actions(rewards: Any, min_count: int, *, gamma: float = 0.999) -> dict[
     for k, (a, n, pi) in enumerate(
         zip(rewards.agents, rewards.visits, rewards.expert_policy, strict=True)
     ):
-        if a in sizes:
+        if baseline is not None and a in baseline:
+            pi = _known_baseline(a, baseline[a], np.shape(n))
+        elif a in sizes:
             pi = nearest_baseline(pi, np.asarray(n).sum(axis=1), sizes[a])
         ok = bootstrapped_actions(n, pi, min_count=min_count)
         if rewards.transitions:
             P = rewards.transitions[k]
-            v = _planned_values(P, rewards.theta[k], gamma, ok)
-            ok = significant_improvements(P, v, pi, n, ok)
+            judged = ok if test_values == "planned" else _only_baseline(pi, ok.shape)
+            v = _planned_values(P, rewards.theta[k], gamma, judged)
+            ok = significant_improvements(P, v, pi, n, ok, family_wise=family_wise)
         out[a] = ok
     return out
+
+
+def _only_baseline(baseline: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+    """``(N, A)`` bool: the baseline's action alone (every action where it is unknown)."""
+    only = np.zeros(shape, dtype=bool)
+    known = np.flatnonzero(baseline >= 0)
+    only[known, baseline[known]] = True
+    only[baseline < 0] = True
+    return only
+
+
+def _known_baseline(agent: str, table: Any, shape: tuple[int, ...]) -> np.ndarray:
+    """``table`` checked as agent ``agent``'s ``(N,)`` actions in ``0..A-1``."""
+    pi = np.asarray(table)
+    n_states, n_actions = shape
+    if (
+        pi.shape != (n_states,)
+        or not np.issubdtype(pi.dtype, np.integer)
+        or (pi.size and (pi.min() < 0 or pi.max() >= n_actions))
+    ):
+        raise ValidationError(
+            f"baseline of {agent!r} must be ({n_states},) actions in 0..{n_actions - 1}; "
+            f"got dtype {pi.dtype}, shape {pi.shape}"
+        )
+    return pi
 
 
 def _planned_values(P: Any, theta: np.ndarray, gamma: float, allowed: Any) -> np.ndarray:
@@ -156,6 +211,8 @@ def build_learner(
     warm_start: Demonstrations | None = None,
     start: str = "replay",
     safe_min_count: int | None = None,
+    safe_baseline: Mapping[str, Any] | None = None,
+    safe_test: str = "planned",
 ) -> Any:
     """A :class:`~mairl.rl.FactoredController` on ``rewards`` (a
     :class:`~mairl.irl.learned.LearnedRewards`, a path to one, or ``None`` for the true
@@ -167,7 +224,13 @@ def build_learner(
     (kept fixed) and the values planned on them (:func:`planned_start`), learning the values
     on from there. ``safe_min_count`` (learned rewards only): the learner leaves the
     expert's action only for actions its demonstrations tried that often in the state
-    (:func:`safe_actions`; the planned start plans among the same actions)."""
+    (:func:`safe_actions`; the planned start plans among the same actions), the expert's
+    action being ``safe_baseline``'s (agent -> ``(N_i,)``, a known incumbent policy) where
+    given, else the demonstrated one; ``safe_test`` (one of :data:`SAFE_TESTS`) how an
+    alternative is judged better (:func:`safe_actions`' ``test_values`` and, with
+    ``-bonferroni``, ``family_wise``)."""
+    if safe_test not in SAFE_TESTS:
+        raise ValidationError(f"safe_test must be one of {SAFE_TESTS}; got {safe_test!r}")
     if start not in ("replay", "plan"):
         raise ValidationError(f"start must be 'replay' or 'plan'; got {start!r}")
     from mairl.rl import FactoredController
@@ -175,6 +238,8 @@ def build_learner(
     theta, allowed = None, None
     if safe_min_count is not None and rewards is None:
         raise ValidationError("safe_min_count needs learned rewards (their visit counts)")
+    if safe_baseline is not None and safe_min_count is None:
+        raise ValidationError("safe_baseline needs safe_min_count (it is the safe learner's)")
     if rewards is not None:
         from mairl.irl.learned import LearnedRewards, load_rewards
 
@@ -186,7 +251,9 @@ def build_learner(
             )
         theta = {a: loaded.of(a) for a in agents}
         if safe_min_count is not None:
-            allowed = safe_actions(loaded, safe_min_count)
+            values, _, correction = safe_test.partition("-")
+            allowed = safe_actions(loaded, safe_min_count, baseline=safe_baseline,
+                                   test_values=values, family_wise=bool(correction))  # fmt: skip
         if start == "plan":
             models, biases, gains = planned_start(loaded, allowed=allowed)
         sizes = loaded.sizes()
@@ -224,11 +291,14 @@ def train_learner(
     demos: Demonstrations | None = None,
     progress: bool = False,
     safe_min_count: int | None = None,
+    safe_baseline: Mapping[str, Any] | None = None,
+    safe_test: str = "planned",
 ) -> tuple[Any, dict[str, Any]]:
     """Train a learner online on ``sim`` (default the built-in 2 x 2 grid) for ``episodes``
     runs of ``seconds`` (None: the simulator's own run length) from seed ``seed`` (run ``e``:
     ``seed + e``); it then acts at ``act_temperature`` (default: as it learned);
-    ``safe_min_count`` as for :func:`build_learner`. Returns the learner and a summary."""
+    ``safe_min_count``, ``safe_baseline`` and ``safe_test`` as for :func:`build_learner`.
+    Returns the learner and a summary."""
     from mairl.evaluation.rollout import progress_bar, run
     from mairl.simulators import BuiltinGrid
 
@@ -244,6 +314,7 @@ def train_learner(
         agents=sim.agents, rewards=rewards, n_states=sim.n_states(), n_actions=sim.n_actions(),
         selection=selection, temperature=temperature, epsilon=epsilon,
         reward_scale=reward_scale, seed=seed, warm_start=demos, safe_min_count=safe_min_count,
+        safe_baseline=safe_baseline, safe_test=safe_test,
     )  # fmt: skip
     records = []
     env = sim.make_env(seed=seed, seconds=seconds) if sim.name == "builtin" else None
@@ -266,6 +337,8 @@ def train_learner(
         "waiting_last": float(tail.mean()) if tail.size else float(waiting.mean()),
         "delay_last_run": records[-1].summary()["delay"],
         "safe_min_count": safe_min_count,
+        "safe_baseline": "demonstrated" if safe_baseline is None else "known",
+        "safe_test": safe_test,
         "gain": learner.gain.tolist(),
     }
     shown = None if rewards is None else rewards.meta.get("demonstrations", {}).get("demonstrator")

@@ -112,6 +112,7 @@ def significant_improvements(
     allowed: object,
     *,
     z: float = Z_95,
+    family_wise: bool = False,
 ) -> np.ndarray:
     """``allowed`` ``(N, A)`` narrowed to the actions the data shows better than the baseline's.
 
@@ -123,6 +124,12 @@ def significant_improvements(
     ``(N,)`` are the values the gap is measured in (e.g. those of the restricted optimal
     policy); ``P`` dense ``(A, N, N)`` or ``A`` sparse matrices; ``visits`` ``(N, A)``;
     ``baseline`` ``(N,)`` (``-1``: unknown, the state keeps its actions).
+
+    ``family_wise``: the ``m`` tests (allowed alternatives in states with a baseline) are one
+    family; each must clear the Bonferroni level, ``z`` raised to the normal quantile of
+    ``1 - alpha / m`` where ``alpha`` is ``z``'s one-sided level, so that the chance of keeping
+    any alternative that is not better stays below ``alpha`` (without it, with 40 tests at
+    95% about two pass by chance).
     """
     v = np.asarray(values, dtype=np.float64)
     n = np.asarray(visits, dtype=np.float64)
@@ -134,6 +141,12 @@ def significant_improvements(
     var = np.maximum(second - mean**2, 0.0)
     rows = np.flatnonzero(b >= 0)
     bb = b[rows]
+    if family_wise:
+        m = int(ok[rows].sum()) - rows.size  # the alternatives (the baseline's are allowed)
+        if m > 1:
+            from scipy.stats import norm
+
+            z = float(norm.isf(norm.sf(z) / m))
     gap = mean[rows] - mean[rows, bb][:, None]
     with np.errstate(divide="ignore", invalid="ignore"):
         se = np.sqrt(var[rows] / n[rows] + (var[rows, bb] / n[rows, bb])[:, None])
