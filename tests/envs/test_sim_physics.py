@@ -192,3 +192,36 @@ def test_invariants_hold_for_any_configuration(
         m = sim.measures()
         if m["exited"]:
             assert m["mean_delay"] >= 0.0
+
+
+@pytest.mark.parametrize(("batch_size", "parallel"), [(1, False), (3, True)])
+def test_a_held_decision_is_its_single_steps_summarised(batch_size: int, parallel: bool) -> None:
+    # advance(hold) runs the hold compiled; stepping one second at a time in a twin sim
+    # and summarising by hand (levels and waiting averaged, per-step counts summed, the
+    # cumulative rest at the end) must give the same numbers and the same next state
+    from mairl.envs.traffic import kernel as K
+
+    cfg = GridConfig(rows=2, cols=2, arrival_rate=0.2)
+    held = TrafficSim(cfg, batch_size=batch_size, parallel=parallel, seed=7)
+    single = TrafficSim(cfg, batch_size=batch_size, seed=7)
+    rng = np.random.default_rng(0)
+    levels = [K.IN_NETWORK, K.WAITING, K.BUFFERED]
+    per_step = list(range(K.STEP_ARRIVALS, K.STEP_DELAY + 1))
+    rest = [c for c in range(K.N_STATS) if c not in levels + per_step]
+    for _ in range(30):
+        actions = rng.integers(0, 4, size=(batch_size, cfg.n_agents))
+        hold = int(rng.integers(2, 7))
+        held.step(actions, hold=hold)
+        stats, waiting = [], []
+        for _ in range(hold):
+            single.step(actions)
+            stats.append(single.stats.astype(np.float64))
+            waiting.append(single.agent_waiting.astype(np.float64))
+        stats = np.stack(stats)
+        assert held.held_steps == hold
+        np.testing.assert_array_equal(held.stats, single.stats)
+        np.testing.assert_array_equal(held.obs_index, single.obs_index)
+        np.testing.assert_allclose(held.held_stats[:, levels], stats[:, :, levels].mean(axis=0))
+        np.testing.assert_array_equal(held.held_stats[:, per_step], stats[:, :, per_step].sum(0))
+        np.testing.assert_array_equal(held.held_stats[:, rest], stats[-1][:, rest])
+        np.testing.assert_allclose(held.held_waiting, np.mean(waiting, axis=0))

@@ -104,3 +104,17 @@ def test_one_seed_gives_no_verdict():
     assert "beats" not in text
     md = render_markdown(res, [])
     assert "Yes" not in md.split("## Answers")[1].split("## Findings")[0]
+
+
+def test_the_learner_start_names_the_safe_improvement_it_ran():
+    from mairl.experiments.report import _start
+
+    plain = _start({"learner_start": "plan"})
+    assert "safe" not in plain
+    demonstrated = _start({"learner_start": "plan", "safe_min_count": 10})
+    assert "tried 10 times" in demonstrated and "decision lists" not in demonstrated
+    assert "family" not in demonstrated and "expert's own values" not in demonstrated
+    known = _start({"learner_start": "plan", "safe_min_count": 100, "safe_baseline": "known",
+                    "safe_test": "baseline-bonferroni"})  # fmt: skip
+    assert "tried 100 times" in known and "from its decision lists" in known
+    assert "one family of tests per signal" in known and "expert's own values" in known

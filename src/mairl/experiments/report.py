@@ -323,9 +323,15 @@ def _program(cfg: Mapping[str, Any]) -> str:
 
 def _start(cfg: Mapping[str, Any]) -> str:
     safe = cfg.get("safe_min_count")
+    test = cfg.get("safe_test", "planned")
     only = ("" if safe is None else
             f", leaving the expert's action only for actions its demonstrations tried {safe} "
-            "times in the state (safe policy improvement)")  # fmt: skip
+            "times in the state and that beat it at 95% under the model"
+            + (" (one family of tests per signal)" if test.endswith("-bonferroni") else "")
+            + (", in the expert's own values" if test.startswith("baseline") else "")
+            + (" (safe policy improvement; the expert's action in every state from its "
+               "decision lists)" if cfg.get("safe_baseline") == "known"
+               else " (safe policy improvement)"))  # fmt: skip
     if cfg.get("learner_start", "replay") == "plan":
         return "starting from the values planned on the IRL model (its model kept)" + only
     return "warm-started by replaying its demonstrations" + only

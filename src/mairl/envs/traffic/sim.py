@@ -27,6 +27,11 @@ from mairl.envs.traffic.network import (
 from mairl.envs.traffic.state_codec import encode_levels
 from mairl.errors import ValidationError
 
+# advance(hold)'s columns: levels averaged over the held steps, per-step counts summed,
+# the cumulative rest as at the end
+_LEVELS = np.array([K.IN_NETWORK, K.WAITING, K.BUFFERED])
+_SUMMED = np.concatenate([_LEVELS, np.arange(K.STEP_ARRIVALS, K.STEP_DELAY + 1)])
+
 
 def level_weights() -> np.ndarray:
     """Weight of each phase's level in the state index, shape (4,), taken from
@@ -198,25 +203,25 @@ class TrafficSim:
         """Run ``hold`` steps with the actions set; keep the decision's measures: the stats'
         level columns (``IN_NETWORK``, ``WAITING``, ``BUFFERED``) and the agents' waiting
         averaged over the steps, the ``STEP_*`` columns summed, the rest as at the end."""
-        self._advance()
-        self.held_steps = hold
         if hold == 1:  # one step: its own values (what a decision every second sees)
+            self._advance()
+            self.held_steps = 1
             self.held_stats[:] = self.stats
             self.held_waiting[:] = self.agent_waiting
             return
-        levels = [K.IN_NETWORK, K.WAITING, K.BUFFERED]
-        steps = list(range(K.STEP_ARRIVALS, K.STEP_DELAY + 1))
-        total = self.stats.astype(np.float64)
-        waiting = self.agent_waiting.astype(np.float64)
-        for _ in range(hold - 1):
-            self._advance()
-            total[:, levels + steps] += self.stats[:, levels + steps]
-            waiting += self.agent_waiting
-        total[:, levels] /= hold
-        cumulative = [c for c in range(K.N_STATS) if c not in levels + steps]
-        total[:, cumulative] = self.stats[:, cumulative]
-        self.held_stats[:] = total
-        self.held_waiting[:] = waiting / hold
+        # the hold runs compiled, each simulation's steps in turn (one range per thread)
+        args = (hold, _LEVELS, _SUMMED, self._actions, self._static, self._state, self._out,
+                self.held_stats, self.held_waiting)  # fmt: skip
+        if len(self._ranges) == 1:
+            K.hold_range(0, self.batch_size, *args)
+        else:
+            if self._pool_executor is None:
+                self._pool_executor = ThreadPoolExecutor(len(self._ranges), "mairl-sim")
+            jobs = [self._pool_executor.submit(K.hold_range, lo, hi, *args)
+                    for lo, hi in self._ranges]  # fmt: skip
+            for job in jobs:
+                job.result()
+        self.held_steps = hold
 
     def _advance(self) -> None:
         """Run the kernel on ``self._actions`` (already validated)."""
