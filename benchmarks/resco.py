@@ -187,7 +187,7 @@ def run_learners(task: tuple[str, tuple[str, ...], int, int | None, str, bool]) 
     rewards = learn_rewards(demos, regularizer="l1", examples=n, keep_models=planned,
                             **cfg.irl_options(sim))  # fmt: skip
     state = rp._compact_steps(demos.first(n).aligned_steps(sim.agents))
-    train_kw = rp.learner_options(cfg, sim)
+    train_kw = rp.learner_options(cfg, sim, expert.policy_tables(sim))
     if cfg.train_episodes:
         state = rp._train_seed((train_seeds[0], rewards, state),
                                {**train_kw, "seconds": plan.eval_seconds,

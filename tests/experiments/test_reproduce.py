@@ -156,7 +156,8 @@ def test_config_presets_and_validation():
     sumo = ReproduceConfig.preset(simulator="sumo", quick=True)
     assert (sumo.demo_episodes, sumo.train_episodes, sumo.examples) == (2, 0, None)
     assert sumo.learner_start == "plan"
-    assert (sumo.reward_features, sumo.known_signs, sumo.safe_min_count) == ("table", False, 10)
+    assert (sumo.reward_features, sumo.known_signs, sumo.safe_min_count) == ("table", False, 100)
+    assert (sumo.safe_baseline, sumo.safe_test) == ("known", "baseline-bonferroni")
     old_sumo = ReproduceConfig.preset(simulator="sumo", quick=True, program="paper")
     assert (old_sumo.train_episodes, old_sumo.learner_start) == (1, "replay")
     assert full.make_simulator().step_seconds == 5 and full.learner_start == "plan"
@@ -186,6 +187,10 @@ def test_config_presets_and_validation():
     for bad in (-1, 2.5, True):
         with pytest.raises(ValueError, match="safe_min_count must be None or an integer"):
             full.replace(safe_min_count=bad)
+    with pytest.raises(ValueError, match="safe_baseline must be one of"):
+        full.replace(safe_baseline="guessed")
+    with pytest.raises(ValueError, match="safe_test must be one of"):
+        full.replace(safe_test="planned-holm")
 
 
 def test_one_second_run_in_coarse_steps_keeps_vehicles_and_time():
@@ -244,3 +249,21 @@ def test_the_process_executor_gives_the_serial_results():
     for key in ("fig2", "fig3", "fig4", "comparisons", "findings"):
         assert pooled[key] == serial[key], key
     np.testing.assert_array_equal(pooled["_rewards_seed0"].theta, serial["_rewards_seed0"].theta)
+
+
+def test_learner_options_carry_the_lists_as_the_safe_baseline_only_when_asked():
+    from mairl.experiments.demonstrate import Demonstrator
+    from mairl.experiments.reproduce import learner_options
+
+    cfg = ReproduceConfig.preset(quick=True).replace(safe_min_count=5, safe_baseline="known")
+    sim = cfg.make_simulator()
+    tables = Demonstrator.of("paper").policy_tables(sim)
+    assert learner_options(cfg, sim, tables)["baseline"] is tables
+    # a baseline controller has no tables: the demonstrated policy stays the baseline
+    assert Demonstrator.of("fixed-time").policy_tables(sim) is None
+    assert learner_options(cfg, sim, None)["baseline"] is None
+    assert (
+        learner_options(cfg.replace(safe_baseline="demonstrated"), sim, tables)["baseline"] is None
+    )
+    assert learner_options(cfg.replace(safe_min_count=None), sim, tables)["baseline"] is None
+    assert learner_options(cfg, sim, tables)["safe_test"] == "planned"

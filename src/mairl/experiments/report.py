@@ -331,6 +331,7 @@ def _start(cfg: Mapping[str, Any]) -> str:
             + (", in the expert's own values" if test.startswith("baseline") else "")
             + (" (safe policy improvement; the expert's action in every state from its "
                "decision lists)" if cfg.get("safe_baseline") == "known"
+               and cfg.get("expert", "paper") not in ("fixed-time", "max-pressure", "actuated")
                else " (safe policy improvement)"))  # fmt: skip
     if cfg.get("learner_start", "replay") == "plan":
         return "starting from the values planned on the IRL model (its model kept)" + only

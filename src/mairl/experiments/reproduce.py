@@ -144,7 +144,7 @@ class ReproduceConfig:
     safe_min_count: int | None = None
     # the safe learner's baseline: "demonstrated" (the expert's action where the tuples show
     # it, the nearest demonstrated state's elsewhere) or "known" (the demonstrator's own
-    # table over every state, for decision lists)
+    # table over every state where it has one: decision lists; else the demonstrated)
     safe_baseline: str = "demonstrated"
     # how an alternative is judged better than the baseline's action
     # (mairl.experiments.training.SAFE_TESTS)
@@ -179,7 +179,9 @@ class ReproduceConfig:
         model and acting on them (Boltzmann at temperature 0.1, not learning on during the
         evaluation), greedy ties to the expert's action. On SUMO: the same program and
         planned start but a table reward, acting at temperature 0.01 without online training
-        and only where its demonstrations support it (``safe_min_count=10``). The paper's:
+        and leaving the expert's lists only where 100 tuples of an action and a family-wise
+        95% test support it (``safe_min_count=100``, ``safe_baseline="known"``,
+        ``safe_test="baseline-bonferroni"``). The paper's:
         decisions every second (on SUMO the scenario's interval), its program, a learner
         replaying the demonstrations and learning on (on SUMO: trained online for 4 runs)."""
         if program not in PROGRAMS:
@@ -200,14 +202,15 @@ class ReproduceConfig:
                             demo_episodes=2, train_episodes=1, pretrain_episodes=1)  # fmt: skip
             if program == "recommended":
                 # the planned start, acting on its values at a low temperature, with a table
-                # reward and safe improvement over the demonstrations (safe_actions: the
-                # expert's action unless another was tried 10 times in the state and beats
-                # it at 95% under the model). grid2x2, 5 seeds: 24.12 s delay, the expert's
-                # on 4 seeds and 0.06 s above it on one; per-phase level features with any
-                # action 29.1 (greedy one seed gridlocked); docs/guide/learned_rewards.md
+                # reward and safe improvement over the expert's lists (safe_actions: the
+                # lists' action in every state unless another was tried 100 times there and
+                # beats it in the lists' own values at 95%, one family of tests per signal).
+                # 5 seeds: grid2x2 24.108 s, the expert's on every seed; cologne8 46.18
+                # (fixed-time 48.70); with N_min 10 and the demonstrated baseline 24.119
+                # and 53.68; docs/guide/learned_rewards.md, "On SUMO"
                 base.update(learner_start="plan", train_episodes=0, act_temperature=0.01,
-                            reward_features="table", known_signs=False,
-                            safe_min_count=10)  # fmt: skip
+                            reward_features="table", known_signs=False, safe_min_count=100,
+                            safe_baseline="known", safe_test="baseline-bonferroni")  # fmt: skip
         elif quick:
             base.update(seeds=3, examples=(500, 1000, 2000), eval_seconds=400)
         base.update({k: v for k, v in overrides.items() if v is not None})
@@ -436,10 +439,7 @@ def learner_options(cfg: ReproduceConfig, sim: Any, tables: Any = None) -> dict[
     ``benchmarks/resco.py`` builds its learners with the same. ``tables``: the
     demonstrator's policy tables (:meth:`Demonstrator.policy_tables`), the safe learner's
     baseline when ``cfg.safe_baseline`` is ``"known"``."""
-    if cfg.safe_baseline == "known" and cfg.safe_min_count is not None and tables is None:
-        raise ValidationError(
-            "safe_baseline='known' needs a demonstrator with policy tables (decision lists)"
-        )
+    # a demonstrator without tables (a baseline controller) keeps the demonstrated policy
     baseline = tables if cfg.safe_baseline == "known" and cfg.safe_min_count is not None else None
     return {"sim": sim, "temperature": cfg.temperature, "reward_scale": cfg.reward_scale,
             "start": cfg.learner_start, "safe": cfg.safe_min_count, "baseline": baseline,
