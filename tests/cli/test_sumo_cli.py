@@ -78,6 +78,7 @@ def test_reproduce_on_sumo_writes_the_same_files_as_the_builtin_grid(tmp_path, c
     printed = capsys.readouterr().out
     for name in ("expert", "learner", "fixed-time", "actuated", "max-pressure"):
         assert name in printed
+    assert "the paper's program" in printed  # the paper's exact form beside the recommended
     results = json.loads((out / "results.json").read_text())
     assert results["schema"] == "mairl.reproduce/2"
     assert results["simulator"]["scenario"] == "grid2x2"

@@ -86,8 +86,9 @@ PROGRAM_SETTINGS = {
 }  # fmt: skip
 # reward features: a table reward, or those of Simulator.reward_features
 REWARD_FEATURES = ("table", "phase-levels", "congestion", "phase-costs")
-SUMO_ORDER = ("expert", "learner", "learner-greedy", "true-reward", "fixed-time", "actuated",
-              "max-pressure")  # fmt: skip
+# SUMO: also the learner on the paper's exact program beside the recommended one
+SUMO_ORDER = ("expert", "learner", "learner-greedy", "learner-paper", "true-reward", "fixed-time",
+              "actuated", "max-pressure")  # fmt: skip
 LEARNERS = ("learner", "learner-greedy", "learner-paper", "learner-maxent", "true-reward")
 LEARNER_STARTS = ("plan", "replay")
 GREEDY_TIES = ("lowest", "random", "policy")
