@@ -95,20 +95,16 @@ def safe_actions(
         ok = bootstrapped_actions(n, pi, min_count=min_count)
         if rewards.transitions:
             P = rewards.transitions[k]
-            judged = ok if test_values == "planned" else _only_baseline(pi, ok.shape)
+            # "baseline": no count is reached, so only the baseline's action stays
+            judged = (
+                ok
+                if test_values == "planned"
+                else bootstrapped_actions(n, pi, min_count=np.iinfo(np.int64).max)
+            )
             v = _planned_values(P, rewards.theta[k], gamma, judged)
             ok = significant_improvements(P, v, pi, n, ok, family_wise=family_wise)
         out[a] = ok
     return out
-
-
-def _only_baseline(baseline: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
-    """``(N, A)`` bool: the baseline's action alone (every action where it is unknown)."""
-    only = np.zeros(shape, dtype=bool)
-    known = np.flatnonzero(baseline >= 0)
-    only[known, baseline[known]] = True
-    only[baseline < 0] = True
-    return only
 
 
 def _known_baseline(agent: str, table: Any, shape: tuple[int, ...]) -> np.ndarray:
