@@ -142,7 +142,9 @@ def significant_improvements(
     rows = np.flatnonzero(b >= 0)
     bb = b[rows]
     if family_wise:
-        m = int(ok[rows].sum()) - rows.size  # the alternatives (the baseline's are allowed)
+        alternatives = ok[rows].copy()
+        alternatives[np.arange(rows.size), bb] = False
+        m = int(alternatives.sum())
         if m > 1:
             from scipy.stats import norm
 
