@@ -1,4 +1,5 @@
-"""HiGHS failures fall back to Clarabel on the same sparse program, and say so."""
+"""HiGHS failures fall back to Clarabel on the same sparse program, an unproven dense
+simplex answer falls back to HiGHS, and each says so."""
 
 import numpy as np
 import pytest
@@ -25,7 +26,7 @@ def test_highs_failure_is_resolved_by_clarabel(monkeypatch, regularizer):
     P, pi = _planted(3)
     reference = solve(P, pi, regularizer=regularizer, lam=0.1, solver="cvxpy")
     monkeypatch.setattr(highs_backend, "solve_program", _failing_highs)
-    result = solve(P, pi, regularizer=regularizer, lam=0.1)
+    result = solve(P, pi, regularizer=regularizer, lam=0.1, method="full")
     assert result.solver == "clarabel (after HiGHS: Solve error)"
     assert result.objective == pytest.approx(reference.objective, rel=1e-6, abs=1e-8)
 
@@ -45,6 +46,22 @@ def test_both_failing_names_both(monkeypatch):
     assert info.value.status == "Solve error"
 
 
-def test_default_solver_is_highs_when_it_succeeds():
+def test_default_solver_is_the_dense_simplex_or_highs_when_they_succeed():
     P, pi = _planted(5)
-    assert solve(P, pi, lam=0.1).solver == "highs"
+    assert solve(P, pi, lam=0.1).solver == "dense-simplex"
+    assert solve(P, pi, lam=0.1, regularizer="l2").solver == "highs"
+    assert solve(P, pi, lam=0.1, method="full").solver == "highs"
+
+
+def test_unproven_dense_answer_is_resolved_by_highs(monkeypatch):
+    import mairl.irl.small as small
+
+    P, pi = _planted(6)
+    reference = solve(P, pi, lam=0.1, method="full")
+    monkeypatch.setattr(small, "solve_small", lambda problem, **kw: None)
+    result = solve(P, pi, lam=0.1)
+    assert (result.method, result.solver) == (
+        "full",
+        "highs (after dense-simplex: no proven optimum)",
+    )
+    assert result.objective == pytest.approx(reference.objective, rel=1e-9, abs=1e-12)

@@ -14,7 +14,14 @@ import numpy as np
 import pytest
 
 from mairl.errors import ValidationError
-from mairl.irl import LARGE_STATES, choose_method, solve, solve_joint, solve_per_agent
+from mairl.irl import (
+    LARGE_STATES,
+    SMALL_STATES,
+    choose_method,
+    solve,
+    solve_joint,
+    solve_per_agent,
+)
 from mairl.irl.large import solve_large
 from mairl.mdp.gridworld import windy_gridworld
 
@@ -28,6 +35,7 @@ PAIRS = [
     ("generate", "highs"),
     ("generate", "clarabel"),
     ("full", "cvxpy"),
+    ("eliminated", "dense-simplex"),
 ]
 MEMBERS = [
     {},
@@ -48,9 +56,19 @@ def grid():
 
 
 def test_each_size_class_picks_its_method() -> None:
+    assert choose_method(1) == ("eliminated", "dense-simplex")
+    assert choose_method(SMALL_STATES) == ("eliminated", "dense-simplex")
+    assert choose_method(SMALL_STATES + 1) == ("full", "highs")
+    assert choose_method(100, small_states=50) == ("full", "highs")
+    # The dense path solves one agent's LP: L2 (a QP) and the joint program keep HiGHS.
+    assert choose_method(81, regularizer="l2") == ("full", "highs")
+    assert choose_method(81, joint=True) == ("full", "highs")
+    assert choose_method(81, method="full") == ("full", "highs")
+    assert choose_method(81, solver="highs") == ("full", "highs")
+    assert choose_method(10**4, method="eliminated") == ("eliminated", "dense-simplex")
     assert choose_method(LARGE_STATES) == ("full", "highs")
     assert choose_method(LARGE_STATES + 1) == ("full", "clarabel")
-    assert choose_method(100, large_states=50) == ("full", "clarabel")
+    assert choose_method(100, large_states=50, small_states=10) == ("full", "clarabel")
     # A forced half keeps the other half of the automatic choice.
     assert choose_method(10, method="generate") == ("generate", "highs")
     assert choose_method(10**5, method="generate") == ("generate", "clarabel")
@@ -59,9 +77,16 @@ def test_each_size_class_picks_its_method() -> None:
 
 
 def test_solve_routes_by_size_and_records_it(grid, monkeypatch) -> None:
+    tiny = solve(grid.P, grid.expert, lam=0.1)  # the grid has 144 states
+    assert (tiny.method, tiny.solver, tiny.rounds) == ("eliminated", "dense-simplex", 1)
+    monkeypatch.setattr(solve_module, "SMALL_STATES", 100)
     small = solve(grid.P, grid.expert, lam=0.1)
     assert (small.method, small.solver, small.rounds) == ("full", "highs", 1)
-    monkeypatch.setattr(solve_module, "LARGE_STATES", 100)  # the grid has 144 states
+    assert close(tiny.objective, small.objective)
+    # HiGHS options ask for HiGHS.
+    opts = solve(grid.P, grid.expert, lam=0.1, options={"presolve": "off"})
+    assert (opts.method, opts.solver) == ("full", "highs")
+    monkeypatch.setattr(solve_module, "LARGE_STATES", 100)
     large = solve(grid.P, grid.expert, lam=0.1)
     assert (large.method, large.solver, large.rounds) == ("full", "clarabel", 1)
     assert close(large.objective, small.objective)
@@ -123,8 +148,48 @@ def test_per_agent_forwards_the_method(grid) -> None:
     out = solve_per_agent(problems, method="generate", lam=0.1)
     assert all(r.method == "generate" for r in out.values())
     auto = solve_per_agent(problems, lam=0.1)
-    assert all(r.method == "full" and r.solver == "highs" for r in auto.values())
+    assert all(r.method == "eliminated" and r.solver == "dense-simplex" for r in auto.values())
     assert close(out["a"].objective, auto["a"].objective)
+
+
+def test_eliminated_matches_full_with_features_weights_and_signs(planted) -> None:
+    for seed in range(4):
+        case = planted(2300 + seed, partial=seed % 2 == 0)
+        n = case.P.shape[1]
+        rng = np.random.default_rng(seed)
+        feats = np.abs(rng.normal(size=(n, 4)))
+        visits = rng.integers(0, 9, size=n).astype(float) + 1.0
+        for kw in (
+            dict(features=feats, slack_penalty=1.0),
+            dict(state_weights=visits, margin_cap=0.1),
+            dict(features=feats, known_signs=True, slack_penalty=0.0),
+            dict(known_signs=True, slack_penalty=0.0, regularizer="l1+linf"),
+        ):
+            full = solve(case.P, case.expert, lam=case.lam, eps=case.eps, **kw, method="full")
+            dense = solve(case.P, case.expert, lam=case.lam, eps=case.eps, **kw)
+            assert (dense.method, dense.solver) == ("eliminated", "dense-simplex")
+            assert close(dense.objective, full.objective), (seed, kw)
+
+
+@pytest.mark.parametrize("member", MEMBERS, ids=lambda m: ",".join(map(str, m.items())) or "paper")
+def test_eliminated_matches_full_on_the_grid(grid, member) -> None:
+    full = solve(grid.P, grid.expert, lam=0.05, **member, method="full")
+    dense = solve(grid.P, grid.expert, lam=0.05, **member)
+    assert (dense.method, dense.solver) == ("eliminated", "dense-simplex")
+    assert close(dense.objective, full.objective)
+    # The dense answer is a feasible point of the original program.
+    if "slack_penalty" not in member:
+        assert np.nanmin(dense.margins) >= -1e-8
+    assert np.max(np.abs(dense.theta)) <= 1.0 + 1e-9
+
+
+def test_eliminated_refuses_what_it_does_not_solve(grid) -> None:
+    with pytest.raises(ValidationError, match="l2"):
+        solve(grid.P, grid.expert, regularizer="l2", method="eliminated")
+    with pytest.raises(ValidationError, match="solve_joint"):
+        solve_joint(grid.P, grid.expert, n_components=2, method="eliminated")
+    with pytest.raises(ValidationError, match="dense-simplex"):
+        solve(grid.P, grid.expert, method="eliminated", solver="highs")
 
 
 def test_bad_method_or_combination_is_rejected(grid) -> None:

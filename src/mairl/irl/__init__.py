@@ -1,10 +1,11 @@
 """Inverse average-reward RL (docs/theory.md, section 3): eq. 18 per agent, eq. 17 jointly.
 
-``solve`` builds the sparse value-variable program (the paper's, or a member of its
-family: soft or no sign constraints, capped margins, feature rewards, state weights) and
-solves it with HiGHS' dual simplex, or beyond ``LARGE_STATES`` states with Clarabel's
-sparse interior point (``choose_method``; ``result.method`` and ``result.solver`` say
-which; ``method="generate"`` asks for constraint generation); ``solve_joint`` handles M
+``solve`` solves the paper's program or a member of its family (soft or no sign
+constraints, capped margins, feature rewards, state weights): up to ``SMALL_STATES``
+states with the values eliminated by a dense dual simplex, up to ``LARGE_STATES`` as the
+sparse value-variable program by HiGHS' dual simplex, beyond by Clarabel's sparse
+interior point (``choose_method``; ``result.method`` and ``result.solver`` say which;
+``method="generate"`` asks for constraint generation); ``solve_joint`` handles M
 reward components with fixed weights;
 ``solve_per_agent`` solves the agent-wise decomposition serially or in a process pool;
 ``solve_maxent`` is maximum-entropy IRL on the average-reward criterion (from demonstrated pairs);
@@ -31,6 +32,7 @@ from mairl.irl.selection import (
 from mairl.irl.solve import (
     LARGE_STATES,
     METHODS,
+    SMALL_STATES,
     SOLVERS,
     IRLResult,
     JointIRLResult,
@@ -46,6 +48,7 @@ __all__ = [
     "PAPER_SETTINGS",
     "PER_AGENT_METHODS",
     "REGULARIZERS",
+    "SMALL_STATES",
     "SOLVERS",
     "IRLResult",
     "JointIRLResult",

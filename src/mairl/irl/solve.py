@@ -26,9 +26,15 @@ from mairl.irl.problem import (
 
 if TYPE_CHECKING:
     from mairl.irl.highs_backend import ProgramSolution, SparseProgram
+    from mairl.irl.small import SmallSolution
 
-SOLVERS = ("auto", "highs", "highs-ipm", "clarabel", "cvxpy")
-METHODS = ("auto", "full", "generate")
+SOLVERS = ("auto", "highs", "highs-ipm", "clarabel", "cvxpy", "dense-simplex")
+METHODS = ("auto", "full", "generate", "eliminated")
+# Up to this many states ``solve`` eliminates the value variables and runs the dense dual
+# simplex of mairl.irl.dense_simplex on the (theta, t) program. Measured (benchmarks/irl.py,
+# CPU ms, one core): 81 states x 4 actions 2-3 ms against 10-14 ms by HiGHS on the sparse
+# program; the dense tableau grows as (N A)^2, so the sparse program wins beyond this.
+SMALL_STATES = 200
 # Above this many states ``solve`` switches from HiGHS' dual simplex to Clarabel's direct
 # sparse interior point (both on the full program). Measured (benchmarks/irl.py, CPU s,
 # windy grid worlds, lam 0.05): N = 256 0.10 vs 0.06, N = 576 0.27 vs 0.11, N = 1,024
@@ -43,17 +49,43 @@ def choose_method(
     method: str = "auto",
     solver: str = "auto",
     large_states: int | None = None,
+    small_states: int | None = None,
+    regularizer: str = "l1",
+    joint: bool = False,
 ) -> tuple[str, str]:
     """``(method, solver)`` that :func:`solve` uses for a problem of ``n_states`` states.
 
-    Up to ``large_states`` (default :data:`LARGE_STATES`) states ``("full", "highs")``
-    (dual simplex from a theta = 0 basis), beyond ``("full", "clarabel")`` (direct sparse
-    interior point). ``"generate"`` (constraint generation) is used only when asked for:
-    it was slower on every family measured (grid worlds: after the first round ~99% of
-    the remaining margin rows are violated; random MDPs: five rounds). A forced
-    ``method`` or ``solver`` replaces only its own half of the choice.
+    Up to ``small_states`` (default :data:`SMALL_STATES`) states, for the LP members of the
+    family (not L2) of one agent (not :func:`solve_joint`): ``("eliminated",
+    "dense-simplex")``, the values ``v = G^{-1} theta`` substituted and the dense
+    ``(theta, t)`` program solved by a dense dual simplex (vertex solutions, proven optimal
+    or re-solved by the next choice). Up to ``large_states`` (default
+    :data:`LARGE_STATES`) states ``("full", "highs")`` (the sparse program with value
+    variables, dual simplex from a theta = 0 basis), beyond ``("full", "clarabel")``
+    (direct sparse interior point). ``"generate"`` (constraint generation) is used only
+    when asked for: it was slower on every family measured (grid worlds: after the first
+    round ~99% of the remaining margin rows are violated; random MDPs: five rounds). A
+    forced ``method`` or ``solver`` replaces only its own half of the choice
+    (``"eliminated"`` goes with ``"dense-simplex"`` only).
     """
     large = n_states > (LARGE_STATES if large_states is None else large_states)
+    small = n_states <= (SMALL_STATES if small_states is None else small_states)
+    dense_ok = regularizer != "l2" and not joint
+    if method == "eliminated" or solver == "dense-simplex":
+        if not dense_ok:
+            raise ValidationError(
+                "method='eliminated' (solver='dense-simplex') solves the LP members of one "
+                f"agent's program; got regularizer={regularizer!r}"
+                + (" in solve_joint" if joint else "")
+            )
+        if method not in ("auto", "eliminated") or solver not in ("auto", "dense-simplex"):
+            raise ValidationError(
+                "method='eliminated' goes with solver='dense-simplex' only; got "
+                f"method={method!r}, solver={solver!r}"
+            )
+        return "eliminated", "dense-simplex"
+    if method == "auto" and solver == "auto" and small and dense_ok:
+        return "eliminated", "dense-simplex"
     chosen_solver = ("clarabel" if large else "highs") if solver == "auto" else solver
     return ("full" if method == "auto" else method), chosen_solver
 
@@ -255,7 +287,14 @@ def _solve_any(
     phi = validate_features(features, problem.n_states)
     weights_s = validate_state_weights(state_weights, problem.policy)
     signs = validate_known_signs(known_signs, phi, problem.n_states, tmax)
-    how, backend = choose_method(problem.n_states, method=method_name, solver=solver_name)
+    how, backend = choose_method(
+        problem.n_states,
+        method=method_name,
+        solver=solver_name,
+        regularizer=reg,
+        joint=weights is not None,
+        small_states=0 if options else None,  # backend options are HiGHS' (or Clarabel's)
+    )
     rounds = 1
     build = dict(
         regularizer=reg,
@@ -269,8 +308,19 @@ def _solve_any(
         state_weights=weights_s,
         known_signs=signs,
     )
-    if backend != "cvxpy":
+    small, fell_back = None, False
+    if backend == "dense-simplex":
+        small = _solve_eliminated(problem, build)
+        if small is None:  # no proven optimum: the sparse program by HiGHS instead
+            how, backend = "full", "highs"
+            fell_back = True
+    if small is not None:
+        params, v, comp_params = small.params, small.v, None
+        obj, status, iters, used = small.objective, "optimal", small.iterations, backend
+    elif backend != "cvxpy":
         program, sol, used, how, rounds = _solve_sparse(problem, build, backend, how, options)
+        if fell_back:
+            used = f"{used} (after dense-simplex: no proven optimum)"
         lay = program.layout
         params, v = lay.theta(sol.x), lay.values(sol.x)
         comp_params = lay.components(sol.x) if weights is not None else None
@@ -308,6 +358,14 @@ def _solve_any(
     )
     fields.update(solver=used, method=how, rounds=rounds, known_signs=signs)
     return fields, comps, None if phi is None else comp_params
+
+
+def _solve_eliminated(problem: IRLProblem, build: dict[str, object]) -> SmallSolution | None:
+    """The program with the values eliminated, by the dense dual simplex (None: unproven)."""
+    from mairl.irl.small import solve_small
+
+    kw = {key: value for key, value in build.items() if key != "weights"}
+    return solve_small(problem, **kw)  # type: ignore[arg-type]
 
 
 def _solve_sparse(

@@ -1,0 +1,255 @@
+"""Small programs without value variables: ``v = G^{-1} Phi w`` substituted, solved dense.
+
+For a few hundred states the value vector can be eliminated: with ``H = G^{-1} Phi``
+(``G^{-1}`` itself for the table form; one dense LU of ``G``) every margin row becomes
+``t_s - (P_pi(s) - P_a(s)) H w <= 0``, a dense row in the reward parameters only. What
+remains is the program of :mod:`mairl.irl.highs_backend` without its ``N`` value rows and
+columns (the bounds on ``v`` there are implied):
+
+* columns ``p, q`` (``w = p - q``, each in ``[0, theta_max]``; ``q = 0`` with known
+  signs), ``t`` (one per constrained state), ``xi`` (slacks, soft constraints with a
+  positive penalty), ``z`` (Linf);
+* rows: the margin rows, ``t_s + xi_s >= 0``, ``p_j + q_j - z <= 0``, ``sum_j p_j = 1``.
+
+:func:`mairl.irl.dense_simplex.dual_simplex` solves it from the basis the sparse path
+starts from (``t`` basic, each state's first margin row tight; the reward columns put at
+whichever bound keeps the basis dual feasible), and :func:`solve_small` accepts the
+answer only if it carries its own proof of optimality (primal feasible, and a dual bound
+equal to its objective); otherwise it returns ``None`` and the caller solves the sparse
+program instead. The joint form (eq. 17) and the L2 regulariser (a QP) are not handled here.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+
+from mairl.irl.dense_simplex import OPTIMAL, certificate_gap, dual_simplex
+from mairl.irl.problem import IRLProblem
+
+PRIMAL_TOL = 1e-9
+DUAL_TOL = 1e-9
+PIVOT_TOL = 1e-9
+# The answer is accepted when the proof holds to this (relative to max(1, |objective|)).
+CERTIFICATE_TOL = 1e-8
+
+
+@dataclass(frozen=True)
+class SmallSolution:
+    """The reward parameters ``w`` (``theta`` for the table form), the values ``v``, the
+    program's optimal value (as a maximum) and the simplex iterations."""
+
+    params: np.ndarray
+    v: np.ndarray
+    objective: float
+    iterations: int
+    solver_time: float
+
+
+@dataclass(frozen=True)
+class DenseProgram:
+    """``min cost.x``, ``lo <= (x, A x) <= hi``; ``t_col``: the first ``t`` column,
+    ``first_rows``: each constrained state's first margin row (where ``t_s`` starts basic),
+    ``owner``: ``(rows,)`` the constrained state whose ``t`` each row holds (``-1``: none)."""
+
+    A: np.ndarray
+    cost: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    n_params: int
+    t_col: int
+    first_rows: np.ndarray
+    owner: np.ndarray
+
+
+def build_dense(
+    problem: IRLProblem,
+    H: np.ndarray,
+    *,
+    regularizer: str,
+    lam: float,
+    theta_max: float,
+    slack_penalty: float,
+    margin_cap: float,
+    state_weights: np.ndarray | None,
+    known_signs: bool,
+) -> DenseProgram:
+    """The eliminated program for ``H = G^{-1} Phi`` ``(N, K)`` (see the module docstring)."""
+    k = H.shape[1]
+    n_d = problem.constrained.size
+    n_alt = problem.n_actions - 1
+    n_m = n_d * n_alt
+    hard = math.isinf(slack_penalty)
+    n_xi = n_d if (not hard and slack_penalty > 0) else 0
+    has_z = regularizer in ("linf", "l1+linf")
+    t0 = 2 * k
+    xi0 = t0 + n_d
+    z_col = xi0 + n_xi
+    n_cols = z_col + int(has_z)
+    n_rows = n_m + n_xi + (k if has_z else 0) + int(known_signs)
+    A = np.zeros((n_rows, n_cols))
+    owner = np.full(n_rows, -1, dtype=np.int64)
+    states = np.arange(n_d)
+    margin = problem.diff @ H  # (n_m, k): (P_pi(s) - P_a(s)) G^{-1} Phi
+    A[:n_m, :k] = -margin
+    A[:n_m, k:t0] = margin
+    owner[:n_m] = np.repeat(states, n_alt)
+    A[np.arange(n_m), t0 + owner[:n_m]] = 1.0
+    row = n_m
+    if n_xi:
+        rows = row + states
+        A[rows, t0 + states] = 1.0
+        A[rows, xi0 + states] = 1.0
+        owner[rows] = states
+        row += n_d
+    if has_z:
+        rows = row + np.arange(k)
+        A[rows, np.arange(k)] = 1.0
+        A[rows, k + np.arange(k)] = 1.0
+        A[rows, z_col] = -1.0
+        row += k
+    if known_signs:
+        A[row, :k] = 1.0
+    inf = np.inf
+    weight = np.ones(n_d) if state_weights is None else state_weights[problem.constrained]
+    cost = np.zeros(n_cols)
+    if regularizer in ("l1", "l1+linf"):
+        cost[:t0] = lam
+    cost[t0:xi0] = -weight
+    cost[xi0:z_col] = slack_penalty * weight if n_xi else 0.0
+    if has_z:
+        cost[z_col] = lam
+    lo = np.zeros(n_cols + n_rows)
+    hi = np.zeros(n_cols + n_rows)
+    hi[:t0] = theta_max
+    if known_signs:
+        hi[k:t0] = 0.0  # q = 0: w = p
+    lo[t0:xi0] = 0.0 if hard else -inf
+    hi[t0:xi0] = margin_cap
+    hi[xi0:n_cols] = inf  # xi, z >= 0
+    r0 = n_cols
+    lo[r0 : r0 + n_m] = -inf  # margin rows <= 0
+    if n_xi:
+        hi[r0 + n_m : r0 + n_m + n_d] = inf  # slack rows >= 0
+    if has_z:
+        lo[r0 + n_m + n_xi : r0 + n_m + n_xi + k] = -inf
+    if known_signs:
+        lo[-1] = hi[-1] = 1.0
+    return DenseProgram(A, cost, lo, hi, k, t0, states * n_alt, owner)
+
+
+def _start(prog: DenseProgram) -> tuple[np.ndarray, ...] | None:
+    """The starting tableau: ``t_s`` basic in its state's first margin row, every other
+    row's slack basic, the other columns at the bound their reduced cost asks for.
+    ``None`` if some column would need an infinite bound (no dual feasible start)."""
+    A, t0 = prog.A, prog.t_col
+    n_rows, n_cols = A.shape
+    n_d = prog.first_rows.size
+    other = np.r_[np.arange(t0), np.arange(t0 + n_d, n_cols)]  # structural, not t
+    first = prog.first_rows
+    T = np.zeros((n_rows, other.size + n_d))
+    coef = np.zeros(n_rows)
+    held = prog.owner >= 0
+    coef[held] = A[np.flatnonzero(held), t0 + prog.owner[held]]
+    T[:, : other.size] = A[:, other]
+    T[held, : other.size] -= coef[held, None] * A[first[prog.owner[held]]][:, other]
+    T[np.flatnonzero(held), other.size + prog.owner[held]] = coef[held]
+    # Rows first[s] now read r_f - t_s = 0 - ...; flip them to t_s = r_f - A_f x.
+    T[first, : other.size] = -A[first][:, other]
+    T[first, other.size :] = 0.0
+    T[first, other.size + np.arange(n_d)] = 1.0
+    basic = n_cols + np.arange(n_rows)
+    basic[first] = t0 + np.arange(n_d)
+    nonbasic = np.r_[other, n_cols + first].astype(np.int64)
+    full_cost = np.r_[prog.cost, np.zeros(n_rows)]
+    d = full_cost[nonbasic] + full_cost[basic] @ T
+    lo, hi = prog.lo[nonbasic], prog.hi[nonbasic]
+    at_upper = np.isfinite(hi) & ((d < 0) | ~np.isfinite(lo))
+    if np.any((d < -DUAL_TOL) & ~np.isfinite(hi)) or np.any((d > DUAL_TOL) & ~np.isfinite(lo)):
+        return None
+    return T, d, basic.astype(np.int64), nonbasic, at_upper
+
+
+def _values(
+    T: np.ndarray, basic: np.ndarray, nonbasic: np.ndarray, at_upper: np.ndarray, prog
+) -> np.ndarray:
+    x_n = np.where(at_upper, prog.hi[nonbasic], prog.lo[nonbasic])
+    z = np.empty(prog.lo.size)
+    z[nonbasic] = x_n
+    z[basic] = T @ x_n
+    return z
+
+
+def solve_dense(
+    prog: DenseProgram, *, max_iter: int | None = None
+) -> tuple[np.ndarray, int, float] | None:
+    """``(x, iterations, min value)`` of ``prog`` by the dense dual simplex, or ``None``
+    when it fails or its answer does not prove itself optimal."""
+    start = _start(prog)
+    if start is None:
+        return None
+    T, d, basic, nonbasic, at_upper = start
+    n_rows, n_cols = prog.A.shape
+    limit = 20 * (n_rows + n_cols) if max_iter is None else max_iter
+    status, iters = dual_simplex(
+        T, d, basic, nonbasic, at_upper, prog.lo, prog.hi, limit, PRIMAL_TOL, DUAL_TOL, PIVOT_TOL
+    )
+    if status != OPTIMAL:
+        return None
+    z = _values(T, basic, nonbasic, at_upper, prog)
+    x = z[:n_cols]
+    y = np.zeros(n_rows)
+    slack = nonbasic >= n_cols
+    y[nonbasic[slack] - n_cols] = -d[slack]
+    value = float(prog.cost @ x)
+    violation, gap = certificate_gap(prog.A, prog.cost, prog.lo, prog.hi, x, y)
+    scale = max(1.0, abs(value))
+    if violation > CERTIFICATE_TOL * scale or abs(gap) > CERTIFICATE_TOL * scale:
+        return None
+    return x, iters, value
+
+
+def solve_small(
+    problem: IRLProblem,
+    *,
+    regularizer: str,
+    lam: float,
+    eps: float,
+    theta_max: float,
+    slack_penalty: float,
+    margin_cap: float,
+    features: sp.csr_matrix | None,
+    state_weights: np.ndarray | None,
+    known_signs: bool,
+) -> SmallSolution | None:
+    """The program by elimination and the dense dual simplex; ``None`` if that did not
+    give a proven optimum (then solve the sparse program)."""
+    started = time.perf_counter()
+    g = problem.conditioning_matrix(eps).toarray()
+    lu = sla.lu_factor(g, check_finite=False)
+    rhs = np.eye(problem.n_states) if features is None else features.toarray()
+    H = sla.lu_solve(lu, rhs, check_finite=False)
+    prog = build_dense(
+        problem,
+        H,
+        regularizer=regularizer,
+        lam=lam,
+        theta_max=theta_max,
+        slack_penalty=slack_penalty,
+        margin_cap=margin_cap,
+        state_weights=state_weights,
+        known_signs=known_signs,
+    )
+    out = solve_dense(prog)
+    if out is None:
+        return None
+    x, iters, value = out
+    k = prog.n_params
+    params = x[:k] - x[k : 2 * k]
+    v = H @ params
+    return SmallSolution(params, v, -value, iters, time.perf_counter() - started)
