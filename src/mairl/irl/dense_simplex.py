@@ -61,6 +61,7 @@ def _entering_column(
     T: np.ndarray,
     r: int,
     sign: float,
+    gap: float,
     d: np.ndarray,
     nonbasic: np.ndarray,
     at_upper: np.ndarray,
@@ -68,11 +69,21 @@ def _entering_column(
     hi: np.ndarray,
     dtol: float,
     pivtol: float,
-) -> int:
-    """Harris' two passes: the largest step any column allows with ``dtol`` slack, then
-    among the columns within it the one with the largest pivot (numerically safest)."""
+    flips: np.ndarray,
+) -> tuple[int, int]:
+    """The entering column for leaving row ``r`` and the boxed columns to flip first.
+
+    Bound flipping: the columns are passed in the order their reduced costs reach zero;
+    a boxed column whose full flip leaves row ``r`` still infeasible (``gap`` left) is
+    moved to its other bound instead of entering. Among the columns whose ratio is within
+    ``dtol`` of the entering one, the largest pivot is taken (Harris). Returns ``(q,
+    n_flips)`` with the flipped columns in ``flips[:n_flips]``; ``q = -1``: none can enter.
+    """
     k = d.size
-    limit = np.inf
+    cand = np.empty(k, dtype=np.int64)
+    ratio = np.empty(k)
+    alpha = np.empty(k)
+    n = 0
     for j in range(k):
         v = nonbasic[j]
         if lo[v] == hi[v]:
@@ -83,26 +94,41 @@ def _entering_column(
             a = -a
             dd = -dd
         if a > pivtol:
-            ratio = (max(dd, 0.0) + dtol) / a
-            if ratio < limit:
-                limit = ratio
-    if limit == np.inf:
-        return -1
-    q = -1
-    amax = 0.0
-    for j in range(k):
-        v = nonbasic[j]
-        if lo[v] == hi[v]:
-            continue
-        a = T[r, j] * sign
-        dd = d[j]
-        if at_upper[j]:
-            a = -a
-            dd = -dd
-        if a > pivtol and max(dd, 0.0) <= limit * a and a > amax:
-            amax = a
-            q = j
-    return q
+            cand[n] = j
+            alpha[n] = a
+            ratio[n] = max(dd, 0.0) / a
+            n += 1
+    if n == 0:
+        return -1, 0
+    # Walk the breakpoints in increasing ratio (selection, not a sort: few are passed).
+    n_flips = 0
+    slope = gap
+    remaining = n
+    while True:
+        c = -1
+        for idx in range(n):
+            if alpha[idx] > 0.0 and (c < 0 or ratio[idx] < ratio[c]):
+                c = idx
+        width = hi[nonbasic[cand[c]]] - lo[nonbasic[cand[c]]]
+        drop = alpha[c] * width
+        if remaining == 1 or not (np.isfinite(width) and slope - drop > 0.0):
+            break  # the last column enters even if it then lies beyond its other bound
+        remaining -= 1
+        slope -= drop
+        flips[n_flips] = cand[c]
+        n_flips += 1
+        alpha[c] = -1.0  # passed
+    # Harris: the largest pivot among the columns (not flipped) whose ratio is within the
+    # smallest step that some column allows with dtol of slack.
+    best = c
+    bound = np.inf
+    for idx in range(n):
+        if alpha[idx] > 0.0:
+            bound = min(bound, ratio[idx] + dtol / alpha[idx])
+    for idx in range(n):
+        if alpha[idx] > alpha[best] and ratio[idx] <= bound:
+            best = idx
+    return cand[best], n_flips
 
 
 @njit(cache=True, fastmath={"reassoc", "contract"})
@@ -168,6 +194,7 @@ def dual_simplex(
     xN = np.empty(k)
     xB = np.empty(m)
     w = np.empty(m)
+    flips = np.empty(k, dtype=np.int64)
     _row_weights(T, w)
     for j in range(k):
         v = nonbasic[j]
@@ -190,9 +217,21 @@ def dual_simplex(
             sign, target = 1.0, lo[b]
         else:
             sign, target = -1.0, hi[b]
-        q = _entering_column(T, r, sign, d, nonbasic, at_upper, lo, hi, dtol, pivtol)
+        gap = lo[b] - xB[r] if sign > 0 else xB[r] - hi[b]
+        q, n_flips = _entering_column(
+            T, r, sign, gap, d, nonbasic, at_upper, lo, hi, dtol, pivtol, flips
+        )
         if q < 0:
             return INFEASIBLE, it
+        for f in range(n_flips):
+            j = flips[f]
+            v = nonbasic[j]
+            new = lo[v] if at_upper[j] else hi[v]
+            change = new - xN[j]
+            for i in range(m):
+                xB[i] += T[i, j] * change
+            xN[j] = new
+            at_upper[j] = not at_upper[j]
         prq = T[r, q]
         step = (target - xB[r]) / prq  # the entering variable's change
         for i in range(m):

@@ -21,6 +21,7 @@ program instead. The joint form (eq. 17) and the L2 regulariser (a QP) are not h
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -28,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
+from numba import njit
 
 from mairl.irl.dense_simplex import OPTIMAL, certificate_gap, dual_simplex
 from mairl.irl.problem import IRLProblem
@@ -55,7 +57,8 @@ class SmallSolution:
 class DenseProgram:
     """``min cost.x``, ``lo <= (x, A x) <= hi``; ``t_col``: the first ``t`` column,
     ``first_rows``: each constrained state's first margin row (where ``t_s`` starts basic),
-    ``owner``: ``(rows,)`` the constrained state whose ``t`` each row holds (``-1``: none)."""
+    ``owner``: ``(rows,)`` the constrained state whose ``t`` each row holds (``-1``: none),
+    ``n_alt``: margin rows per constrained state (the first ``n_d * n_alt`` rows)."""
 
     A: np.ndarray
     cost: np.ndarray
@@ -65,6 +68,7 @@ class DenseProgram:
     t_col: int
     first_rows: np.ndarray
     owner: np.ndarray
+    n_alt: int
 
 
 def build_dense(
@@ -140,39 +144,72 @@ def build_dense(
         lo[r0 + n_m + n_xi : r0 + n_m + n_xi + k] = -inf
     if known_signs:
         lo[-1] = hi[-1] = 1.0
-    return DenseProgram(A, cost, lo, hi, k, t0, states * n_alt, owner)
+    return DenseProgram(A, cost, lo, hi, k, t0, states * n_alt, owner, n_alt)
+
+
+@njit(cache=True)
+def _tableau(
+    A: np.ndarray, t0: int, first: np.ndarray, owner: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(T, basic, nonbasic)`` for ``t_s`` basic in row ``first[s]`` (its coefficient
+    there is 1) and every other row's slack basic; row ``i`` holds ``t_{owner[i]}`` with
+    coefficient ``A[i, t0 + owner[i]]`` (``owner[i] = -1``: none)."""
+    n_rows, n_cols = A.shape
+    n_d = first.size
+    n_x = n_cols - n_d
+    other = np.empty(n_x, dtype=np.int64)
+    other[:t0] = np.arange(t0)
+    other[t0:] = np.arange(t0 + n_d, n_cols)
+    T = np.zeros((n_rows, n_cols))
+    for i in range(n_rows):
+        s = owner[i]
+        if s >= 0 and first[s] == i:  # t_s = r_i - A_i,x x
+            for j in range(n_x):
+                T[i, j] = -A[i, other[j]]
+            T[i, n_x + s] = 1.0
+        elif s >= 0:  # r_i = A_i,x x + a (r_f - A_f,x x)
+            a = A[i, t0 + s]
+            f = first[s]
+            for j in range(n_x):
+                T[i, j] = A[i, other[j]] - a * A[f, other[j]]
+            T[i, n_x + s] = a
+        else:
+            for j in range(n_x):
+                T[i, j] = A[i, other[j]]
+    basic = n_cols + np.arange(n_rows)
+    for s in range(n_d):
+        basic[first[s]] = t0 + s
+    nonbasic = np.empty(n_cols, dtype=np.int64)
+    nonbasic[:n_x] = other
+    nonbasic[n_x:] = n_cols + first
+    return T, basic, nonbasic
 
 
 def _start(prog: DenseProgram) -> tuple[np.ndarray, ...] | None:
     """The starting tableau: ``t_s`` basic in its state's first margin row, every other
     row's slack basic, the other columns at the bound their reduced cost asks for.
     ``None`` if some column would need an infinite bound (no dual feasible start)."""
-    A, t0 = prog.A, prog.t_col
-    n_rows, n_cols = A.shape
-    n_d = prog.first_rows.size
-    other = np.r_[np.arange(t0), np.arange(t0 + n_d, n_cols)]  # structural, not t
-    first = prog.first_rows
-    T = np.zeros((n_rows, other.size + n_d))
-    coef = np.zeros(n_rows)
-    held = prog.owner >= 0
-    coef[held] = A[np.flatnonzero(held), t0 + prog.owner[held]]
-    T[:, : other.size] = A[:, other]
-    T[held, : other.size] -= coef[held, None] * A[first[prog.owner[held]]][:, other]
-    T[np.flatnonzero(held), other.size + prog.owner[held]] = coef[held]
-    # Rows first[s] now read r_f - t_s = 0 - ...; flip them to t_s = r_f - A_f x.
-    T[first, : other.size] = -A[first][:, other]
-    T[first, other.size :] = 0.0
-    T[first, other.size + np.arange(n_d)] = 1.0
-    basic = n_cols + np.arange(n_rows)
-    basic[first] = t0 + np.arange(n_d)
-    nonbasic = np.r_[other, n_cols + first].astype(np.int64)
-    full_cost = np.r_[prog.cost, np.zeros(n_rows)]
+    T, basic, nonbasic = _tableau(prog.A, prog.t_col, prog.first_rows, prog.owner)
+    full_cost = np.r_[prog.cost, np.zeros(prog.A.shape[0])]
     d = full_cost[nonbasic] + full_cost[basic] @ T
     lo, hi = prog.lo[nonbasic], prog.hi[nonbasic]
     at_upper = np.isfinite(hi) & ((d < 0) | ~np.isfinite(lo))
     if np.any((d < -DUAL_TOL) & ~np.isfinite(hi)) or np.any((d > DUAL_TOL) & ~np.isfinite(lo)):
         return None
-    return T, d, basic.astype(np.int64), nonbasic, at_upper
+    return T, d, basic, nonbasic, at_upper
+
+
+def _tightest_rows(prog: DenseProgram, start: tuple[np.ndarray, ...]) -> np.ndarray:
+    """Each state's margin row that is tightest at the start's point (the reward columns
+    at the bounds the start put them at): starting ``t_s`` there saves about a quarter of
+    the iterations on 81-state programs (measured over 18 programs: 2,596 -> 1,971)."""
+    T, _, basic, nonbasic, at_upper = start
+    x = _values(T, basic, nonbasic, at_upper, prog)[: prog.t_col]
+    n_d = prog.first_rows.size
+    n_alt = prog.n_alt
+    n_m = n_d * n_alt
+    bound = (prog.A[:n_m, : prog.t_col] @ x).reshape(n_d, n_alt)  # t_s <= -bound
+    return np.arange(n_d) * n_alt + np.argmax(bound, axis=1)
 
 
 def _values(
@@ -193,6 +230,11 @@ def solve_dense(
     start = _start(prog)
     if start is None:
         return None
+    if prog.first_rows.size:
+        prog = dataclasses.replace(prog, first_rows=_tightest_rows(prog, start))
+        start = _start(prog)
+        if start is None:
+            return None
     T, d, basic, nonbasic, at_upper = start
     n_rows, n_cols = prog.A.shape
     limit = 20 * (n_rows + n_cols) if max_iter is None else max_iter
@@ -206,12 +248,43 @@ def solve_dense(
     y = np.zeros(n_rows)
     slack = nonbasic >= n_cols
     y[nonbasic[slack] - n_cols] = -d[slack]
-    value = float(prog.cost @ x)
+    if not _proven(prog, x, y):
+        # Hundreds of rank-one updates leave rounding in the tableau: recompute the
+        # vertex and its duals from the final basis and the original rows, then check again.
+        x, y = _basis_solution(prog, basic, nonbasic, z)
+        if not _proven(prog, x, y):
+            return None
+    return x, iters, float(prog.cost @ x)
+
+
+def _proven(prog: DenseProgram, x: np.ndarray, y: np.ndarray) -> bool:
+    scale = max(1.0, abs(float(prog.cost @ x)))
     violation, gap = certificate_gap(prog.A, prog.cost, prog.lo, prog.hi, x, y)
-    scale = max(1.0, abs(value))
-    if violation > CERTIFICATE_TOL * scale or abs(gap) > CERTIFICATE_TOL * scale:
-        return None
-    return x, iters, value
+    return violation <= CERTIFICATE_TOL * scale and abs(gap) <= CERTIFICATE_TOL * scale
+
+
+def _basis_solution(
+    prog: DenseProgram, basic: np.ndarray, nonbasic: np.ndarray, z: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """The basis' vertex and row duals from the original rows: the basic columns solve
+    the rows whose slack is nonbasic (as many as there are basic columns)."""
+    A, cost = prog.A, prog.cost
+    n_cols = A.shape[1]
+    cols = np.sort(basic[basic < n_cols])
+    tight = np.sort(nonbasic[nonbasic >= n_cols]) - n_cols
+    x = z[:n_cols].copy()
+    y = np.zeros(A.shape[0])
+    if cols.size:
+        fixed = np.ones(n_cols, dtype=bool)
+        fixed[cols] = False
+        kernel = A[np.ix_(tight, cols)]
+        rhs = z[n_cols + tight] - A[np.ix_(tight, np.flatnonzero(fixed))] @ x[fixed]
+        try:
+            x[cols] = np.linalg.solve(kernel, rhs)
+            y[tight] = np.linalg.solve(kernel.T, -cost[cols])
+        except np.linalg.LinAlgError:
+            pass  # singular: the check fails and the caller falls back
+    return x, y
 
 
 def solve_small(
