@@ -105,7 +105,10 @@ def test_every_method_reaches_the_same_objective(planted, member) -> None:
         ref = solve(case.P, case.expert, **kw, method="full", solver="highs")
         for method, solver in PAIRS[1:]:
             res = solve(case.P, case.expert, **kw, method=method, solver=solver)
-            assert res.method in (method, "full") and res.solver.startswith(solver)
+            # generate may finish in one round (recorded as full); the dense path never
+            # falls back here: its answers carry their proof
+            assert res.method in (method, "full" if method == "generate" else method)
+            assert res.solver.startswith(solver)
             assert close(res.objective, ref.objective), (seed, method, solver)
 
 

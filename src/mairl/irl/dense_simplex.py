@@ -57,49 +57,73 @@ def _leaving_row(
 
 
 @njit(cache=True)
+def _value(v: int, at_upper: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> float:
+    return hi[v] if at_upper[v] else lo[v]
+
+
+@njit(cache=True)
 def _entering_column(
-    T: np.ndarray,
+    row: np.ndarray,
     r: int,
     sign: float,
     gap: float,
     d: np.ndarray,
-    nonbasic: np.ndarray,
+    basic: np.ndarray,
+    slot: np.ndarray,
+    paired: np.ndarray,
+    partner: np.ndarray,
+    cost: np.ndarray,
     at_upper: np.ndarray,
     lo: np.ndarray,
     hi: np.ndarray,
     dtol: float,
     pivtol: float,
     flips: np.ndarray,
-) -> tuple[int, int]:
-    """The entering column for leaving row ``r`` and the boxed columns to flip first.
+) -> tuple[int, int, int]:
+    """The entering variable for leaving row ``r`` and the boxed variables to flip first.
 
-    Bound flipping: the columns are passed in the order their reduced costs reach zero;
-    a boxed column whose full flip leaves row ``r`` still infeasible (``gap`` left) is
-    moved to its other bound instead of entering. Among the columns whose ratio is within
-    ``dtol`` of the entering one, the largest pivot is taken (Harris). Returns ``(q,
-    n_flips)`` with the flipped columns in ``flips[:n_flips]``; ``q = -1``: none can enter.
+    Candidates: each slot's variable, the partner of a paired slot (column ``-T[:, s]``)
+    and the partner of row ``r``'s basic variable (column ``e_r``), coded as ``2 s``,
+    ``2 s + 1`` and ``-1``. Bound flipping: the candidates are passed in the order their
+    reduced costs reach zero; a boxed one whose full flip leaves row ``r`` still
+    infeasible (``gap`` left) moves to its other bound instead of entering. Among the
+    candidates within the smallest step that allows ``dtol`` of slack the largest pivot
+    is taken (Harris). Returns ``(code, n_flips, found)`` with the flipped candidates'
+    codes in ``flips[:n_flips]``.
     """
     k = d.size
-    cand = np.empty(k, dtype=np.int64)
-    ratio = np.empty(k)
-    alpha = np.empty(k)
+    code = np.empty(2 * k + 1, dtype=np.int64)
+    ratio = np.empty(2 * k + 1)
+    alpha = np.empty(2 * k + 1)
     n = 0
     for j in range(k):
-        v = nonbasic[j]
-        if lo[v] == hi[v]:
+        t = row[j] * sign
+        if t == 0.0:
             continue
-        a = T[r, j] * sign
-        dd = d[j]
-        if at_upper[j]:
-            a = -a
-            dd = -dd
+        v = slot[j]
+        if lo[v] != hi[v]:
+            a, dd = (-t, -d[j]) if at_upper[v] else (t, d[j])
+            if a > pivtol:
+                code[n], alpha[n], ratio[n] = 2 * j, a, max(dd, 0.0) / a
+                n += 1
+        if paired[j]:
+            pv = partner[v]
+            if lo[pv] != hi[pv]:
+                dp = cost[v] + cost[pv] - d[j]
+                a, dd = (t, -dp) if at_upper[pv] else (-t, dp)
+                if a > pivtol:
+                    code[n], alpha[n], ratio[n] = 2 * j + 1, a, max(dd, 0.0) / a
+                    n += 1
+    b = basic[r]
+    pb = partner[b]
+    if pb >= 0 and lo[pb] != hi[pb]:
+        dp = cost[b] + cost[pb]
+        a, dd = (-sign, -dp) if at_upper[pb] else (sign, dp)
         if a > pivtol:
-            cand[n] = j
-            alpha[n] = a
-            ratio[n] = max(dd, 0.0) / a
+            code[n], alpha[n], ratio[n] = -1, a, max(dd, 0.0) / a
             n += 1
     if n == 0:
-        return -1, 0
+        return 0, 0, 0
     # Walk the breakpoints in increasing ratio (selection, not a sort: few are passed).
     n_flips = 0
     slope = gap
@@ -109,17 +133,16 @@ def _entering_column(
         for idx in range(n):
             if alpha[idx] > 0.0 and (c < 0 or ratio[idx] < ratio[c]):
                 c = idx
-        width = hi[nonbasic[cand[c]]] - lo[nonbasic[cand[c]]]
+        v = _candidate_var(code[c], basic, r, slot, partner)
+        width = hi[v] - lo[v]
         drop = alpha[c] * width
         if remaining == 1 or not (np.isfinite(width) and slope - drop > 0.0):
-            break  # the last column enters even if it then lies beyond its other bound
+            break  # the last candidate enters even if it then lies beyond its other bound
         remaining -= 1
         slope -= drop
-        flips[n_flips] = cand[c]
+        flips[n_flips] = code[c]
         n_flips += 1
         alpha[c] = -1.0  # passed
-    # Harris: the largest pivot among the columns (not flipped) whose ratio is within the
-    # smallest step that some column allows with dtol of slack.
     best = c
     bound = np.inf
     for idx in range(n):
@@ -128,12 +151,24 @@ def _entering_column(
     for idx in range(n):
         if alpha[idx] > alpha[best] and ratio[idx] <= bound:
             best = idx
-    return cand[best], n_flips
+    return code[best], n_flips, 1
+
+
+@njit(cache=True)
+def _candidate_var(
+    code: int, basic: np.ndarray, r: int, slot: np.ndarray, partner: np.ndarray
+) -> int:
+    if code < 0:
+        return partner[basic[r]]
+    v = slot[code // 2]
+    return partner[v] if code % 2 else v
 
 
 @njit(cache=True, fastmath={"reassoc", "contract"})
-def _pivot(T: np.ndarray, w: np.ndarray, r: int, q: int) -> None:
-    """Exchange basic row ``r`` with nonbasic column ``q`` in the tableau (and its weights).
+def _pivot(T: np.ndarray, w: np.ndarray, r: int, q: int, xB: np.ndarray, step: float) -> None:
+    """Exchange basic row ``r`` with nonbasic column ``q`` in the tableau, recompute the
+    row weights ``w = 1 + ||T_i||^2`` and move the basic values by ``step`` times column
+    ``q`` on the way (one strided pass down the column instead of two).
 
     Row ``i`` gains ``T[i, q]`` times the new row ``r``; the entry ``row[q] = 1/p - 1``
     makes the same branch-free loop leave ``T[i, q] / p`` in column ``q``.
@@ -144,6 +179,7 @@ def _pivot(T: np.ndarray, w: np.ndarray, r: int, q: int) -> None:
     row[q] = 1.0 / prq - 1.0
     for i in range(m):
         f = T[i, q]
+        xB[i] += f * step
         if i == r or f == 0.0:
             continue
         s = 1.0
@@ -161,13 +197,54 @@ def _pivot(T: np.ndarray, w: np.ndarray, r: int, q: int) -> None:
 
 
 @njit(cache=True)
-def _basic_values(T: np.ndarray, xN: np.ndarray, xB: np.ndarray) -> None:
+def _basic_values(
+    T: np.ndarray,
+    basic: np.ndarray,
+    slot: np.ndarray,
+    paired: np.ndarray,
+    partner: np.ndarray,
+    at_upper: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    xB: np.ndarray,
+) -> None:
+    """``xB = T xs`` plus each basic pair member's partner (``xs``: a paired slot holds
+    the difference of its two variables)."""
     m, k = T.shape
+    xs = np.empty(k)
+    for j in range(k):
+        v = slot[j]
+        xs[j] = _value(v, at_upper, lo, hi)
+        if paired[j]:
+            xs[j] -= _value(partner[v], at_upper, lo, hi)
     for i in range(m):
         s = 0.0
         for j in range(k):
-            s += T[i, j] * xN[j]
-        xB[i] = s
+            s += T[i, j] * xs[j]
+        pb = partner[basic[i]]
+        xB[i] = s + (_value(pb, at_upper, lo, hi) if pb >= 0 else 0.0)
+
+
+@njit(cache=True)
+def vertex(
+    T: np.ndarray,
+    basic: np.ndarray,
+    slot: np.ndarray,
+    paired: np.ndarray,
+    partner: np.ndarray,
+    at_upper: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+) -> np.ndarray:
+    """Every variable's value at the tableau's basis."""
+    z = np.empty(lo.size)
+    for v in range(lo.size):
+        z[v] = _value(v, at_upper, lo, hi)
+    xB = np.empty(basic.size)
+    _basic_values(T, basic, slot, paired, partner, at_upper, lo, hi, xB)
+    for i in range(basic.size):
+        z[basic[i]] = xB[i]
+    return z
 
 
 @njit(cache=True)
@@ -175,7 +252,10 @@ def dual_simplex(
     T: np.ndarray,
     d: np.ndarray,
     basic: np.ndarray,
-    nonbasic: np.ndarray,
+    slot: np.ndarray,
+    paired: np.ndarray,
+    partner: np.ndarray,
+    cost: np.ndarray,
     at_upper: np.ndarray,
     lo: np.ndarray,
     hi: np.ndarray,
@@ -186,20 +266,23 @@ def dual_simplex(
 ) -> tuple[int, int]:
     """Run the dual simplex in place from a dual feasible basis; ``(status, iterations)``.
 
-    ``T`` ``(m, k)``: ``z_B = T z_N``; ``d`` ``(k,)``: reduced costs of the nonbasic
-    variables; ``basic`` ``(m,)`` / ``nonbasic`` ``(k,)``: variable ids (indices into
-    ``lo``/``hi``); ``at_upper`` ``(k,)``: nonbasic at its upper bound (else its lower).
+    ``T`` ``(m, k)``, row-major (measured: a pivot of a 243 x 162 tableau takes 7.8 us
+    row-major, 13 us column-major): ``z_B = T z_N``; ``basic`` ``(m,)``: the variable of each row;
+    ``slot`` ``(k,)``: the variable of each column, ``d`` its reduced cost. Pairs
+    (``partner[v] = u``, ``partner[u] = v``, ``-1`` for the rest) have opposite columns in
+    the program (``w = p - q``), so one column serves both: a ``paired`` slot holds ``v``
+    with ``u``'s column ``-T[:, s]``; while one of a pair is basic in row ``i``, the
+    other's column is ``e_i`` (``z_i = ... + u``) and is not stored, which keeps the
+    tableau ``k = (nonbasic variables) - (pairs)`` wide. ``at_upper`` ``(n,)``: each
+    nonbasic variable at its upper bound (else its lower); ``cost`` ``(n,)`` the costs.
     """
     m, k = T.shape
-    xN = np.empty(k)
     xB = np.empty(m)
     w = np.empty(m)
-    flips = np.empty(k, dtype=np.int64)
+    flips = np.empty(2 * k + 1, dtype=np.int64)
+    row = np.empty(k)  # the leaving row (the pivot overwrites it)
     _row_weights(T, w)
-    for j in range(k):
-        v = nonbasic[j]
-        xN[j] = hi[v] if at_upper[j] else lo[v]
-    _basic_values(T, xN, xB)
+    _basic_values(T, basic, slot, paired, partner, at_upper, lo, hi, xB)
     it = 0
     fresh = True  # xB recomputed from scratch since the last pivot
     while True:
@@ -207,49 +290,110 @@ def dual_simplex(
         if r < 0:
             if fresh:
                 return OPTIMAL, it
-            _basic_values(T, xN, xB)  # drop the updates' rounding before stopping
+            _basic_values(T, basic, slot, paired, partner, at_upper, lo, hi, xB)
             fresh = True
             continue
         if it >= max_iter:
             return ITERATION_LIMIT, it
         b = basic[r]
         if xB[r] < lo[b]:
-            sign, target = 1.0, lo[b]
+            sign, target, gap = 1.0, lo[b], lo[b] - xB[r]
         else:
-            sign, target = -1.0, hi[b]
-        gap = lo[b] - xB[r] if sign > 0 else xB[r] - hi[b]
-        q, n_flips = _entering_column(
-            T, r, sign, gap, d, nonbasic, at_upper, lo, hi, dtol, pivtol, flips
-        )
-        if q < 0:
+            sign, target, gap = -1.0, hi[b], xB[r] - hi[b]
+        for j in range(k):
+            row[j] = T[r, j]
+        q, n_flips, found = _entering_column(
+            row, r, sign, gap, d, basic, slot, paired, partner, cost, at_upper, lo, hi,
+            dtol, pivtol, flips,
+        )  # fmt: skip
+        if not found:
             return INFEASIBLE, it
         for f in range(n_flips):
-            j = flips[f]
-            v = nonbasic[j]
-            new = lo[v] if at_upper[j] else hi[v]
-            change = new - xN[j]
-            for i in range(m):
-                xB[i] += T[i, j] * change
-            xN[j] = new
-            at_upper[j] = not at_upper[j]
-        prq = T[r, q]
-        step = (target - xB[r]) / prq  # the entering variable's change
-        for i in range(m):
-            xB[i] += T[i, q] * step
-        entering_value = xN[q] + step
-        ratio = d[q] / prq
-        for j in range(k):
-            d[j] -= ratio * T[r, j]
-        d[q] = ratio
-        _pivot(T, w, r, q)
-        v = nonbasic[q]
-        nonbasic[q] = b
-        basic[r] = v
-        at_upper[q] = sign < 0
-        xN[q] = target
-        xB[r] = entering_value
+            _flip(T, xB, r, flips[f], basic, slot, partner, at_upper, lo, hi)
+        if q < 0:
+            _enter_partner(T, d, xB, r, sign, target, basic, partner, cost, at_upper, lo, hi)
+        else:
+            s = q // 2
+            if q % 2:  # the partner enters: store it, with its own column and cost
+                v = slot[s]
+                pv = partner[v]
+                for i in range(m):
+                    T[i, s] = -T[i, s]
+                row[s] = -row[s]
+                d[s] = cost[v] + cost[pv] - d[s]
+                slot[s] = pv
+            e = slot[s]
+            prq = T[r, s]
+            step = (target - xB[r]) / prq  # the entering variable's change
+            entering_value = _value(e, at_upper, lo, hi) + step
+            ratio = d[s] / prq
+            for j in range(k):
+                d[j] -= ratio * row[j]
+            d[s] = ratio
+            _pivot(T, w, r, s, xB, step)
+            slot[s] = b
+            paired[s] = partner[b] >= 0  # b's partner was implicit: now both nonbasic
+            at_upper[b] = sign < 0
+            basic[r] = e
+            xB[r] = entering_value
         it += 1
         fresh = False
+
+
+@njit(cache=True)
+def _flip(
+    T: np.ndarray,
+    xB: np.ndarray,
+    r: int,
+    code: int,
+    basic: np.ndarray,
+    slot: np.ndarray,
+    partner: np.ndarray,
+    at_upper: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+) -> None:
+    """Move a nonbasic boxed variable to its other bound and update the basic values."""
+    v = _candidate_var(code, basic, r, slot, partner)
+    change = (lo[v] - hi[v]) if at_upper[v] else (hi[v] - lo[v])
+    at_upper[v] = not at_upper[v]
+    if code < 0:
+        xB[r] += change
+        return
+    s = code // 2
+    if code % 2:
+        change = -change
+    for i in range(xB.size):
+        xB[i] += T[i, s] * change
+
+
+@njit(cache=True)
+def _enter_partner(
+    T: np.ndarray,
+    d: np.ndarray,
+    xB: np.ndarray,
+    r: int,
+    sign: float,
+    target: float,
+    basic: np.ndarray,
+    partner: np.ndarray,
+    cost: np.ndarray,
+    at_upper: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+) -> None:
+    """The partner of row ``r``'s basic variable enters there (its column is ``e_r``):
+    ``z_r = T_r z + u`` becomes ``u = z_r - T_r z``; no other row changes."""
+    b = basic[r]
+    u = partner[b]
+    entering_value = _value(u, at_upper, lo, hi) + (target - xB[r])
+    ratio = cost[b] + cost[u]
+    for j in range(d.size):
+        d[j] -= ratio * T[r, j]
+        T[r, j] = -T[r, j]
+    at_upper[b] = sign < 0
+    basic[r] = u
+    xB[r] = entering_value
 
 
 def certificate_gap(

@@ -19,6 +19,7 @@ regulariser apply to ``w``.
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 from dataclasses import dataclass
@@ -222,18 +223,39 @@ class IRLProblem:
         n_states, n_actions: ``N`` and ``A``.
         policy: ``(N,)`` int64, ``-1`` for a state without a known expert action.
         constrained: ``(D,)`` indices of the states with a known action, increasing.
-        p_pi: ``(N, N)`` CSR, the expert's transition matrix (mixture rows where unknown).
-        diff: ``(D * (A - 1), N)`` CSR; rows ``k * (A-1) .. (k+1) * (A-1) - 1`` are
-            ``P_pi(s) - P_a(s)`` for ``s = constrained[k]`` and the ``A - 1`` other actions
-            ``a = (pi(s) + j) mod A``, ``j = 1..A-1``.
+        expert_rows, difference_rows: ``P_pi`` and the difference rows as built: CSR
+            (sparse input) or dense arrays (a dense model); :attr:`p_pi` / :attr:`diff`
+            give them as CSR and :attr:`p_pi_dense` / :attr:`diff_dense` dense, each
+            converted once on first use (a small program solved densely never needs CSR).
+
+    ``p_pi``: ``(N, N)``, the expert's transition matrix (mixture rows where unknown).
+    ``diff``: ``(D * (A - 1), N)``; rows ``k * (A-1) .. (k+1) * (A-1) - 1`` are
+    ``P_pi(s) - P_a(s)`` for ``s = constrained[k]`` and the ``A - 1`` other actions
+    ``a = (pi(s) + j) mod A``, ``j = 1..A-1``.
     """
 
     n_states: int
     n_actions: int
     policy: np.ndarray
     constrained: np.ndarray
-    p_pi: sp.csr_matrix
-    diff: sp.csr_matrix
+    expert_rows: sp.csr_matrix | np.ndarray
+    difference_rows: sp.csr_matrix | np.ndarray
+
+    @functools.cached_property
+    def p_pi(self) -> sp.csr_matrix:
+        return _as_csr(self.expert_rows)
+
+    @functools.cached_property
+    def diff(self) -> sp.csr_matrix:
+        return _as_csr(self.difference_rows)
+
+    @functools.cached_property
+    def p_pi_dense(self) -> np.ndarray:
+        return _as_dense(self.expert_rows)
+
+    @functools.cached_property
+    def diff_dense(self) -> np.ndarray:
+        return _as_dense(self.difference_rows)
 
     def conditioning_matrix(self, eps: float) -> sp.csr_matrix:
         """``G = I - (1 - eps) P_pi``, ``(N, N)`` CSR."""
@@ -244,9 +266,17 @@ class IRLProblem:
         """``(N,)`` array of ``min_{a != pi(s)} (P_pi(s) - P_a(s)) v``; NaN where unconstrained."""
         out = np.full(self.n_states, np.nan)
         if self.constrained.size:
-            per_row = self.diff @ v
+            per_row = self.difference_rows @ v
             out[self.constrained] = per_row.reshape(self.constrained.size, -1).min(axis=1)
         return out
+
+
+def _as_csr(m: sp.csr_matrix | np.ndarray) -> sp.csr_matrix:
+    return csr_of_dense(m) if isinstance(m, np.ndarray) else m
+
+
+def _as_dense(m: sp.csr_matrix | np.ndarray) -> np.ndarray:
+    return m if isinstance(m, np.ndarray) else m.toarray()
 
 
 class UninformativeProblemWarning(UserWarning):
@@ -321,7 +351,12 @@ def build_problem(P: object, policy: object) -> IRLProblem:
     )
     diff.eliminate_zeros()
     return IRLProblem(
-        n_states=n, n_actions=n_actions, policy=pol, constrained=constrained, p_pi=p_pi, diff=diff
+        n_states=n,
+        n_actions=n_actions,
+        policy=pol,
+        constrained=constrained,
+        expert_rows=p_pi,
+        difference_rows=diff,
     )
 
 
@@ -349,8 +384,8 @@ def _dense_problem(P: np.ndarray, pol: np.ndarray, constrained: np.ndarray) -> I
         n_actions=n_actions,
         policy=pol,
         constrained=constrained,
-        p_pi=csr_of_dense(p_pi),
-        diff=csr_of_dense(diff),
+        expert_rows=p_pi,
+        difference_rows=diff,
     )
 
 

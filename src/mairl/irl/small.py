@@ -27,11 +27,10 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
 from numba import njit
 
-from mairl.irl.dense_simplex import OPTIMAL, certificate_gap, dual_simplex
+from mairl.irl.dense_simplex import OPTIMAL, certificate_gap, dual_simplex, vertex
 from mairl.irl.problem import IRLProblem
 
 PRIMAL_TOL = 1e-9
@@ -58,7 +57,9 @@ class DenseProgram:
     """``min cost.x``, ``lo <= (x, A x) <= hi``; ``t_col``: the first ``t`` column,
     ``first_rows``: each constrained state's first margin row (where ``t_s`` starts basic),
     ``owner``: ``(rows,)`` the constrained state whose ``t`` each row holds (``-1``: none),
-    ``n_alt``: margin rows per constrained state (the first ``n_d * n_alt`` rows)."""
+    ``n_alt``: margin rows per constrained state (the first ``n_d * n_alt`` rows);
+    ``opposite_pairs``: column ``q_j`` is ``-p_j``'s wherever ``q_j`` can move (not with
+    the Linf rows ``p_j + q_j <= z``), so the simplex stores one column for both."""
 
     A: np.ndarray
     cost: np.ndarray
@@ -69,6 +70,7 @@ class DenseProgram:
     first_rows: np.ndarray
     owner: np.ndarray
     n_alt: int
+    opposite_pairs: bool
 
 
 def build_dense(
@@ -99,7 +101,7 @@ def build_dense(
     A = np.zeros((n_rows, n_cols))
     owner = np.full(n_rows, -1, dtype=np.int64)
     states = np.arange(n_d)
-    margin = problem.diff @ H  # (n_m, k): (P_pi(s) - P_a(s)) G^{-1} Phi
+    margin = problem.diff_dense @ H  # (n_m, k): (P_pi(s) - P_a(s)) G^{-1} Phi
     A[:n_m, :k] = -margin
     A[:n_m, k:t0] = margin
     owner[:n_m] = np.repeat(states, n_alt)
@@ -144,23 +146,25 @@ def build_dense(
         lo[r0 + n_m + n_xi : r0 + n_m + n_xi + k] = -inf
     if known_signs:
         lo[-1] = hi[-1] = 1.0
-    return DenseProgram(A, cost, lo, hi, k, t0, states * n_alt, owner, n_alt)
+    return DenseProgram(A, cost, lo, hi, k, t0, states * n_alt, owner, n_alt, not has_z)
 
 
 @njit(cache=True)
 def _tableau(
-    A: np.ndarray, t0: int, first: np.ndarray, owner: np.ndarray
+    A: np.ndarray, n_pairs: int, t0: int, first: np.ndarray, owner: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``(T, basic, nonbasic)`` for ``t_s`` basic in row ``first[s]`` (its coefficient
-    there is 1) and every other row's slack basic; row ``i`` holds ``t_{owner[i]}`` with
-    coefficient ``A[i, t0 + owner[i]]`` (``owner[i] = -1``: none)."""
+    """``(T, basic, slot)`` for ``t_s`` basic in row ``first[s]`` (its coefficient there
+    is 1) and every other row's slack basic; row ``i`` holds ``t_{owner[i]}`` with
+    coefficient ``A[i, t0 + owner[i]]`` (``owner[i] = -1``: none). Slot ``j <
+    n_pairs`` holds the pair ``p_j, q_j`` (opposite columns): the ``q`` columns
+    ``n_pairs .. 2 n_pairs`` are not stored."""
     n_rows, n_cols = A.shape
     n_d = first.size
-    n_x = n_cols - n_d
-    other = np.empty(n_x, dtype=np.int64)
-    other[:t0] = np.arange(t0)
-    other[t0:] = np.arange(t0 + n_d, n_cols)
-    T = np.zeros((n_rows, n_cols))
+    other = np.concatenate(
+        (np.arange(n_pairs), np.arange(2 * n_pairs, t0), np.arange(t0 + n_d, n_cols))
+    )
+    n_x = other.size
+    T = np.zeros((n_rows, n_x + n_d))
     for i in range(n_rows):
         s = owner[i]
         if s >= 0 and first[s] == i:  # t_s = r_i - A_i,x x
@@ -179,47 +183,74 @@ def _tableau(
     basic = n_cols + np.arange(n_rows)
     for s in range(n_d):
         basic[first[s]] = t0 + s
-    nonbasic = np.empty(n_cols, dtype=np.int64)
-    nonbasic[:n_x] = other
-    nonbasic[n_x:] = n_cols + first
-    return T, basic, nonbasic
+    slot = np.empty(n_x + n_d, dtype=np.int64)
+    slot[:n_x] = other
+    slot[n_x:] = n_cols + first
+    return T, basic, slot
 
 
-def _start(prog: DenseProgram) -> tuple[np.ndarray, ...] | None:
+@dataclass
+class _Start:
+    """A dual feasible starting basis in :func:`dual_simplex`'s terms."""
+
+    T: np.ndarray
+    d: np.ndarray
+    basic: np.ndarray
+    slot: np.ndarray
+    paired: np.ndarray
+    partner: np.ndarray
+    cost: np.ndarray
+    at_upper: np.ndarray
+
+    def vertex(self, prog: DenseProgram) -> np.ndarray:
+        return vertex(
+            self.T, self.basic, self.slot, self.paired, self.partner, self.at_upper,
+            prog.lo, prog.hi,
+        )  # fmt: skip
+
+
+def _start(prog: DenseProgram) -> _Start | None:
     """The starting tableau: ``t_s`` basic in its state's first margin row, every other
-    row's slack basic, the other columns at the bound their reduced cost asks for.
-    ``None`` if some column would need an infinite bound (no dual feasible start)."""
-    T, basic, nonbasic = _tableau(prog.A, prog.t_col, prog.first_rows, prog.owner)
-    full_cost = np.r_[prog.cost, np.zeros(prog.A.shape[0])]
-    d = full_cost[nonbasic] + full_cost[basic] @ T
+    row's slack basic, each other variable at the bound its reduced cost asks for.
+    ``None`` if some variable would need an infinite bound (no dual feasible start)."""
+    k = prog.n_params if prog.opposite_pairs else 0
+    T, basic, slot = _tableau(prog.A, k, prog.t_col, prog.first_rows, prog.owner)
+    n_var = prog.lo.size
+    cost = np.r_[prog.cost, np.zeros(prog.A.shape[0])]
+    d = cost[slot] + cost[basic] @ T
+    partner = np.full(n_var, -1, dtype=np.int64)
+    partner[:k] = np.arange(k, 2 * k)
+    partner[k : 2 * k] = np.arange(k)
+    paired = np.zeros(slot.size, dtype=np.bool_)
+    paired[:k] = True
+    red = np.zeros(n_var)  # reduced costs of the nonbasic variables
+    red[slot] = d
+    red[k : 2 * k] = cost[:k] + cost[k : 2 * k] - d[:k]
+    nonbasic = np.r_[slot, np.arange(k, 2 * k)]
     lo, hi = prog.lo[nonbasic], prog.hi[nonbasic]
-    at_upper = np.isfinite(hi) & ((d < 0) | ~np.isfinite(lo))
-    if np.any((d < -DUAL_TOL) & ~np.isfinite(hi)) or np.any((d > DUAL_TOL) & ~np.isfinite(lo)):
+    dn = red[nonbasic]
+    if np.any((dn < -DUAL_TOL) & ~np.isfinite(hi)) or np.any((dn > DUAL_TOL) & ~np.isfinite(lo)):
         return None
-    return T, d, basic, nonbasic, at_upper
+    at_upper = np.zeros(n_var, dtype=np.bool_)
+    at_upper[nonbasic] = np.isfinite(hi) & ((dn < 0) | ~np.isfinite(lo))
+    return _Start(T, d, basic, slot, paired, partner, cost, at_upper)
 
 
-def _tightest_rows(prog: DenseProgram, start: tuple[np.ndarray, ...]) -> np.ndarray:
-    """Each state's margin row that is tightest at the start's point (the reward columns
-    at the bounds the start put them at): starting ``t_s`` there saves about a quarter of
-    the iterations on 81-state programs (measured over 18 programs: 2,596 -> 1,971)."""
-    T, _, basic, nonbasic, at_upper = start
-    x = _values(T, basic, nonbasic, at_upper, prog)[: prog.t_col]
-    n_d = prog.first_rows.size
-    n_alt = prog.n_alt
-    n_m = n_d * n_alt
-    bound = (prog.A[:n_m, : prog.t_col] @ x).reshape(n_d, n_alt)  # t_s <= -bound
-    return np.arange(n_d) * n_alt + np.argmax(bound, axis=1)
+def _tightest_rows(prog: DenseProgram) -> np.ndarray:
+    """Each state's margin row that is tightest where the start puts the reward columns.
 
-
-def _values(
-    T: np.ndarray, basic: np.ndarray, nonbasic: np.ndarray, at_upper: np.ndarray, prog
-) -> np.ndarray:
-    x_n = np.where(at_upper, prog.hi[nonbasic], prog.lo[nonbasic])
-    z = np.empty(prog.lo.size)
-    z[nonbasic] = x_n
-    z[basic] = T @ x_n
-    return z
+    With ``t_s`` basic in rows ``F`` the reduced costs are ``cost + c_t A[F]``: each ``p_j``
+    (``q_j``) sits at ``theta_max`` where its reduced cost is negative. Starting ``t_s`` in
+    the row that is tightest at that point saves about a quarter of the iterations on
+    81-state programs (measured over 18 programs: 2,596 -> 1,971).
+    """
+    k, t0, first = prog.n_params, prog.t_col, prog.first_rows
+    d = prog.cost[:t0] - prog.cost[t0 : t0 + first.size] @ prog.A[first, :t0]
+    d_q = prog.cost[:k] + prog.cost[k:t0] - d[:k]
+    x = np.where(d[:k] < 0, prog.hi[:k], 0.0) - np.where(d_q < 0, prog.hi[k:t0], 0.0)
+    n_d, n_alt = first.size, prog.n_alt
+    margin = prog.A[: n_d * n_alt, :k] @ x  # rows read t_s - M w <= 0: the largest binds
+    return np.arange(n_d) * n_alt + np.argmax(margin.reshape(n_d, n_alt), axis=1)
 
 
 def solve_dense(
@@ -227,31 +258,29 @@ def solve_dense(
 ) -> tuple[np.ndarray, int, float] | None:
     """``(x, iterations, min value)`` of ``prog`` by the dense dual simplex, or ``None``
     when it fails or its answer does not prove itself optimal."""
+    if prog.first_rows.size:
+        prog = dataclasses.replace(prog, first_rows=_tightest_rows(prog))
     start = _start(prog)
     if start is None:
         return None
-    if prog.first_rows.size:
-        prog = dataclasses.replace(prog, first_rows=_tightest_rows(prog, start))
-        start = _start(prog)
-        if start is None:
-            return None
-    T, d, basic, nonbasic, at_upper = start
     n_rows, n_cols = prog.A.shape
     limit = 20 * (n_rows + n_cols) if max_iter is None else max_iter
+    st = start
     status, iters = dual_simplex(
-        T, d, basic, nonbasic, at_upper, prog.lo, prog.hi, limit, PRIMAL_TOL, DUAL_TOL, PIVOT_TOL
-    )
+        st.T, st.d, st.basic, st.slot, st.paired, st.partner, st.cost, st.at_upper,
+        prog.lo, prog.hi, limit, PRIMAL_TOL, DUAL_TOL, PIVOT_TOL,
+    )  # fmt: skip
     if status != OPTIMAL:
         return None
-    z = _values(T, basic, nonbasic, at_upper, prog)
+    z = st.vertex(prog)
     x = z[:n_cols]
     y = np.zeros(n_rows)
-    slack = nonbasic >= n_cols
-    y[nonbasic[slack] - n_cols] = -d[slack]
+    slack = st.slot >= n_cols
+    y[st.slot[slack] - n_cols] = -st.d[slack]
     if not _proven(prog, x, y):
         # Hundreds of rank-one updates leave rounding in the tableau: recompute the
         # vertex and its duals from the final basis and the original rows, then check again.
-        x, y = _basis_solution(prog, basic, nonbasic, z)
+        x, y = _basis_solution(prog, st.basic, z)
         if not _proven(prog, x, y):
             return None
     return x, iters, float(prog.cost @ x)
@@ -264,14 +293,14 @@ def _proven(prog: DenseProgram, x: np.ndarray, y: np.ndarray) -> bool:
 
 
 def _basis_solution(
-    prog: DenseProgram, basic: np.ndarray, nonbasic: np.ndarray, z: np.ndarray
+    prog: DenseProgram, basic: np.ndarray, z: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """The basis' vertex and row duals from the original rows: the basic columns solve
     the rows whose slack is nonbasic (as many as there are basic columns)."""
     A, cost = prog.A, prog.cost
     n_cols = A.shape[1]
     cols = np.sort(basic[basic < n_cols])
-    tight = np.sort(nonbasic[nonbasic >= n_cols]) - n_cols
+    tight = np.setdiff1d(np.arange(A.shape[0]), basic[basic >= n_cols] - n_cols)
     x = z[:n_cols].copy()
     y = np.zeros(A.shape[0])
     if cols.size:
@@ -303,10 +332,12 @@ def solve_small(
     """The program by elimination and the dense dual simplex; ``None`` if that did not
     give a proven optimum (then solve the sparse program)."""
     started = time.perf_counter()
-    g = problem.conditioning_matrix(eps).toarray()
-    lu = sla.lu_factor(g, check_finite=False)
-    rhs = np.eye(problem.n_states) if features is None else features.toarray()
-    H = sla.lu_solve(lu, rhs, check_finite=False)
+    g = (eps - 1.0) * problem.p_pi_dense
+    g.flat[:: problem.n_states + 1] += 1.0  # G = I - (1 - eps) P_pi
+    try:
+        H = np.linalg.inv(g) if features is None else np.linalg.solve(g, features.toarray())
+    except np.linalg.LinAlgError:
+        return None  # G is never singular for eps > 0; leave any surprise to the sparse path
     prog = build_dense(
         problem,
         H,
