@@ -35,24 +35,18 @@ def _row_weights(T: np.ndarray, w: np.ndarray) -> None:
 
 
 @njit(cache=True)
-def _leaving_row(
-    xB: np.ndarray, basic: np.ndarray, lo: np.ndarray, hi: np.ndarray, w: np.ndarray, ptol: float
-) -> int:
+def _leaving_row(xB: np.ndarray, lb: np.ndarray, ub: np.ndarray, w: np.ndarray, ptol: float) -> int:
+    """The row of largest ``infeasibility^2 / w`` (``-1``: none beyond ``ptol``); ``lb``,
+    ``ub``: the bounds of each row's basic variable."""
     best = 0.0
     r = -1
     for i in range(xB.size):
-        b = basic[i]
-        x = xB[i]
-        if x < lo[b] - ptol:
-            gap = lo[b] - x
-        elif x > hi[b] + ptol:
-            gap = x - hi[b]
-        else:
-            continue
-        score = gap * gap / w[i]
-        if score > best:
-            best = score
-            r = i
+        gap = max(lb[i] - xB[i], xB[i] - ub[i])
+        if gap > ptol:
+            score = gap * gap / w[i]
+            if score > best:
+                best = score
+                r = i
     return r
 
 
@@ -61,7 +55,7 @@ def _value(v: int, at_upper: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> floa
     return hi[v] if at_upper[v] else lo[v]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")  # 0 / 0 ratios are written, then not kept
 def _entering_column(
     row: np.ndarray,
     r: int,
@@ -79,6 +73,9 @@ def _entering_column(
     dtol: float,
     pivtol: float,
     flips: np.ndarray,
+    code: np.ndarray,
+    ratio: np.ndarray,
+    alpha: np.ndarray,
 ) -> tuple[int, int, int]:
     """The entering variable for leaving row ``r`` and the boxed variables to flip first.
 
@@ -89,39 +86,24 @@ def _entering_column(
     infeasible (``gap`` left) moves to its other bound instead of entering. Among the
     candidates within the smallest step that allows ``dtol`` of slack the largest pivot
     is taken (Harris). Returns ``(code, n_flips, found)`` with the flipped candidates'
-    codes in ``flips[:n_flips]``.
+    codes in ``flips[:n_flips]``; ``code``, ``ratio``, ``alpha`` ``(2 k + 1,)`` are work space.
     """
     k = d.size
-    code = np.empty(2 * k + 1, dtype=np.int64)
-    ratio = np.empty(2 * k + 1)
-    alpha = np.empty(2 * k + 1)
     n = 0
-    for j in range(k):
+    for j in range(k):  # branch-free compaction: write, then keep if eligible
         t = row[j] * sign
-        if t == 0.0:
-            continue
         v = slot[j]
-        if lo[v] != hi[v]:
-            a, dd = (-t, -d[j]) if at_upper[v] else (t, d[j])
-            if a > pivtol:
-                code[n], alpha[n], ratio[n] = 2 * j, a, max(dd, 0.0) / a
-                n += 1
+        flip = -1.0 if at_upper[v] else 1.0
+        a = t * flip
+        code[n], alpha[n], ratio[n] = 2 * j, a, max(d[j] * flip, 0.0) / a
+        n += (a > pivtol) & (lo[v] != hi[v])
         if paired[j]:
             pv = partner[v]
-            if lo[pv] != hi[pv]:
-                dp = cost[v] + cost[pv] - d[j]
-                a, dd = (t, -dp) if at_upper[pv] else (-t, dp)
-                if a > pivtol:
-                    code[n], alpha[n], ratio[n] = 2 * j + 1, a, max(dd, 0.0) / a
-                    n += 1
-    b = basic[r]
-    pb = partner[b]
-    if pb >= 0 and lo[pb] != hi[pb]:
-        dp = cost[b] + cost[pb]
-        a, dd = (-sign, -dp) if at_upper[pb] else (sign, dp)
-        if a > pivtol:
-            code[n], alpha[n], ratio[n] = -1, a, max(dd, 0.0) / a
-            n += 1
+            flip = 1.0 if at_upper[pv] else -1.0
+            a = t * flip
+            dp = cost[v] + cost[pv] - d[j]
+            code[n], alpha[n], ratio[n] = 2 * j + 1, a, max(-dp * flip, 0.0) / a
+            n += (a > pivtol) & (lo[pv] != hi[pv])
     if n == 0:
         return 0, 0, 0
     # Walk the breakpoints in increasing ratio (selection, not a sort: few are passed).
@@ -280,13 +262,18 @@ def dual_simplex(
     xB = np.empty(m)
     w = np.empty(m)
     flips = np.empty(2 * k + 1, dtype=np.int64)
+    work_code = np.empty(2 * k + 1, dtype=np.int64)
+    work_ratio = np.empty(2 * k + 1)
+    work_alpha = np.empty(2 * k + 1)
     row = np.empty(k)  # the leaving row (the pivot overwrites it)
     _row_weights(T, w)
     _basic_values(T, basic, slot, paired, partner, at_upper, lo, hi, xB)
+    lb = lo[basic]
+    ub = hi[basic]
     it = 0
     fresh = True  # xB recomputed from scratch since the last pivot
     while True:
-        r = _leaving_row(xB, basic, lo, hi, w, ptol)
+        r = _leaving_row(xB, lb, ub, w, ptol)
         if r < 0:
             if fresh:
                 return OPTIMAL, it
@@ -304,7 +291,7 @@ def dual_simplex(
             row[j] = T[r, j]
         q, n_flips, found = _entering_column(
             row, r, sign, gap, d, basic, slot, paired, partner, cost, at_upper, lo, hi,
-            dtol, pivtol, flips,
+            dtol, pivtol, flips, work_code, work_ratio, work_alpha,
         )  # fmt: skip
         if not found:
             return INFEASIBLE, it
@@ -336,6 +323,8 @@ def dual_simplex(
             at_upper[b] = sign < 0
             basic[r] = e
             xB[r] = entering_value
+        lb[r] = lo[basic[r]]
+        ub[r] = hi[basic[r]]
         it += 1
         fresh = False
 
@@ -396,6 +385,7 @@ def _enter_partner(
     xB[r] = entering_value
 
 
+@njit(cache=True)
 def certificate_gap(
     A: np.ndarray,
     cost: np.ndarray,
@@ -403,7 +393,6 @@ def certificate_gap(
     hi: np.ndarray,
     x: np.ndarray,
     y: np.ndarray,
-    *,
     dtol: float = 1e-9,
 ) -> tuple[float, float]:
     """``(primal violation, duality gap)`` of ``x`` with row duals ``y`` for the program
@@ -414,15 +403,27 @@ def certificate_gap(
     beyond ``dtol`` points at an infinite bound). Both numbers near 0 prove ``x`` optimal
     whatever produced it.
     """
-    n = x.size
-    z = np.concatenate([x, A @ x])
-    below = np.maximum(lo - z, 0.0)
-    above = np.maximum(z - hi, 0.0)
-    violation = float(max(below.max(initial=0.0), above.max(initial=0.0)))
-    red = np.concatenate([cost + A.T @ y, -y])
-    red[np.abs(red) <= dtol] = 0.0
-    pos, neg = red > 0, red < 0
-    if np.any(pos & ~np.isfinite(lo)) or np.any(neg & ~np.isfinite(hi)):
-        return violation, np.inf
-    bound = float(red[pos] @ lo[pos] + red[neg] @ hi[neg])
-    return violation, float(cost @ x[:n]) - bound
+    m, n = A.shape
+    red = cost.copy()
+    for i in range(m):
+        for j in range(n):
+            red[j] += A[i, j] * y[i]
+    violation = 0.0
+    bound = 0.0
+    primal = 0.0
+    for v in range(n + m):
+        if v < n:
+            z, dv = x[v], red[v]
+            primal += cost[v] * z
+        else:
+            z, dv = A[v - n] @ x, -y[v - n]
+        violation = max(violation, lo[v] - z, z - hi[v])
+        if dv > dtol:
+            if not np.isfinite(lo[v]):
+                return violation, np.inf
+            bound += dv * lo[v]
+        elif dv < -dtol:
+            if not np.isfinite(hi[v]):
+                return violation, np.inf
+            bound += dv * hi[v]
+    return violation, primal - bound

@@ -21,7 +21,6 @@ program instead. The joint form (eq. 17) and the L2 regulariser (a QP) are not h
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -210,33 +209,30 @@ class _Start:
 
 
 def _start(prog: DenseProgram) -> _Start | None:
-    """The starting tableau: ``t_s`` basic in its state's first margin row, every other
-    row's slack basic, each other variable at the bound its reduced cost asks for.
-    ``None`` if some variable would need an infinite bound (no dual feasible start)."""
+    """The starting tableau: ``t_s`` basic in its state's tightest margin row (see
+    :func:`_tightest_rows`), every other row's slack basic, each other variable at the
+    bound its reduced cost asks for. ``None`` if some variable would need an infinite
+    bound (no dual feasible start)."""
+    first = prog.first_rows
+    if first.size:
+        first = _tightest_rows(
+            prog.A, prog.cost, prog.hi, prog.n_params, prog.t_col, first, prog.n_alt
+        )
     k = prog.n_params if prog.opposite_pairs else 0
-    T, basic, slot = _tableau(prog.A, k, prog.t_col, prog.first_rows, prog.owner)
-    n_var = prog.lo.size
-    cost = np.r_[prog.cost, np.zeros(prog.A.shape[0])]
-    d = cost[slot] + cost[basic] @ T
-    partner = np.full(n_var, -1, dtype=np.int64)
-    partner[:k] = np.arange(k, 2 * k)
-    partner[k : 2 * k] = np.arange(k)
-    paired = np.zeros(slot.size, dtype=np.bool_)
-    paired[:k] = True
-    red = np.zeros(n_var)  # reduced costs of the nonbasic variables
-    red[slot] = d
-    red[k : 2 * k] = cost[:k] + cost[k : 2 * k] - d[:k]
-    nonbasic = np.r_[slot, np.arange(k, 2 * k)]
-    lo, hi = prog.lo[nonbasic], prog.hi[nonbasic]
-    dn = red[nonbasic]
-    if np.any((dn < -DUAL_TOL) & ~np.isfinite(hi)) or np.any((dn > DUAL_TOL) & ~np.isfinite(lo)):
-        return None
-    at_upper = np.zeros(n_var, dtype=np.bool_)
-    at_upper[nonbasic] = np.isfinite(hi) & ((dn < 0) | ~np.isfinite(lo))
-    return _Start(T, d, basic, slot, paired, partner, cost, at_upper)
+    out = _prepare(prog.A, prog.cost, prog.lo, prog.hi, k, prog.t_col, first, prog.owner, DUAL_TOL)
+    return None if out is None else _Start(*out)
 
 
-def _tightest_rows(prog: DenseProgram) -> np.ndarray:
+@njit(cache=True)
+def _tightest_rows(
+    A: np.ndarray,
+    cost: np.ndarray,
+    hi: np.ndarray,
+    k: int,
+    t0: int,
+    first: np.ndarray,
+    n_alt: int,
+) -> np.ndarray:
     """Each state's margin row that is tightest where the start puts the reward columns.
 
     With ``t_s`` basic in rows ``F`` the reduced costs are ``cost + c_t A[F]``: each ``p_j``
@@ -244,13 +240,71 @@ def _tightest_rows(prog: DenseProgram) -> np.ndarray:
     the row that is tightest at that point saves about a quarter of the iterations on
     81-state programs (measured over 18 programs: 2,596 -> 1,971).
     """
-    k, t0, first = prog.n_params, prog.t_col, prog.first_rows
-    d = prog.cost[:t0] - prog.cost[t0 : t0 + first.size] @ prog.A[first, :t0]
-    d_q = prog.cost[:k] + prog.cost[k:t0] - d[:k]
-    x = np.where(d[:k] < 0, prog.hi[:k], 0.0) - np.where(d_q < 0, prog.hi[k:t0], 0.0)
-    n_d, n_alt = first.size, prog.n_alt
-    margin = prog.A[: n_d * n_alt, :k] @ x  # rows read t_s - M w <= 0: the largest binds
-    return np.arange(n_d) * n_alt + np.argmax(margin.reshape(n_d, n_alt), axis=1)
+    n_d = first.size
+    x = np.zeros(k)
+    for j in range(k):
+        d = cost[j]
+        for s in range(n_d):
+            d -= cost[t0 + s] * A[first[s], j]
+        d_q = cost[k + j] - d + cost[j]  # the q column is -p's in the margin rows
+        x[j] = (hi[j] if d < 0 else 0.0) - (hi[k + j] if d_q < 0 else 0.0)
+    out = np.empty(n_d, dtype=np.int64)
+    for s in range(n_d):
+        best, pick = -np.inf, s * n_alt
+        for a in range(n_alt):
+            i = s * n_alt + a
+            val = 0.0
+            for j in range(k):
+                val += A[i, j] * x[j]  # rows read t_s - M w <= 0: the largest binds
+            if val > best:
+                best, pick = val, i
+        out[s] = pick
+    return out
+
+
+@njit(cache=True)
+def _prepare(
+    A: np.ndarray,
+    cost0: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    k: int,
+    t0: int,
+    first: np.ndarray,
+    owner: np.ndarray,
+    dtol: float,
+):  # -> tuple of the _Start fields, or None
+    n_rows, n_cols = A.shape
+    T, basic, slot = _tableau(A, k, t0, first, owner)
+    n_var = n_cols + n_rows
+    cost = np.zeros(n_var)
+    cost[:n_cols] = cost0
+    m, n_slots = T.shape
+    d = np.empty(n_slots)
+    for j in range(n_slots):
+        d[j] = cost[slot[j]]
+    for i in range(m):
+        c = cost[basic[i]]
+        if c != 0.0:
+            for j in range(n_slots):
+                d[j] += c * T[i, j]
+    partner = np.full(n_var, -1, dtype=np.int64)
+    paired = np.zeros(n_slots, dtype=np.bool_)
+    for j in range(k):
+        partner[j], partner[k + j] = k + j, j
+        paired[j] = True
+    at_upper = np.zeros(n_var, dtype=np.bool_)
+    for j in range(n_slots + k):
+        if j < n_slots:
+            v, dv = slot[j], d[j]
+        else:  # the q of pair j - n_slots
+            v = k + j - n_slots
+            dv = cost[j - n_slots] + cost[v] - d[j - n_slots]
+        up_ok, lo_ok = np.isfinite(hi[v]), np.isfinite(lo[v])
+        if (dv < -dtol and not up_ok) or (dv > dtol and not lo_ok):
+            return None
+        at_upper[v] = up_ok and (dv < 0 or not lo_ok)
+    return T, d, basic, slot, paired, partner, cost, at_upper
 
 
 def solve_dense(
@@ -258,8 +312,6 @@ def solve_dense(
 ) -> tuple[np.ndarray, int, float] | None:
     """``(x, iterations, min value)`` of ``prog`` by the dense dual simplex, or ``None``
     when it fails or its answer does not prove itself optimal."""
-    if prog.first_rows.size:
-        prog = dataclasses.replace(prog, first_rows=_tightest_rows(prog))
     start = _start(prog)
     if start is None:
         return None
