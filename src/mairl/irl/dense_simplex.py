@@ -104,6 +104,14 @@ def _entering_column(
             dp = cost[v] + cost[pv] - d[j]
             code[n], alpha[n], ratio[n] = 2 * j + 1, a, max(-dp * flip, 0.0) / a
             n += (a > pivtol) & (lo[pv] != hi[pv])
+    b = basic[r]
+    pb = partner[b]
+    if pb >= 0 and lo[pb] != hi[pb]:  # the implicit unit column of b's partner
+        dp = cost[b] + cost[pb]
+        a, dd = (-sign, -dp) if at_upper[pb] else (sign, dp)
+        if a > pivtol:
+            code[n], alpha[n], ratio[n] = -1, a, max(dd, 0.0) / a
+            n += 1
     if n == 0:
         return 0, 0, 0
     # Walk the breakpoints in increasing ratio (selection, not a sort: few are passed).
