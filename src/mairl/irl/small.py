@@ -88,64 +88,117 @@ def build_dense(
     k = H.shape[1]
     n_d = problem.constrained.size
     n_alt = problem.n_actions - 1
-    n_m = n_d * n_alt
     hard = math.isinf(slack_penalty)
     n_xi = n_d if (not hard and slack_penalty > 0) else 0
     has_z = regularizer in ("linf", "l1+linf")
+    weight = np.ones(n_d) if state_weights is None else state_weights[problem.constrained]
+    margin = _sparse_rows_times(problem.diff_dense, H)  # (P_pi(s) - P_a(s)) G^{-1} Phi
+    A, cost, lo, hi, owner = _assemble(
+        margin,
+        weight,
+        n_alt,
+        lam if regularizer in ("l1", "l1+linf") else 0.0,
+        lam if has_z else -1.0,
+        theta_max,
+        slack_penalty if n_xi else -1.0,
+        0.0 if hard else -np.inf,
+        margin_cap,
+        known_signs,
+    )
+    t0 = 2 * k
+    states = np.arange(n_d)
+    return DenseProgram(A, cost, lo, hi, k, t0, states * n_alt, owner, n_alt, not has_z)
+
+
+@njit(cache=True)
+def _sparse_rows_times(D: np.ndarray, H: np.ndarray) -> np.ndarray:
+    """``D @ H`` skipping the zeros of ``D`` (a difference row holds two rows' successors):
+    measured 0.065 ms against BLAS' 0.099 ms on the 5-successor 81-state MDP, the same
+    (0.09 ms) on the traffic-like one (up to 32 of 81 entries)."""
+    m, n = D.shape
+    k = H.shape[1]
+    out = np.zeros((m, k))
+    for i in range(m):
+        for j in range(n):
+            a = D[i, j]
+            if a != 0.0:
+                for c in range(k):
+                    out[i, c] += a * H[j, c]
+    return out
+
+
+@njit(cache=True)
+def _assemble(
+    margin: np.ndarray,
+    weight: np.ndarray,
+    n_alt: int,
+    l1: float,
+    linf: float,
+    theta_max: float,
+    penalty: float,
+    t_lower: float,
+    margin_cap: float,
+    known_signs: bool,
+):  # -> (A, cost, lo, hi, owner)
+    """The dense program's arrays (see the module docstring for its columns and rows).
+
+    ``l1``: the cost of ``p`` and ``q``; ``linf < 0``: no ``z`` column (else its cost);
+    ``penalty < 0``: no slacks ``xi`` (else their cost per unit weight); ``t_lower``: 0
+    for hard constraints, ``-inf`` for soft ones.
+    """
+    n_m, k = margin.shape
+    n_d = weight.size
+    n_xi = n_d if penalty >= 0 else 0
+    n_z = 1 if linf >= 0 else 0
     t0 = 2 * k
     xi0 = t0 + n_d
     z_col = xi0 + n_xi
-    n_cols = z_col + int(has_z)
-    n_rows = n_m + n_xi + (k if has_z else 0) + int(known_signs)
+    n_cols = z_col + n_z
+    n_rows = n_m + n_xi + k * n_z + int(known_signs)
     A = np.zeros((n_rows, n_cols))
     owner = np.full(n_rows, -1, dtype=np.int64)
-    states = np.arange(n_d)
-    margin = problem.diff_dense @ H  # (n_m, k): (P_pi(s) - P_a(s)) G^{-1} Phi
-    A[:n_m, :k] = -margin
-    A[:n_m, k:t0] = margin
-    owner[:n_m] = np.repeat(states, n_alt)
-    A[np.arange(n_m), t0 + owner[:n_m]] = 1.0
+    for i in range(n_m):  # margin rows: t_s - M w <= 0, w = p - q
+        s = i // n_alt
+        for j in range(k):
+            A[i, j] = -margin[i, j]
+            A[i, k + j] = margin[i, j]
+        A[i, t0 + s] = 1.0
+        owner[i] = s
     row = n_m
-    if n_xi:
-        rows = row + states
-        A[rows, t0 + states] = 1.0
-        A[rows, xi0 + states] = 1.0
-        owner[rows] = states
-        row += n_d
-    if has_z:
-        rows = row + np.arange(k)
-        A[rows, np.arange(k)] = 1.0
-        A[rows, k + np.arange(k)] = 1.0
-        A[rows, z_col] = -1.0
+    for s in range(n_xi):  # slack rows: t_s + xi_s >= 0
+        A[row + s, t0 + s] = 1.0
+        A[row + s, xi0 + s] = 1.0
+        owner[row + s] = s
+    row += n_xi
+    if n_z:
+        for j in range(k):  # Linf rows: p_j + q_j - z <= 0
+            A[row + j, j] = 1.0
+            A[row + j, k + j] = 1.0
+            A[row + j, z_col] = -1.0
         row += k
-    if known_signs:
+    if known_signs:  # sum_j p_j = 1
         A[row, :k] = 1.0
-    inf = np.inf
-    weight = np.ones(n_d) if state_weights is None else state_weights[problem.constrained]
     cost = np.zeros(n_cols)
-    if regularizer in ("l1", "l1+linf"):
-        cost[:t0] = lam
+    cost[:t0] = l1
     cost[t0:xi0] = -weight
-    cost[xi0:z_col] = slack_penalty * weight if n_xi else 0.0
-    if has_z:
-        cost[z_col] = lam
+    if n_xi:
+        cost[xi0:z_col] = penalty * weight
+    if n_z:
+        cost[z_col] = linf
     lo = np.zeros(n_cols + n_rows)
     hi = np.zeros(n_cols + n_rows)
     hi[:t0] = theta_max
     if known_signs:
         hi[k:t0] = 0.0  # q = 0: w = p
-    lo[t0:xi0] = 0.0 if hard else -inf
+    lo[t0:xi0] = t_lower
     hi[t0:xi0] = margin_cap
-    hi[xi0:n_cols] = inf  # xi, z >= 0
-    r0 = n_cols
-    lo[r0 : r0 + n_m] = -inf  # margin rows <= 0
-    if n_xi:
-        hi[r0 + n_m : r0 + n_m + n_d] = inf  # slack rows >= 0
-    if has_z:
-        lo[r0 + n_m + n_xi : r0 + n_m + n_xi + k] = -inf
+    hi[xi0:n_cols] = np.inf  # xi, z >= 0
+    lo[n_cols : n_cols + n_m] = -np.inf  # margin rows <= 0
+    hi[n_cols + n_m : n_cols + n_m + n_xi] = np.inf  # slack rows >= 0
+    lo[n_cols + n_m + n_xi : n_cols + n_m + n_xi + k * n_z] = -np.inf
     if known_signs:
         lo[-1] = hi[-1] = 1.0
-    return DenseProgram(A, cost, lo, hi, k, t0, states * n_alt, owner, n_alt, not has_z)
+    return A, cost, lo, hi, owner
 
 
 @njit(cache=True)
