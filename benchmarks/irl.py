@@ -3,9 +3,11 @@
 Rows:
 
 1. one traffic-sized problem (81 states, 4 actions, full policy, L1), median over repeats,
-   model building included, through ``solve`` with its defaults and, side by side in the
-   same run, through ``solve(..., solver="cvxpy")`` (the dense formulation: explicit
-   ``G^{-1}``, cvxpy + Clarabel): a random MDP with 5 successors per row (the issue's
+   model building included, through ``solve`` with its defaults (up to ``SMALL_STATES``
+   states: values eliminated, dense dual simplex), through ``solve(..., method="full")``
+   (the sparse program by HiGHS, the path before) and, side by side in the same run,
+   through ``solve(..., solver="cvxpy")`` (the dense formulation: explicit ``G^{-1}``,
+   cvxpy + Clarabel): a random MDP with 5 successors per row (the issue's
    instance), a traffic-like factored MDP with a decision-list expert, and a random MDP
    (10 successors) with an expert optimal for a planted reward;
 2. 1,024 traffic-sized problems through ``solve_per_agent``, serial and with a process pool;
@@ -15,7 +17,8 @@ Rows:
    after imports); ``--compare`` adds rows per forced backend and a dense single-inverse
    formulation.
 
-Usage: ``PYTHONPATH=src python benchmarks/irl.py [--quick] [--compare] [--sides 32,100]``.
+Usage: ``PYTHONPATH=src python benchmarks/irl.py [--quick] [--no-grid] [--compare]
+[--sides 32,100]`` (``--no-grid``: rows 1 and 2 only).
 Prints a table and writes ``benchmarks/results/irl.json`` (atomically, after every row).
 """
 
@@ -97,6 +100,7 @@ def random_sparse(seed: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def time_single(P, policy, *, repeats: int, **kw) -> dict:
+    """Median wall and CPU ms of ``solve(P, policy, **kw)`` (model building included)."""
     from mairl.irl import solve
 
     solve(P, policy, **kw)  # warm-up: imports, HiGHS banner
@@ -144,32 +148,59 @@ def _cpu_seconds() -> float:
 
 
 def time_parts(P, policy, *, repeats: int, lam: float) -> dict:
-    """Median ms of each step of one ``solve`` (the profile of a small program)."""
+    """Median CPU ms of each step of one ``solve`` by its default (values eliminated, dense
+    dual simplex) and of the sparse program by HiGHS (``method="full"``): the profile of a
+    small program."""
     from mairl.irl import solve
+    from mairl.irl.dense_simplex import dual_simplex
     from mairl.irl.highs_backend import build_program, solve_program
     from mairl.irl.problem import build_problem
+    from mairl.irl.small import DUAL_TOL, PIVOT_TOL, PRIMAL_TOL, _start, solve_dense
 
-    parts: dict[str, list[float]] = {"build_problem": [], "build_program": [], "highs": []}
-    parts.update({"highs_run": [], "solve_total": []})
     kw = dict(regularizer="l1", lam=lam, eps=0.01, theta_max=1.0)
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        problem = build_problem(P, policy)
-        t1 = time.perf_counter()
-        program = build_program(problem, **kw)
-        t2 = time.perf_counter()
-        sol = solve_program(program)
-        t3 = time.perf_counter()
-        solve(P, policy, lam=lam)
-        t4 = time.perf_counter()
-        parts["build_problem"].append(t1 - t0)
-        parts["build_program"].append(t2 - t1)
-        parts["highs"].append(t3 - t2)
-        parts["highs_run"].append(sol.solver_time)
-        parts["solve_total"].append(t4 - t3)
-    out = {k: 1e3 * statistics.median(v) for k, v in parts.items()}
-    out["iterations"] = sol.iterations
+    family = dict(slack_penalty=np.inf, margin_cap=np.inf, state_weights=None, known_signs=False)
+    steps = {
+        "build_problem": lambda: build_problem(P, policy),
+        "inverse + assemble": lambda: _eliminated_program(problem, lam, family),
+        "dense simplex": lambda: _run_kernel(prog),
+        "solve_dense (start+simplex+proof)": lambda: solve_dense(prog),
+        "solve": lambda: solve(P, policy, lam=lam),
+        "full: build_program": lambda: build_program(problem, **kw),
+        "full: HiGHS (load+basis+run)": lambda: solve_program(program),
+        "full: solve": lambda: solve(P, policy, lam=lam, method="full"),
+    }
+    problem = build_problem(P, policy)
+    prog = _eliminated_program(problem, lam, family)
+    program = build_program(problem, **kw)
+
+    def _run_kernel(prog):
+        st = _start(prog)
+        return dual_simplex(
+            st.T, st.d, st.basic, st.slot, st.paired, st.partner, st.cost, st.at_upper,
+            prog.lo, prog.hi, 10**6, PRIMAL_TOL, DUAL_TOL, PIVOT_TOL,
+        )  # fmt: skip
+
+    out = {}
+    for name, step in steps.items():
+        step()
+        cpu = []
+        for _ in range(repeats):
+            c = time.process_time()
+            step()
+            cpu.append(time.process_time() - c)
+        out[name] = 1e3 * statistics.median(cpu)
+    out["iterations"] = solve(P, policy, lam=lam).iterations
+    out["full: iterations"] = solve_program(program).iterations
     return out
+
+
+def _eliminated_program(problem, lam: float, family: dict):
+    from mairl.irl.small import build_dense
+
+    g = -0.99 * problem.p_pi_dense
+    g.flat[:: problem.n_states + 1] += 1.0
+    H = np.linalg.inv(g)
+    return build_dense(problem, H, regularizer="l1", lam=lam, theta_max=1.0, **family)
 
 
 # HiGHS options tried on the small programs; the defaults stay unless one is faster at the
@@ -318,6 +349,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quick", action="store_true", help="fewer repeats, smaller grids")
     parser.add_argument("--grid-row", nargs=2, metavar=("SIDE", "METHOD"), help=argparse.SUPPRESS)
     parser.add_argument("--compare", action="store_true", help="add rows per forced backend")
+    parser.add_argument("--no-grid", action="store_true", help="skip the grid-world rows (3.)")
     parser.add_argument("--sides", help="grid sides, e.g. 32,64,100,317 (the default)")
     parser.add_argument(
         "--timeout", type=float, default=240.0, help="seconds per grid row (x4 for 10^5)"
@@ -338,8 +370,8 @@ def main(argv: list[str] | None = None) -> int:
     }
     print(f"load average at start: {load:.1f} on {os.cpu_count()} cores (timings are wall clock)")
     print("\n1. one 81-state, 4-action problem, L1, eps 0.01 (build + solve), median ms")
-    head = f"{'instance':<30}{'lam':>5}{'solve':>8}{'cpu':>7}{'iters':>6}{'cvxpy':>9}{'ratio':>7}"
-    print(head + f"{'objective':>12}{'rel diff':>10}  chosen")
+    head = f"{'instance':<30}{'lam':>5}{'solve':>8}{'cpu':>7}{'iters':>6}{'full cpu':>9}"
+    print(head + f"{'cvxpy':>9}{'ratio':>7}{'objective':>12}{'rel diff':>10}  chosen")
     for name, maker in (
         ("random 5-successor, planted", random_sparse),
         ("traffic-like, decision list", traffic_like_mdp),
@@ -348,6 +380,9 @@ def main(argv: list[str] | None = None) -> int:
         P, pol = maker(0)
         for lam in (1.0, 0.1):
             row = {"instance": name, "lam": lam, **time_single(P, pol, repeats=repeats, lam=lam)}
+            full = time_single(P, pol, repeats=max(5, repeats // 4), lam=lam, method="full")
+            row["full_median_cpu_ms"] = full["median_cpu_ms"]
+            row["full_iterations"] = full["iterations"]
             dense = time_single(P, pol, repeats=max(3, repeats // 8), lam=lam, solver="cvxpy")
             row["cvxpy_median_ms"] = dense["median_ms"]
             row["cvxpy_objective"] = dense["objective"]
@@ -357,17 +392,27 @@ def main(argv: list[str] | None = None) -> int:
             data["single"].append(row)
             print(
                 f"{name:<30}{lam:>5}{row['median_ms']:>8.2f}{row['median_cpu_ms']:>7.2f}"
-                f"{row['iterations']:>6}{row['cvxpy_median_ms']:>9.1f}{row['speedup']:>6.0f}x"
+                f"{row['iterations']:>6}{row['full_median_cpu_ms']:>9.2f}"
+                f"{row['cvxpy_median_ms']:>9.1f}{row['speedup']:>6.0f}x"
                 f"{row['objective']:>12.4f}{gap:>10.1e}  {row['method']}/{row['solver']}"
             )
             write_json(data)
+    targets = [r for r in data["single"] if not r["instance"].startswith("random 10")]
+    worst = max(r["median_ms"] for r in targets)
+    worst_cpu = max(r["median_cpu_ms"] for r in targets)
+    fewest = min(r["speedup"] for r in targets)
+    print(
+        f"target rows (5-successor and traffic-like): slowest median {worst:.2f} ms wall, "
+        f"{worst_cpu:.2f} ms CPU (target < 3 ms); smallest cvxpy ratio {fewest:.0f}x "
+        "(target >= 100x)"
+    )
 
-    print("\n1b. where one solve's time goes (random 5-successor, lam 1), median ms")
+    print("\n1b. where one solve's time goes (random 5-successor, lam 1), median CPU ms")
     P, pol = random_sparse(0)
     parts = time_parts(P, pol, repeats=repeats, lam=1.0)
     data["profile"] = parts
-    print("  ".join(f"{k} {v:.2f}" for k, v in parts.items() if k != "iterations"))
-    print(f"(iterations {parts['iterations']}; 'highs' = load + basis + run + read-back)")
+    for key, value in parts.items():
+        print(f"  {key:<36}{value:>8.2f}" if "iterations" not in key else f"  {key:<36}{value:>8}")
 
     print("\n1c. HiGHS options on the same program (traffic-like, lam 1), median cpu ms")
     P, pol = traffic_like_mdp(0)
@@ -390,7 +435,13 @@ def main(argv: list[str] | None = None) -> int:
             f"   cpu {row['cpu_s']:7.2f} s  {row['cpu_per_problem_ms']:6.2f} ms/problem"
         )
         write_json(data)
+    print(f"(target: 1,024 serial < 2 s; {n_many} here)")
 
+    if args.no_grid:
+        data["load_average_at_end"] = os.getloadavg()[0]
+        write_json(data)
+        print(f"\nwrote {RESULTS}")
+        return 0
     print(f"\n3. windy grid world, wind 0.3, lam {GRID_LAM}, eps 0.01 (fresh subprocess per row)")
     print(
         f"{'method':<18}{'N':>7}{'seconds':>10}{'cpu s':>9}{'peak MB':>10}{'+MB':>8}"
