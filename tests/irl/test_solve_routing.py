@@ -60,6 +60,9 @@ def test_each_size_class_picks_its_method() -> None:
     assert choose_method(SMALL_STATES) == ("eliminated", "dense-simplex")
     assert choose_method(SMALL_STATES + 1) == ("full", "highs")
     assert choose_method(100, small_states=50) == ("full", "highs")
+    # ... and as many margin rows as 200 states with 4 actions have
+    assert choose_method(81, n_actions=8) == ("eliminated", "dense-simplex")
+    assert choose_method(100, n_actions=8) == ("full", "highs")
     # The dense path solves one agent's LP: L2 (a QP) and the joint program keep HiGHS.
     assert choose_method(81, regularizer="l2") == ("full", "highs")
     assert choose_method(81, joint=True) == ("full", "highs")

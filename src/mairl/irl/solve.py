@@ -30,10 +30,13 @@ if TYPE_CHECKING:
 
 SOLVERS = ("auto", "highs", "highs-ipm", "clarabel", "cvxpy", "dense-simplex")
 METHODS = ("auto", "full", "generate", "eliminated")
-# Up to this many states ``solve`` eliminates the value variables and runs the dense dual
-# simplex of mairl.irl.dense_simplex on the (theta, t) program. Measured (benchmarks/irl.py,
-# CPU ms, one core): 81 states x 4 actions 2-3 ms against 10-14 ms by HiGHS on the sparse
-# program; the dense tableau grows as (N A)^2, so the sparse program wins beyond this.
+# Up to this many states (and 3 x as many margin rows, N (A - 1)) ``solve`` eliminates the
+# value variables and runs the dense dual simplex of mairl.irl.dense_simplex on the
+# (theta, t) program. Measured (CPU ms, one core, L1): 81 states x 4 actions 1.6-2.7 ms
+# against 7-10 ms for HiGHS on the sparse program; random 5-successor MDPs N = 100 4.2 vs
+# 17.1, N = 200 25 vs 73, N = 300 92 vs 240; windy grid worlds N = 100 4.6 vs 6.5, N = 196
+# 17.1 vs 17.7, N = 256 31.8 vs 28.6, N = 324 62 vs 41 (the tableau grows as (N A)^2,
+# HiGHS' sparse LU stays cheap on a grid).
 SMALL_STATES = 200
 # Above this many states ``solve`` switches from HiGHS' dual simplex to Clarabel's direct
 # sparse interior point (both on the full program). Measured (benchmarks/irl.py, CPU s,
@@ -52,12 +55,14 @@ def choose_method(
     small_states: int | None = None,
     regularizer: str = "l1",
     joint: bool = False,
+    n_actions: int | None = None,
 ) -> tuple[str, str]:
     """``(method, solver)`` that :func:`solve` uses for a problem of ``n_states`` states.
 
-    Up to ``small_states`` (default :data:`SMALL_STATES`) states, for the LP members of the
-    family (not L2) of one agent (not :func:`solve_joint`): ``("eliminated",
-    "dense-simplex")``, the values ``v = G^{-1} theta`` substituted and the dense
+    Up to ``small_states`` (default :data:`SMALL_STATES`) states (and, when ``n_actions``
+    is given, up to ``3 * small_states`` margin rows ``n_states * (n_actions - 1)``), for
+    the LP members of the family (not L2) of one agent (not :func:`solve_joint`):
+    ``("eliminated", "dense-simplex")``, the values ``v = G^{-1} theta`` substituted and the dense
     ``(theta, t)`` program solved by a dense dual simplex (vertex solutions, proven optimal
     or re-solved by the next choice). Up to ``large_states`` (default
     :data:`LARGE_STATES`) states ``("full", "highs")`` (the sparse program with value
@@ -69,7 +74,8 @@ def choose_method(
     (``"eliminated"`` goes with ``"dense-simplex"`` only).
     """
     large = n_states > (LARGE_STATES if large_states is None else large_states)
-    small = n_states <= (SMALL_STATES if small_states is None else small_states)
+    limit = SMALL_STATES if small_states is None else small_states
+    small = n_states <= limit and (n_actions is None or n_states * (n_actions - 1) <= 3 * limit)
     dense_ok = regularizer != "l2" and not joint
     if method == "eliminated" or solver == "dense-simplex":
         if not dense_ok:
@@ -293,6 +299,7 @@ def _solve_any(
         solver=solver_name,
         regularizer=reg,
         joint=weights is not None,
+        n_actions=problem.n_actions,
         small_states=0 if options else None,  # backend options are HiGHS' (or Clarabel's)
     )
     rounds = 1
@@ -495,17 +502,25 @@ def solve(
             every margin positive (without it, ``theta = 0`` would win there). Needs
             ``theta_max >= 1 / K``. See docs/theory.md, "Known signs".
         solver: ``"auto"`` (default: chosen by size, see :func:`choose_method`),
+            ``"dense-simplex"`` (with ``method="eliminated"``: the values eliminated, a
+            dense dual simplex; vertex solutions, each checked by a primal-dual proof),
             ``"highs"`` (the sparse value-variable program by the dual simplex from a
             theta = 0 basis: vertex solutions), ``"highs-ipm"`` (HiGHS' interior point),
             ``"clarabel"`` (the same sparse program by a direct sparse interior-point
             method; much faster beyond a few thousand states) or ``"cvxpy"`` (an
             independent dense-inverse formulation; small problems only).
-        method: ``"auto"`` (default: ``"full"``), ``"full"`` (every margin row in one
-            program) or ``"generate"`` (constraint generation: start from one margin row
-            per state, add the violated ones, re-solve; the same optimum, fewer rows).
-            ``result.solver`` and ``result.method`` record the choice.
-        options: backend options: HiGHS option names (e.g. ``{"solver": "ipm"}``,
-            ``"simplex"``, ``"pdlp"``, ``"time_limit"``), Clarabel settings
+        method: ``"auto"`` (default: ``"eliminated"`` for small LPs of one agent, else
+            ``"full"``), ``"eliminated"`` (``v = G^{-1} theta`` substituted: a dense
+            program in the reward and the margins only), ``"full"`` (the sparse program
+            with value variables, every margin row in one program; the path before
+            ``"eliminated"`` existed) or ``"generate"`` (constraint generation: start from
+            one margin row per state, add the violated ones, re-solve; the same optimum,
+            fewer rows). ``result.solver`` and ``result.method`` record the choice; an
+            eliminated program whose answer does not prove itself optimal is re-solved as
+            ``"full"`` by HiGHS (``result.solver`` then says so).
+        options: backend options (given with the automatic choice, they select the
+            sparse program: the dense simplex takes none): HiGHS option names (e.g.
+            ``{"solver": "ipm"}``, ``"simplex"``, ``"pdlp"``, ``"time_limit"``), Clarabel settings
             (``{"tol_gap_rel": 1e-9}``) or keyword arguments of cvxpy's solve.
 
     Raises:
