@@ -176,7 +176,7 @@ def time_parts(P, policy, *, repeats: int, lam: float) -> dict:
     def _run_kernel(prog):
         st = _start(prog)
         return dual_simplex(
-            st.T, st.d, st.basic, st.slot, st.paired, st.partner, st.cost, st.at_upper,
+            st.TD, st.TS, st.d, st.basic, st.slot, st.paired, st.partner, st.cost, st.at_upper,
             prog.lo, prog.hi, 10**6, PRIMAL_TOL, DUAL_TOL, PIVOT_TOL,
         )  # fmt: skip
 

@@ -25,25 +25,61 @@ ITERATION_LIMIT = 2
 
 
 @njit(cache=True)
-def _row_weights(T: np.ndarray, w: np.ndarray) -> None:
-    m, k = T.shape
+def _row_weights(TD: np.ndarray, TS: np.ndarray, wD: np.ndarray, wS: np.ndarray) -> None:
+    """``wD[i] = ||TD[i]||^2`` and ``wS[i] = ||TS[:, i]||^2``: the row weights' two parts."""
+    m, nD = TD.shape
     for i in range(m):
-        s = 1.0
-        for j in range(k):
-            s += T[i, j] * T[i, j]
-        w[i] = s
+        s = 0.0
+        for j in range(nD):
+            s += TD[i, j] * TD[i, j]
+        wD[i] = s
+        wS[i] = 0.0
+    for c in range(TS.shape[0]):
+        for i in range(m):
+            wS[i] += TS[c, i] * TS[c, i]
 
 
 @njit(cache=True)
-def _leaving_row(xB: np.ndarray, lb: np.ndarray, ub: np.ndarray, w: np.ndarray, ptol: float) -> int:
-    """The row of largest ``infeasibility^2 / w`` (``-1``: none beyond ``ptol``); ``lb``,
-    ``ub``: the bounds of each row's basic variable."""
+def _get(TD: np.ndarray, TS: np.ndarray, i: int, j: int) -> float:
+    nD = TD.shape[1]
+    return TD[i, j] if j < nD else TS[j - nD, i]
+
+
+@njit(cache=True)
+def _add_column(TD: np.ndarray, TS: np.ndarray, j: int, x: np.ndarray, scale: float) -> None:
+    """``x += scale * T[:, j]``."""
+    nD = TD.shape[1]
+    if j < nD:
+        for i in range(x.size):
+            x[i] += scale * TD[i, j]
+    else:
+        for i in range(x.size):
+            x[i] += scale * TS[j - nD, i]
+
+
+@njit(cache=True)
+def _negate_column(TD: np.ndarray, TS: np.ndarray, j: int) -> None:
+    nD = TD.shape[1]
+    if j < nD:
+        for i in range(TD.shape[0]):
+            TD[i, j] = -TD[i, j]
+    else:
+        for i in range(TS.shape[1]):
+            TS[j - nD, i] = -TS[j - nD, i]
+
+
+@njit(cache=True)
+def _leaving_row(
+    xB: np.ndarray, lb: np.ndarray, ub: np.ndarray, wD: np.ndarray, wS: np.ndarray, ptol: float
+) -> int:
+    """The row of largest ``infeasibility^2 / (1 + ||T_i||^2)`` (``-1``: none beyond
+    ``ptol``); ``lb``, ``ub``: the bounds of each row's basic variable."""
     best = 0.0
     r = -1
     for i in range(xB.size):
         gap = max(lb[i] - xB[i], xB[i] - ub[i])
         if gap > ptol:
-            score = gap * gap / w[i]
+            score = gap * gap / (1.0 + wD[i] + max(wS[i], 0.0))
             if score > best:
                 best = score
                 r = i
@@ -155,40 +191,87 @@ def _candidate_var(
 
 
 @njit(cache=True, fastmath={"reassoc", "contract"})
-def _pivot(T: np.ndarray, w: np.ndarray, r: int, q: int, xB: np.ndarray, step: float) -> None:
-    """Exchange basic row ``r`` with nonbasic column ``q`` in the tableau, recompute the
-    row weights ``w = 1 + ||T_i||^2`` and move the basic values by ``step`` times column
-    ``q`` on the way (one strided pass down the column instead of two).
+def _pivot(
+    TD: np.ndarray,
+    TS: np.ndarray,
+    wD: np.ndarray,
+    wS: np.ndarray,
+    r: int,
+    q: int,
+    xB: np.ndarray,
+    step: float,
+    col: np.ndarray,
+    rowD: np.ndarray,
+    rowS: np.ndarray,
+) -> None:
+    """Exchange basic row ``r`` with nonbasic column ``q``, keep the row weights and move
+    the basic values by ``step`` times column ``q``.
 
-    Row ``i`` gains ``T[i, q]`` times the new row ``r``; the entry ``row[q] = 1/p - 1``
-    makes the same branch-free loop leave ``T[i, q] / p`` in column ``q``.
+    The tableau is two arrays: ``TD`` ``(m, nD)`` row-major for the reward (and slack)
+    columns, dense in every row, and ``TS`` ``(nS, m)``, the margin slacks' columns stored
+    as rows. A slack's column starts with a few entries (its state's rows) and only
+    fills in when a pivot row has an entry there, so only the columns whose new-row
+    entry is nonzero are touched (about a quarter of them on 81 x 4 programs). Row ``i``
+    gains ``T[i, q]`` times the new row ``r``; the entry ``1/p - 1`` at ``q`` makes the
+    same update leave ``T[i, q] / p`` in column ``q``.
     """
-    m, k = T.shape
-    prq = T[r, q]
-    row = T[r, :] / (-prq)
-    row[q] = 1.0 / prq - 1.0
+    m, nD = TD.shape
+    nS = TS.shape[0]
+    if q < nD:
+        for i in range(m):
+            col[i] = TD[i, q]
+    else:
+        for i in range(m):
+            col[i] = TS[q - nD, i]
+    prq = col[r]
     for i in range(m):
-        f = T[i, q]
-        xB[i] += f * step
+        xB[i] += col[i] * step
+    for j in range(nD):
+        rowD[j] = TD[r, j] / (-prq)
+    for c in range(nS):
+        rowS[c] = TS[c, r] / (-prq)
+    if q < nD:
+        rowD[q] = 1.0 / prq - 1.0
+    else:
+        rowS[q - nD] = 1.0 / prq - 1.0
+    for c in range(nS):
+        g = rowS[c]
+        if g != 0.0:
+            for i in range(m):
+                old = TS[c, i]
+                new = old + col[i] * g
+                TS[c, i] = new
+                wS[i] += new * new - old * old
+    for i in range(m):
+        f = col[i]
         if i == r or f == 0.0:
             continue
-        s = 1.0
-        for j in range(k):
-            val = T[i, j] + f * row[j]
-            T[i, j] = val
+        s = 0.0
+        for j in range(nD):
+            val = TD[i, j] + f * rowD[j]
+            TD[i, j] = val
             s += val * val
-        w[i] = s
-    row[q] = 1.0 / prq
-    s = 1.0
-    for j in range(k):
-        T[r, j] = row[j]
-        s += row[j] * row[j]
-    w[r] = s
+        wD[i] = s
+    if q < nD:
+        rowD[q] = 1.0 / prq
+    else:
+        rowS[q - nD] = 1.0 / prq
+    s = 0.0
+    for j in range(nD):
+        TD[r, j] = rowD[j]
+        s += rowD[j] * rowD[j]
+    wD[r] = s
+    s = 0.0
+    for c in range(nS):
+        TS[c, r] = rowS[c]
+        s += rowS[c] * rowS[c]
+    wS[r] = s
 
 
 @njit(cache=True)
 def _basic_values(
-    T: np.ndarray,
+    TD: np.ndarray,
+    TS: np.ndarray,
     basic: np.ndarray,
     slot: np.ndarray,
     paired: np.ndarray,
@@ -200,7 +283,8 @@ def _basic_values(
 ) -> None:
     """``xB = T xs`` plus each basic pair member's partner (``xs``: a paired slot holds
     the difference of its two variables)."""
-    m, k = T.shape
+    m, nD = TD.shape
+    k = nD + TS.shape[0]
     xs = np.empty(k)
     for j in range(k):
         v = slot[j]
@@ -209,15 +293,21 @@ def _basic_values(
             xs[j] -= _value(partner[v], at_upper, lo, hi)
     for i in range(m):
         s = 0.0
-        for j in range(k):
-            s += T[i, j] * xs[j]
+        for j in range(nD):
+            s += TD[i, j] * xs[j]
         pb = partner[basic[i]]
         xB[i] = s + (_value(pb, at_upper, lo, hi) if pb >= 0 else 0.0)
+    for c in range(TS.shape[0]):
+        x = xs[nD + c]
+        if x != 0.0:
+            for i in range(m):
+                xB[i] += TS[c, i] * x
 
 
 @njit(cache=True)
 def vertex(
-    T: np.ndarray,
+    TD: np.ndarray,
+    TS: np.ndarray,
     basic: np.ndarray,
     slot: np.ndarray,
     paired: np.ndarray,
@@ -231,7 +321,7 @@ def vertex(
     for v in range(lo.size):
         z[v] = _value(v, at_upper, lo, hi)
     xB = np.empty(basic.size)
-    _basic_values(T, basic, slot, paired, partner, at_upper, lo, hi, xB)
+    _basic_values(TD, TS, basic, slot, paired, partner, at_upper, lo, hi, xB)
     for i in range(basic.size):
         z[basic[i]] = xB[i]
     return z
@@ -239,7 +329,8 @@ def vertex(
 
 @njit(cache=True)
 def dual_simplex(
-    T: np.ndarray,
+    TD: np.ndarray,
+    TS: np.ndarray,
     d: np.ndarray,
     basic: np.ndarray,
     slot: np.ndarray,
@@ -256,8 +347,8 @@ def dual_simplex(
 ) -> tuple[int, int]:
     """Run the dual simplex in place from a dual feasible basis; ``(status, iterations)``.
 
-    ``T`` ``(m, k)``, row-major (measured: a pivot of a 243 x 162 tableau takes 7.8 us
-    row-major, 13 us column-major): ``z_B = T z_N``; ``basic`` ``(m,)``: the variable of each row;
+    ``T = [TD | TS.T]`` ``(m, k)`` (see :func:`_pivot` for the split): ``z_B = T z_N``;
+    ``basic`` ``(m,)``: the variable of each row;
     ``slot`` ``(k,)``: the variable of each column, ``d`` its reduced cost. Pairs
     (``partner[v] = u``, ``partner[u] = v``, ``-1`` for the rest) have opposite columns in
     the program (``w = p - q``), so one column serves both: a ``paired`` slot holds ``v``
@@ -266,26 +357,31 @@ def dual_simplex(
     tableau ``k = (nonbasic variables) - (pairs)`` wide. ``at_upper`` ``(n,)``: each
     nonbasic variable at its upper bound (else its lower); ``cost`` ``(n,)`` the costs.
     """
-    m, k = T.shape
+    m, nD = TD.shape
+    k = nD + TS.shape[0]
     xB = np.empty(m)
-    w = np.empty(m)
+    wD = np.empty(m)
+    wS = np.empty(m)
+    col = np.empty(m)
+    rowD = np.empty(nD)
+    rowS = np.empty(TS.shape[0])
     flips = np.empty(2 * k + 1, dtype=np.int64)
     work_code = np.empty(2 * k + 1, dtype=np.int64)
     work_ratio = np.empty(2 * k + 1)
     work_alpha = np.empty(2 * k + 1)
     row = np.empty(k)  # the leaving row (the pivot overwrites it)
-    _row_weights(T, w)
-    _basic_values(T, basic, slot, paired, partner, at_upper, lo, hi, xB)
+    _row_weights(TD, TS, wD, wS)
+    _basic_values(TD, TS, basic, slot, paired, partner, at_upper, lo, hi, xB)
     lb = lo[basic]
     ub = hi[basic]
     it = 0
     fresh = True  # xB recomputed from scratch since the last pivot
     while True:
-        r = _leaving_row(xB, lb, ub, w, ptol)
+        r = _leaving_row(xB, lb, ub, wD, wS, ptol)
         if r < 0:
             if fresh:
                 return OPTIMAL, it
-            _basic_values(T, basic, slot, paired, partner, at_upper, lo, hi, xB)
+            _basic_values(TD, TS, basic, slot, paired, partner, at_upper, lo, hi, xB)
             fresh = True
             continue
         if it >= max_iter:
@@ -295,8 +391,10 @@ def dual_simplex(
             sign, target, gap = 1.0, lo[b], lo[b] - xB[r]
         else:
             sign, target, gap = -1.0, hi[b], xB[r] - hi[b]
-        for j in range(k):
-            row[j] = T[r, j]
+        for j in range(nD):
+            row[j] = TD[r, j]
+        for c in range(k - nD):
+            row[nD + c] = TS[c, r]
         q, n_flips, found = _entering_column(
             row, r, sign, gap, d, basic, slot, paired, partner, cost, at_upper, lo, hi,
             dtol, pivtol, flips, work_code, work_ratio, work_alpha,
@@ -304,28 +402,29 @@ def dual_simplex(
         if not found:
             return INFEASIBLE, it
         for f in range(n_flips):
-            _flip(T, xB, r, flips[f], basic, slot, partner, at_upper, lo, hi)
+            _flip(TD, TS, xB, r, flips[f], basic, slot, partner, at_upper, lo, hi)
         if q < 0:
-            _enter_partner(T, d, xB, r, sign, target, basic, partner, cost, at_upper, lo, hi)
+            _enter_partner(
+                TD, TS, row, d, xB, r, sign, target, basic, partner, cost, at_upper, lo, hi
+            )
         else:
             s = q // 2
             if q % 2:  # the partner enters: store it, with its own column and cost
                 v = slot[s]
                 pv = partner[v]
-                for i in range(m):
-                    T[i, s] = -T[i, s]
+                _negate_column(TD, TS, s)
                 row[s] = -row[s]
                 d[s] = cost[v] + cost[pv] - d[s]
                 slot[s] = pv
             e = slot[s]
-            prq = T[r, s]
+            prq = row[s]
             step = (target - xB[r]) / prq  # the entering variable's change
             entering_value = _value(e, at_upper, lo, hi) + step
             ratio = d[s] / prq
             for j in range(k):
                 d[j] -= ratio * row[j]
             d[s] = ratio
-            _pivot(T, w, r, s, xB, step)
+            _pivot(TD, TS, wD, wS, r, s, xB, step, col, rowD, rowS)
             slot[s] = b
             paired[s] = partner[b] >= 0  # b's partner was implicit: now both nonbasic
             at_upper[b] = sign < 0
@@ -339,7 +438,8 @@ def dual_simplex(
 
 @njit(cache=True)
 def _flip(
-    T: np.ndarray,
+    TD: np.ndarray,
+    TS: np.ndarray,
     xB: np.ndarray,
     r: int,
     code: int,
@@ -357,16 +457,14 @@ def _flip(
     if code < 0:
         xB[r] += change
         return
-    s = code // 2
-    if code % 2:
-        change = -change
-    for i in range(xB.size):
-        xB[i] += T[i, s] * change
+    _add_column(TD, TS, code // 2, xB, -change if code % 2 else change)
 
 
 @njit(cache=True)
 def _enter_partner(
-    T: np.ndarray,
+    TD: np.ndarray,
+    TS: np.ndarray,
+    row: np.ndarray,
     d: np.ndarray,
     xB: np.ndarray,
     r: int,
@@ -386,8 +484,11 @@ def _enter_partner(
     entering_value = _value(u, at_upper, lo, hi) + (target - xB[r])
     ratio = cost[b] + cost[u]
     for j in range(d.size):
-        d[j] -= ratio * T[r, j]
-        T[r, j] = -T[r, j]
+        d[j] -= ratio * row[j]  # row: row r of T
+    for j in range(TD.shape[1]):
+        TD[r, j] = -TD[r, j]
+    for c in range(TS.shape[0]):
+        TS[c, r] = -TS[c, r]
     at_upper[b] = sign < 0
     basic[r] = u
     xB[r] = entering_value

@@ -245,7 +245,8 @@ def _tableau(
 class _Start:
     """A dual feasible starting basis in :func:`dual_simplex`'s terms."""
 
-    T: np.ndarray
+    TD: np.ndarray
+    TS: np.ndarray
     d: np.ndarray
     basic: np.ndarray
     slot: np.ndarray
@@ -256,7 +257,7 @@ class _Start:
 
     def vertex(self, prog: DenseProgram) -> np.ndarray:
         return vertex(
-            self.T, self.basic, self.slot, self.paired, self.partner, self.at_upper,
+            self.TD, self.TS, self.basic, self.slot, self.paired, self.partner, self.at_upper,
             prog.lo, prog.hi,
         )  # fmt: skip
 
@@ -357,7 +358,10 @@ def _prepare(
         if (dv < -dtol and not up_ok) or (dv > dtol and not lo_ok):
             return None
         at_upper[v] = up_ok and (dv < 0 or not lo_ok)
-    return T, d, basic, slot, paired, partner, cost, at_upper
+    n_dense = n_slots - first.size  # the reward (and xi, z) columns; then the margin slacks
+    TD = np.ascontiguousarray(T[:, :n_dense])
+    TS = np.ascontiguousarray(T[:, n_dense:].T)
+    return TD, TS, d, basic, slot, paired, partner, cost, at_upper
 
 
 def solve_dense(
@@ -372,7 +376,7 @@ def solve_dense(
     limit = 20 * (n_rows + n_cols) if max_iter is None else max_iter
     st = start
     status, iters = dual_simplex(
-        st.T, st.d, st.basic, st.slot, st.paired, st.partner, st.cost, st.at_upper,
+        st.TD, st.TS, st.d, st.basic, st.slot, st.paired, st.partner, st.cost, st.at_upper,
         prog.lo, prog.hi, limit, PRIMAL_TOL, DUAL_TOL, PIVOT_TOL,
     )  # fmt: skip
     if status != OPTIMAL:
