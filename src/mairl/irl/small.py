@@ -111,6 +111,18 @@ def build_dense(
 
 
 @njit(cache=True)
+def _values_matrix(p_pi: np.ndarray, eps: float, phi: np.ndarray) -> np.ndarray:
+    """``H = G^{-1} Phi`` with ``G = I - (1 - eps) P_pi`` (``Phi = I`` when ``phi`` is
+    empty): ``v = H w``. Through the inverse in both cases, so that identity features give
+    the table form's program entry for entry (and the same vertex when optima tie)."""
+    g = (eps - 1.0) * p_pi
+    for i in range(g.shape[0]):
+        g[i, i] += 1.0
+    inverse = np.linalg.inv(g)
+    return inverse if phi.size == 0 else inverse @ phi
+
+
+@njit(cache=True)
 def _sparse_rows_times(D: np.ndarray, H: np.ndarray) -> np.ndarray:
     """``D @ H`` skipping the zeros of ``D`` (a difference row holds two rows' successors):
     measured 0.065 ms against BLAS' 0.099 ms on the 5-successor 81-state MDP, the same
@@ -441,10 +453,9 @@ def solve_small(
     """The program by elimination and the dense dual simplex; ``None`` if that did not
     give a proven optimum (then solve the sparse program)."""
     started = time.perf_counter()
-    g = (eps - 1.0) * problem.p_pi_dense
-    g.flat[:: problem.n_states + 1] += 1.0  # G = I - (1 - eps) P_pi
+    phi = np.zeros((0, 0)) if features is None else features.toarray()
     try:
-        H = np.linalg.inv(g) if features is None else np.linalg.solve(g, features.toarray())
+        H = _values_matrix(problem.p_pi_dense, eps, phi)
     except np.linalg.LinAlgError:
         return None  # G is never singular for eps > 0; leave any surprise to the sparse path
     prog = build_dense(
