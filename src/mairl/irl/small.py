@@ -118,15 +118,15 @@ def _values_matrix(p_pi: np.ndarray, eps: float, phi: np.ndarray) -> np.ndarray:
     g = (eps - 1.0) * p_pi
     for i in range(g.shape[0]):
         g[i, i] += 1.0
-    inverse = np.linalg.inv(g)
+    inverse = np.ascontiguousarray(np.linalg.inv(g))  # numba returns it column-major
     return inverse if phi.size == 0 else inverse @ phi
 
 
 @njit(cache=True)
 def _sparse_rows_times(D: np.ndarray, H: np.ndarray) -> np.ndarray:
     """``D @ H`` skipping the zeros of ``D`` (a difference row holds two rows' successors):
-    measured 0.065 ms against BLAS' 0.099 ms on the 5-successor 81-state MDP, the same
-    (0.09 ms) on the traffic-like one (up to 32 of 81 entries)."""
+    measured 0.065 ms against BLAS' 0.099 ms on the 5-successor 81-state MDP, 0.073 ms
+    against 0.099 ms on the traffic-like one (up to 32 of 81 entries); ``H`` row-major."""
     m, n = D.shape
     k = H.shape[1]
     out = np.zeros((m, k))
