@@ -200,12 +200,13 @@ def _pivot(
     q: int,
     xB: np.ndarray,
     step: float,
+    row: np.ndarray,
     col: np.ndarray,
     rowD: np.ndarray,
     rowS: np.ndarray,
 ) -> None:
-    """Exchange basic row ``r`` with nonbasic column ``q``, keep the row weights and move
-    the basic values by ``step`` times column ``q``.
+    """Exchange basic row ``r`` (``row``: a copy of it) with nonbasic column ``q``, keep
+    the row weights and move the basic values by ``step`` times column ``q``.
 
     The tableau is two arrays: ``TD`` ``(m, nD)`` row-major for the reward (and slack)
     columns, dense in every row, and ``TS`` ``(nS, m)``, the margin slacks' columns stored
@@ -227,9 +228,9 @@ def _pivot(
     for i in range(m):
         xB[i] += col[i] * step
     for j in range(nD):
-        rowD[j] = TD[r, j] / (-prq)
+        rowD[j] = row[j] / (-prq)
     for c in range(nS):
-        rowS[c] = TS[c, r] / (-prq)
+        rowS[c] = row[nD + c] / (-prq)
     if q < nD:
         rowD[q] = 1.0 / prq - 1.0
     else:
@@ -424,7 +425,7 @@ def dual_simplex(
             for j in range(k):
                 d[j] -= ratio * row[j]
             d[s] = ratio
-            _pivot(TD, TS, wD, wS, r, s, xB, step, col, rowD, rowS)
+            _pivot(TD, TS, wD, wS, r, s, xB, step, row, col, rowD, rowS)
             slot[s] = b
             paired[s] = partner[b] >= 0  # b's partner was implicit: now both nonbasic
             at_upper[b] = sign < 0
