@@ -2,16 +2,19 @@
 
 The program is ``min c.x`` over ``x`` (structural columns) and ``r = A x`` (one slack per
 row) with ``lo <= (x, r) <= hi`` (bounds may be infinite). The method keeps the whole
-tableau ``z_B = T z_N`` (basic variables in terms of the nonbasic ones) as a dense
-``(m, k)`` array, so one iteration is one rank-one update of ``T`` and a few passes over a
-row or a column: for the small programs of :mod:`mairl.irl.small` (a few hundred rows,
-every row dense) that is several times cheaper than a sparse LU code's iteration.
+tableau ``z_B = T z_N`` (basic variables in terms of the nonbasic ones) as dense arrays,
+so one iteration is one rank-one update of ``T`` and a few passes over a row or a
+column: for the small programs of :mod:`mairl.irl.small` (a few hundred rows, every row
+dense in the reward columns) that is several times cheaper than a sparse LU code's
+iteration, and there is no factorisation to refresh.
 
 Pricing: the leaving row maximises ``infeasibility^2 / (1 + ||T_r||^2)`` (a steepest
-edge rule whose weights are exact, recomputed during each update), the entering column
-comes from a two-pass (Harris) ratio test with bound flipping of boxed columns kept
-out for simplicity. The caller starts from a dual feasible basis and checks the result
-with :func:`certificate_gap`; the solver never claims optimality on its own say-so.
+edge rule whose weights are kept exact during the updates); the entering column comes
+from a ratio test that flips boxed columns whose whole range leaves the row infeasible
+(bound flipping) and takes the largest pivot among near-ties (Harris). Columns that are
+exact opposites (``w = p - q``) share one tableau column. The caller starts from a dual
+feasible basis and checks the result with :func:`certificate_gap`; the solver never
+claims optimality on its own say-so.
 """
 
 from __future__ import annotations
@@ -37,12 +40,6 @@ def _row_weights(TD: np.ndarray, TS: np.ndarray, wD: np.ndarray, wS: np.ndarray)
     for c in range(TS.shape[0]):
         for i in range(m):
             wS[i] += TS[c, i] * TS[c, i]
-
-
-@njit(cache=True)
-def _get(TD: np.ndarray, TS: np.ndarray, i: int, j: int) -> float:
-    nD = TD.shape[1]
-    return TD[i, j] if j < nD else TS[j - nD, i]
 
 
 @njit(cache=True)

@@ -1,7 +1,7 @@
 """Small programs without value variables: ``v = G^{-1} Phi w`` substituted, solved dense.
 
 For a few hundred states the value vector can be eliminated: with ``H = G^{-1} Phi``
-(``G^{-1}`` itself for the table form; one dense LU of ``G``) every margin row becomes
+(``G^{-1}`` itself for the table form; one dense inverse of ``G``) every margin row becomes
 ``t_s - (P_pi(s) - P_a(s)) H w <= 0``, a dense row in the reward parameters only. What
 remains is the program of :mod:`mairl.irl.highs_backend` without its ``N`` value rows and
 columns (the bounds on ``v`` there are implied):
@@ -11,12 +11,13 @@ columns (the bounds on ``v`` there are implied):
   positive penalty), ``z`` (Linf);
 * rows: the margin rows, ``t_s + xi_s >= 0``, ``p_j + q_j - z <= 0``, ``sum_j p_j = 1``.
 
-:func:`mairl.irl.dense_simplex.dual_simplex` solves it from the basis the sparse path
-starts from (``t`` basic, each state's first margin row tight; the reward columns put at
-whichever bound keeps the basis dual feasible), and :func:`solve_small` accepts the
-answer only if it carries its own proof of optimality (primal feasible, and a dual bound
-equal to its objective); otherwise it returns ``None`` and the caller solves the sparse
-program instead. The joint form (eq. 17) and the L2 regulariser (a QP) are not handled here.
+:func:`mairl.irl.dense_simplex.dual_simplex` solves it from a basis like the sparse
+path's (``t`` basic, one margin row per state tight: the tightest at the start point; the
+reward columns put at whichever bound keeps the basis dual feasible), and
+:func:`solve_small` accepts the answer only if it carries its own proof of optimality
+(primal feasible, and a dual bound equal to its objective); otherwise it returns ``None``
+and the caller solves the sparse program instead. The joint form (eq. 17) and the L2
+regulariser (a QP) are not handled here.
 """
 
 from __future__ import annotations
@@ -54,7 +55,8 @@ class SmallSolution:
 @dataclass(frozen=True)
 class DenseProgram:
     """``min cost.x``, ``lo <= (x, A x) <= hi``; ``t_col``: the first ``t`` column,
-    ``first_rows``: each constrained state's first margin row (where ``t_s`` starts basic),
+    ``first_rows``: each constrained state's first margin row (its block of ``n_alt``; ``t_s``
+    starts basic in the block's tightest row),
     ``owner``: ``(rows,)`` the constrained state whose ``t`` each row holds (``-1``: none),
     ``n_alt``: margin rows per constrained state (the first ``n_d * n_alt`` rows);
     ``opposite_pairs``: column ``q_j`` is ``-p_j``'s wherever ``q_j`` can move (not with
