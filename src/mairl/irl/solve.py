@@ -26,9 +26,18 @@ from mairl.irl.problem import (
 
 if TYPE_CHECKING:
     from mairl.irl.highs_backend import ProgramSolution, SparseProgram
+    from mairl.irl.small import SmallSolution
 
-SOLVERS = ("auto", "highs", "highs-ipm", "clarabel", "cvxpy")
-METHODS = ("auto", "full", "generate")
+SOLVERS = ("auto", "highs", "highs-ipm", "clarabel", "cvxpy", "dense-simplex")
+METHODS = ("auto", "full", "generate", "eliminated")
+# Up to this many states (and 3 x as many margin rows, N (A - 1)) ``solve`` eliminates the
+# value variables and runs the dense dual simplex of mairl.irl.dense_simplex on the
+# (theta, t) program. Measured (CPU ms, one core, L1): 81 states x 4 actions 1.6-2.7 ms
+# against 7-10 ms for HiGHS on the sparse program; random 5-successor MDPs N = 100 4.2 vs
+# 17.1, N = 200 25 vs 73, N = 300 92 vs 240; windy grid worlds N = 100 4.6 vs 6.5, N = 196
+# 17.1 vs 17.7, N = 256 31.8 vs 28.6, N = 324 62 vs 41 (the tableau grows as (N A)^2,
+# HiGHS' sparse LU stays cheap on a grid).
+SMALL_STATES = 200
 # Above this many states ``solve`` switches from HiGHS' dual simplex to Clarabel's direct
 # sparse interior point (both on the full program). Measured (benchmarks/irl.py, CPU s,
 # windy grid worlds, lam 0.05): N = 256 0.10 vs 0.06, N = 576 0.27 vs 0.11, N = 1,024
@@ -43,17 +52,46 @@ def choose_method(
     method: str = "auto",
     solver: str = "auto",
     large_states: int | None = None,
+    small_states: int | None = None,
+    regularizer: str = "l1",
+    joint: bool = False,
+    n_actions: int | None = None,
 ) -> tuple[str, str]:
     """``(method, solver)`` that :func:`solve` uses for a problem of ``n_states`` states.
 
-    Up to ``large_states`` (default :data:`LARGE_STATES`) states ``("full", "highs")``
-    (dual simplex from a theta = 0 basis), beyond ``("full", "clarabel")`` (direct sparse
-    interior point). ``"generate"`` (constraint generation) is used only when asked for:
-    it was slower on every family measured (grid worlds: after the first round ~99% of
-    the remaining margin rows are violated; random MDPs: five rounds). A forced
-    ``method`` or ``solver`` replaces only its own half of the choice.
+    Up to ``small_states`` (default :data:`SMALL_STATES`) states (and, when ``n_actions``
+    is given, up to ``3 * small_states`` margin rows ``n_states * (n_actions - 1)``), for
+    the LP members of the family (not L2) of one agent (not :func:`solve_joint`):
+    ``("eliminated", "dense-simplex")``, the values ``v = G^{-1} theta`` substituted and the dense
+    ``(theta, t)`` program solved by a dense dual simplex (vertex solutions, proven optimal
+    or re-solved by the next choice). Up to ``large_states`` (default
+    :data:`LARGE_STATES`) states ``("full", "highs")`` (the sparse program with value
+    variables, dual simplex from a theta = 0 basis), beyond ``("full", "clarabel")``
+    (direct sparse interior point). ``"generate"`` (constraint generation) is used only
+    when asked for: it was slower on every family measured (grid worlds: after the first
+    round ~99% of the remaining margin rows are violated; random MDPs: five rounds). A
+    forced ``method`` or ``solver`` replaces only its own half of the choice
+    (``"eliminated"`` goes with ``"dense-simplex"`` only).
     """
     large = n_states > (LARGE_STATES if large_states is None else large_states)
+    limit = SMALL_STATES if small_states is None else small_states
+    small = n_states <= limit and (n_actions is None or n_states * (n_actions - 1) <= 3 * limit)
+    dense_ok = regularizer != "l2" and not joint
+    if method == "eliminated" or solver == "dense-simplex":
+        if not dense_ok:
+            raise ValidationError(
+                "method='eliminated' (solver='dense-simplex') solves the LP members of one "
+                f"agent's program; got regularizer={regularizer!r}"
+                + (" in solve_joint" if joint else "")
+            )
+        if method not in ("auto", "eliminated") or solver not in ("auto", "dense-simplex"):
+            raise ValidationError(
+                "method='eliminated' goes with solver='dense-simplex' only; got "
+                f"method={method!r}, solver={solver!r}"
+            )
+        return "eliminated", "dense-simplex"
+    if method == "auto" and solver == "auto" and small and dense_ok:
+        return "eliminated", "dense-simplex"
     chosen_solver = ("clarabel" if large else "highs") if solver == "auto" else solver
     return ("full" if method == "auto" else method), chosen_solver
 
@@ -255,7 +293,15 @@ def _solve_any(
     phi = validate_features(features, problem.n_states)
     weights_s = validate_state_weights(state_weights, problem.policy)
     signs = validate_known_signs(known_signs, phi, problem.n_states, tmax)
-    how, backend = choose_method(problem.n_states, method=method_name, solver=solver_name)
+    how, backend = choose_method(
+        problem.n_states,
+        method=method_name,
+        solver=solver_name,
+        regularizer=reg,
+        joint=weights is not None,
+        n_actions=problem.n_actions,
+        small_states=0 if options else None,  # backend options are HiGHS' (or Clarabel's)
+    )
     rounds = 1
     build = dict(
         regularizer=reg,
@@ -269,8 +315,19 @@ def _solve_any(
         state_weights=weights_s,
         known_signs=signs,
     )
-    if backend != "cvxpy":
+    small, fell_back = None, False
+    if backend == "dense-simplex":
+        small = _solve_eliminated(problem, build)
+        if small is None:  # no proven optimum: the sparse program by HiGHS instead
+            how, backend = "full", "highs"
+            fell_back = True
+    if small is not None:
+        params, v, comp_params = small.params, small.v, None
+        obj, status, iters, used = small.objective, "optimal", small.iterations, backend
+    elif backend != "cvxpy":
         program, sol, used, how, rounds = _solve_sparse(problem, build, backend, how, options)
+        if fell_back:
+            used = f"{used} (after dense-simplex: no proven optimum)"
         lay = program.layout
         params, v = lay.theta(sol.x), lay.values(sol.x)
         comp_params = lay.components(sol.x) if weights is not None else None
@@ -308,6 +365,14 @@ def _solve_any(
     )
     fields.update(solver=used, method=how, rounds=rounds, known_signs=signs)
     return fields, comps, None if phi is None else comp_params
+
+
+def _solve_eliminated(problem: IRLProblem, build: dict[str, object]) -> SmallSolution | None:
+    """The program with the values eliminated, by the dense dual simplex (None: unproven)."""
+    from mairl.irl.small import solve_small
+
+    kw = {key: value for key, value in build.items() if key != "weights"}
+    return solve_small(problem, **kw)  # type: ignore[arg-type]
 
 
 def _solve_sparse(
@@ -437,17 +502,25 @@ def solve(
             every margin positive (without it, ``theta = 0`` would win there). Needs
             ``theta_max >= 1 / K``. See docs/theory.md, "Known signs".
         solver: ``"auto"`` (default: chosen by size, see :func:`choose_method`),
+            ``"dense-simplex"`` (with ``method="eliminated"``: the values eliminated, a
+            dense dual simplex; vertex solutions, each checked by a primal-dual proof),
             ``"highs"`` (the sparse value-variable program by the dual simplex from a
             theta = 0 basis: vertex solutions), ``"highs-ipm"`` (HiGHS' interior point),
             ``"clarabel"`` (the same sparse program by a direct sparse interior-point
             method; much faster beyond a few thousand states) or ``"cvxpy"`` (an
             independent dense-inverse formulation; small problems only).
-        method: ``"auto"`` (default: ``"full"``), ``"full"`` (every margin row in one
-            program) or ``"generate"`` (constraint generation: start from one margin row
-            per state, add the violated ones, re-solve; the same optimum, fewer rows).
-            ``result.solver`` and ``result.method`` record the choice.
-        options: backend options: HiGHS option names (e.g. ``{"solver": "ipm"}``,
-            ``"simplex"``, ``"pdlp"``, ``"time_limit"``), Clarabel settings
+        method: ``"auto"`` (default: ``"eliminated"`` for small LPs of one agent, else
+            ``"full"``), ``"eliminated"`` (``v = G^{-1} theta`` substituted: a dense
+            program in the reward and the margins only), ``"full"`` (the sparse program
+            with value variables, every margin row in one program; the path before
+            ``"eliminated"`` existed) or ``"generate"`` (constraint generation: start from
+            one margin row per state, add the violated ones, re-solve; the same optimum,
+            fewer rows). ``result.solver`` and ``result.method`` record the choice; an
+            eliminated program whose answer does not prove itself optimal is re-solved as
+            ``"full"`` by HiGHS (``result.solver`` then says so).
+        options: backend options (given with the automatic choice, they select the
+            sparse program: the dense simplex takes none): HiGHS option names (e.g.
+            ``{"solver": "ipm"}``, ``"simplex"``, ``"pdlp"``, ``"time_limit"``), Clarabel settings
             (``{"tol_gap_rel": 1e-9}``) or keyword arguments of cvxpy's solve.
 
     Raises:
