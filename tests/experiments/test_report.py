@@ -118,3 +118,7 @@ def test_the_learner_start_names_the_safe_improvement_it_ran():
                     "safe_test": "baseline-bonferroni"})  # fmt: skip
     assert "tried 100 times" in known and "from its decision lists" in known
     assert "one family of tests per signal" in known and "expert's own values" in known
+    # a baseline controller has no table: the known baseline falls back to the demonstrated
+    fixed = _start({"learner_start": "plan", "safe_min_count": 100, "safe_baseline": "known",
+                    "expert": "fixed-time"})  # fmt: skip
+    assert "decision lists" not in fixed and "safe policy improvement" in fixed

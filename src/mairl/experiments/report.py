@@ -331,11 +331,20 @@ def _start(cfg: Mapping[str, Any]) -> str:
             + (", in the expert's own values" if test.startswith("baseline") else "")
             + (" (safe policy improvement; the expert's action in every state from its "
                "decision lists)" if cfg.get("safe_baseline") == "known"
-               and cfg.get("expert", "paper") not in ("fixed-time", "max-pressure", "actuated")
+               and _lists_demonstrate(cfg.get("expert", "paper"))
                else " (safe policy improvement)"))  # fmt: skip
     if cfg.get("learner_start", "replay") == "plan":
         return "starting from the values planned on the IRL model (its model kept)" + only
     return "warm-started by replaying its demonstrations" + only
+
+
+def _lists_demonstrate(expert: str) -> bool:
+    """Whether the demonstrator ``expert`` (a config's name or file) is decision lists, so
+    that a known baseline is its table: the paper's lists or a file, not a baseline
+    controller."""
+    from mairl.experiments.demonstrate import DEMONSTRATORS
+
+    return expert == "paper" or expert not in DEMONSTRATORS
 
 
 def _table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:

@@ -266,12 +266,12 @@ def step_range(lo, hi, actions, static, state, out):
 
 
 @nb.njit(cache=True, nogil=True)
-def hold_range(lo, hi, hold, levels, summed, actions, static, state, out, held, held_wait):
+def hold_range(lo, hi, hold, levels, summed, rest, actions, static, state, out, held, held_wait):
     """Advance simulations ``lo`` .. ``hi - 1`` by ``hold`` steps with the same actions and
     write what :meth:`TrafficSim.advance` keeps of them into float64 ``held`` (B, N_STATS)
     and ``held_wait`` (B, n): the ``summed`` columns and the agents' waiting summed over the
     steps (in step order), the ``levels`` among them then divided by ``hold`` and the waiting
-    too, every other column as after the last step."""
+    too, the ``rest`` as after the last step."""
     stats, agent_wait = out[0], out[1]
     for b in range(lo, hi):
         _step_one(b, actions, *static, *state, *out)
@@ -289,12 +289,8 @@ def hold_range(lo, hi, hold, levels, summed, actions, static, state, out, held, 
             held[b, c] /= hold
         for i in range(agent_wait.shape[1]):
             held_wait[b, i] /= hold
-        for c in range(stats.shape[1]):
-            kept = False
-            for d in summed:
-                kept = kept or c == d
-            if not kept:
-                held[b, c] = stats[b, c]
+        for c in rest:
+            held[b, c] = stats[b, c]
 
 
 @nb.njit(cache=True)

@@ -31,6 +31,7 @@ from mairl.errors import ValidationError
 # the cumulative rest as at the end
 _LEVELS = np.array([K.IN_NETWORK, K.WAITING, K.BUFFERED])
 _SUMMED = np.concatenate([_LEVELS, np.arange(K.STEP_ARRIVALS, K.STEP_DELAY + 1)])
+_REST = np.setdiff1d(np.arange(K.N_STATS), _SUMMED)
 
 
 def level_weights() -> np.ndarray:
@@ -209,29 +210,25 @@ class TrafficSim:
             self.held_stats[:] = self.stats
             self.held_waiting[:] = self.agent_waiting
             return
-        # the hold runs compiled, each simulation's steps in turn (one range per thread)
-        args = (hold, _LEVELS, _SUMMED, self._actions, self._static, self._state, self._out,
-                self.held_stats, self.held_waiting)  # fmt: skip
-        if len(self._ranges) == 1:
-            K.hold_range(0, self.batch_size, *args)
-        else:
-            if self._pool_executor is None:
-                self._pool_executor = ThreadPoolExecutor(len(self._ranges), "mairl-sim")
-            jobs = [self._pool_executor.submit(K.hold_range, lo, hi, *args)
-                    for lo, hi in self._ranges]  # fmt: skip
-            for job in jobs:
-                job.result()
+        # the hold runs compiled, each simulation's steps in turn
+        self._on_ranges(K.hold_range, hold, _LEVELS, _SUMMED, _REST, self._actions,
+                        self._static, self._state, self._out, self.held_stats,
+                        self.held_waiting)  # fmt: skip
         self.held_steps = hold
 
     def _advance(self) -> None:
         """Run the kernel on ``self._actions`` (already validated)."""
+        self._on_ranges(K.step_range, self._actions, self._static, self._state, self._out)
+
+    def _on_ranges(self, kernel: Any, *args: Any) -> None:
+        """``kernel(lo, hi, *args)`` over the whole batch: one call, or one per range on the
+        worker threads (the kernels release the GIL)."""
         if len(self._ranges) == 1:
-            K.step_range(0, self.batch_size, self._actions, self._static, self._state, self._out)
+            kernel(0, self.batch_size, *args)
             return
         if self._pool_executor is None:
             self._pool_executor = ThreadPoolExecutor(len(self._ranges), "mairl-sim")
-        args = (self._actions, self._static, self._state, self._out)
-        jobs = [self._pool_executor.submit(K.step_range, lo, hi, *args) for lo, hi in self._ranges]
+        jobs = [self._pool_executor.submit(kernel, lo, hi, *args) for lo, hi in self._ranges]
         for job in jobs:
             job.result()
 
